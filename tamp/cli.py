@@ -1,0 +1,161 @@
+"""The ``tamp`` command: check, plan and validate.
+
+Exit codes: 0 success; 1 no plan / invalid plan; 2 bad input. Errors are one
+``FILE:LINE:COL: error: MESSAGE`` line plus the source line and a caret, never a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import sys
+from pathlib import Path
+
+from tamp.errors import TampError
+from tamp.lang.loader import load_domain, load_problem, read_source
+from tamp.model import Domain
+from tamp.plan import parse_plan
+from tamp.planning import PLANNERS, plan
+from tamp.search.heuristics import HEURISTICS
+from tamp.validate import validate
+
+EXIT_OK, EXIT_FAIL, EXIT_INPUT = 0, 1, 2
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str):  # argparse's own usage errors exit 2 too, without a traceback
+        self.print_usage(sys.stderr)
+        self.exit(EXIT_INPUT, f"tamp: error: {message}\n")
+
+
+def _build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="tamp", description="Symbolic-geometric task and motion planning.")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    check = sub.add_parser("check", help="parse and check domain and problem files")
+    check.add_argument("files", nargs="+", metavar="FILE")
+
+    p = sub.add_parser("plan", help="plan for a problem")
+    p.add_argument("domain", metavar="DOMAIN")
+    p.add_argument("problem", metavar="PROBLEM")
+    p.add_argument("--planner", default="bfs", help=f"planner name ({', '.join(PLANNERS.names())})")
+    p.add_argument("--heuristic", choices=HEURISTICS.names(), help="heuristic for gbfs/astar")
+    p.add_argument("--time-limit", type=float, metavar="SECONDS")
+    p.add_argument("--node-limit", type=int, metavar="N")
+    p.add_argument("--seed", type=int)
+    p.add_argument("--out", metavar="PLANFILE", help="also write the plan to this file")
+    p.add_argument("--json", metavar="JSONFILE", help="write the result as JSON")
+
+    v = sub.add_parser("validate", help="validate a plan file")
+    v.add_argument("domain", metavar="DOMAIN")
+    v.add_argument("problem", metavar="PROBLEM")
+    v.add_argument("plan", metavar="PLANFILE")
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _build_parser().parse_args(argv)
+    try:
+        return {"check": _check, "plan": _plan, "validate": _validate}[args.command](args)
+    except TampError as err:
+        print(err.render(), file=sys.stderr)
+        return EXIT_INPUT
+    except KeyboardInterrupt:
+        print("tamp: interrupted", file=sys.stderr)
+        return 130
+
+
+# ---------------------------------------------------------------------- commands
+
+_DOMAIN_HEAD = re.compile(r"\(\s*define\s*\(\s*domain\b", re.IGNORECASE)
+_PROBLEM_DOMAIN = re.compile(r"\(\s*:domain\s+([^\s()]+)", re.IGNORECASE)
+
+
+def _check(args) -> int:
+    texts = {}
+    for name in args.files:
+        texts[name] = read_source(Path(name))[0]
+    domains: dict[str, Domain] = {}
+    failures = 0
+    for name, text in texts.items():
+        if _DOMAIN_HEAD.search(text):
+            try:
+                domain = load_domain(Path(name))
+                domains[domain.name] = domain
+                print(f"{name}: ok (domain {domain.name}: {len(domain.predicates)} predicates, {len(domain.skills)} skills)")
+            except TampError as err:
+                print(err.render(), file=sys.stderr)
+                failures += 1
+    for name, text in texts.items():
+        if _DOMAIN_HEAD.search(text):
+            continue
+        try:
+            domain = _domain_for(name, text, domains)
+            problem = load_problem(Path(name), domain)
+            print(f"{name}: ok (problem {problem.name}: {len(problem.objects)} objects, {len(problem.init)} facts)")
+        except TampError as err:
+            print(err.render(), file=sys.stderr)
+            failures += 1
+    return EXIT_OK if failures == 0 else EXIT_INPUT
+
+
+def _domain_for(name: str, text: str, domains: dict[str, Domain]) -> Domain:
+    """The domain a problem names: among the files given, else a domain*.pddl beside it."""
+    match = _PROBLEM_DOMAIN.search(text)
+    wanted = match.group(1).lower() if match else None
+    if wanted in domains:
+        return domains[wanted]
+    for candidate in sorted(Path(name).parent.glob("*domain*.pddl")):
+        if _DOMAIN_HEAD.search(read_source(candidate)[0]):
+            domain = load_domain(candidate)
+            if wanted is None or domain.name == wanted:
+                domains[domain.name] = domain
+                return domain
+    raise TampError(f"no domain file found for this problem (it names domain {wanted}); pass the domain file too", file=name)
+
+
+def _plan(args) -> int:
+    domain = load_domain(Path(args.domain))
+    problem = load_problem(Path(args.problem), domain)
+    options = {"time_limit": args.time_limit, "node_limit": args.node_limit, "seed": args.seed}
+    if args.heuristic:
+        options["heuristic"] = args.heuristic
+    result = plan(problem, args.planner, **{k: v for k, v in options.items() if v is not None})
+    if args.json:
+        Path(args.json).write_text(json.dumps(result.to_dict(), indent=2) + "\n")
+    stats = result.stats
+    summary = (
+        f"; planner {result.planner}: {result.status}, expanded {stats.get('expanded', 0)}, "
+        f"{stats.get('seconds', 0.0):.3f} s"
+    )
+    if not result.solved:
+        print(f"tamp: no plan: {result.reason}", file=sys.stderr)
+        print(summary, file=sys.stderr)
+        return EXIT_FAIL
+    sys.stdout.write(result.to_ipc())
+    print(f"{summary}, length {len(result)}", file=sys.stderr)
+    if args.out:
+        Path(args.out).write_text(result.to_ipc())
+    return EXIT_OK
+
+
+def _validate(args) -> int:
+    domain = load_domain(Path(args.domain))
+    problem = load_problem(Path(args.problem), domain)
+    text, file = read_source(Path(args.plan))
+    steps = parse_plan(text, file)
+    result = validate(problem, steps)
+    if result.valid:
+        print(f"plan valid: {len(steps)} steps reach the goal")
+        return EXIT_OK
+    print(f"plan invalid: {result.message()}")
+    return EXIT_FAIL
+
+
+def entry_point() -> None:
+    sys.exit(main())
+
+
+if __name__ == "__main__":
+    entry_point()

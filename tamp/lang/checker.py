@@ -1,0 +1,234 @@
+"""Semantic checks of domains and problems, parsed or built in Python.
+
+Each check raises :class:`~tamp.errors.TampError` at the position of the offending node
+(or of its nearest enclosing node that has one).
+"""
+
+from __future__ import annotations
+
+import re
+
+from tamp.errors import SourcePos, TampError
+from tamp.model import (
+    And,
+    AndEffect,
+    Atom,
+    Domain,
+    Equals,
+    Exists,
+    Forall,
+    ForallEffect,
+    Imply,
+    Literal,
+    Not,
+    Or,
+    Parameter,
+    Problem,
+    When,
+    is_variable,
+)
+from tamp.model.domain import SUPPORTED_REQUIREMENTS
+
+_PLACEHOLDER = re.compile(r"\{([^{}]*)\}")
+
+
+def check_domain(domain: Domain) -> Domain:
+    """Validate types, predicates and skills; return the domain."""
+    try:
+        _check_domain(domain)
+    except TampError as err:
+        raise err.with_source(domain.file, domain.source or "") if domain.source else err
+    return domain
+
+
+def check_problem(problem: Problem) -> Problem:
+    """Validate a problem against its domain; return the problem."""
+    try:
+        _check_problem(problem)
+    except TampError as err:
+        raise err.with_source(problem.file, problem.source or "") if problem.source else err
+    return problem
+
+
+# ---------------------------------------------------------------------- domain
+
+
+def _check_requirements(reqs: tuple[str, ...], pos: SourcePos | None) -> None:
+    for req in reqs:
+        if req not in SUPPORTED_REQUIREMENTS:
+            raise TampError(f"unsupported requirement {req}", pos)
+
+
+def _check_domain(domain: Domain) -> None:
+    _check_requirements(domain.requirements, domain.positions.get("requirements"))
+    types = domain.types
+    types.setdefault("object", None)
+    for name, parent in types.items():
+        pos = domain.positions.get(f"type {name}")
+        if parent is not None and parent not in types:
+            raise TampError(f"type {name} has undefined parent type {parent}", pos)
+        seen = {name}
+        current = parent
+        while current is not None:
+            if current in seen:
+                raise TampError(f"type {name} inherits from itself (cycle through {current})", pos)
+            seen.add(current)
+            current = types.get(current)
+    for const, type_name in domain.constants.items():
+        _check_type(domain, type_name, domain.positions.get(f"object {const}"), f"constant {const}")
+    for pred in domain.predicates.values():
+        for param in pred.parameters:
+            _check_type(domain, param.type, param.pos or pred.pos, f"predicate {pred.name}")
+        _check_template(pred.text, {p.name for p in pred.parameters}, pred.pos, f"predicate {pred.name}")
+    for skill in domain.skills.values():
+        scope: dict[str, str] = {}
+        for param in skill.parameters:
+            _check_type(domain, param.type, param.pos or skill.pos, f"skill {skill.name}")
+            if param.name in scope:
+                raise TampError(f"duplicate parameter {param.name} in skill {skill.name}", param.pos or skill.pos)
+            scope[param.name] = param.type
+        ctx = _Context(domain, None, skill.pos, f"skill {skill.name}")
+        ctx.formula(skill.precondition, scope)
+        ctx.effect(skill.effect, scope)
+        _check_template(skill.text, set(scope), skill.pos, f"skill {skill.name}")
+
+
+def _check_type(domain: Domain, type_name: str, pos: SourcePos | None, where: str) -> None:
+    if type_name not in domain.types:
+        raise TampError(f"undefined type {type_name} in {where}", pos)
+
+
+def _check_template(text: str | None, names: set[str], pos: SourcePos | None, where: str) -> None:
+    if text is None:
+        return
+    for match in _PLACEHOLDER.finditer(text):
+        key = match.group(1).strip().lower()
+        if key not in names:
+            raise TampError(f"text template of {where} names {{{match.group(1)}}}, which is not a parameter", pos)
+
+
+class _Context:
+    """Checks formulas and effects of one skill or problem goal."""
+
+    def __init__(self, domain: Domain, problem: Problem | None, pos: SourcePos | None, where: str) -> None:
+        self.domain = domain
+        self.objects = problem.all_objects() if problem is not None else dict(domain.constants)
+        self.pos = pos
+        self.where = where
+
+    def _term_type(self, term: str, scope: dict[str, str], pos: SourcePos | None) -> str:
+        if is_variable(term):
+            if term not in scope:
+                raise TampError(f"unbound variable {term} in {self.where}", pos)
+            return scope[term]
+        if term not in self.objects:
+            kind = "object or constant" if self.where == "goal" else "constant"
+            raise TampError(f"undefined {kind} {term} in {self.where}", pos)
+        return self.objects[term]
+
+    def atom(self, atom: Atom, scope: dict[str, str], pos: SourcePos | None) -> None:
+        pos = atom.pos or pos
+        pred = self.domain.predicates.get(atom.predicate)
+        if pred is None:
+            raise TampError(f"undefined predicate {atom.predicate} in {self.where}", pos)
+        if len(atom.args) != pred.arity:
+            raise TampError(
+                f"predicate {pred.name} takes {pred.arity} argument{'s' * (pred.arity != 1)}, "
+                f"got {len(atom.args)} in {self.where}",
+                pos,
+            )
+        for term, param in zip(atom.args, pred.parameters):
+            actual = self._term_type(term, scope, pos)
+            # A variable of a supertype may still be bound to a fitting object, so only
+            # disjoint types are an error; a constant must fit exactly.
+            ok = self.domain.is_subtype(actual, param.type) or (
+                is_variable(term) and self.domain.is_subtype(param.type, actual)
+            )
+            if not ok:
+                raise TampError(
+                    f"{term} has type {actual}, but argument {param.name} of {pred.name} needs {param.type} "
+                    f"(in {self.where})",
+                    pos,
+                )
+
+    def _bind(self, variables: tuple[Parameter, ...], scope: dict[str, str], pos: SourcePos | None) -> dict[str, str]:
+        inner = dict(scope)
+        for var in variables:
+            _check_type(self.domain, var.type, var.pos or pos, self.where)
+            inner[var.name] = var.type
+        return inner
+
+    def formula(self, node: object, scope: dict[str, str], pos: SourcePos | None = None) -> None:
+        pos = getattr(node, "pos", None) or pos or self.pos
+        if isinstance(node, Atom):
+            self.atom(node, scope, pos)
+        elif isinstance(node, Equals):
+            self._term_type(node.left, scope, pos)
+            self._term_type(node.right, scope, pos)
+        elif isinstance(node, Not):
+            self.formula(node.arg, scope, pos)
+        elif isinstance(node, (And, Or)):
+            for part in node.parts:
+                self.formula(part, scope, pos)
+        elif isinstance(node, Imply):
+            self.formula(node.antecedent, scope, pos)
+            self.formula(node.consequent, scope, pos)
+        elif isinstance(node, (Exists, Forall)):
+            self.formula(node.body, self._bind(node.variables, scope, pos), pos)
+        else:
+            raise TampError(f"not a formula in {self.where}: {node!r}", pos)
+
+    def effect(self, node: object, scope: dict[str, str], pos: SourcePos | None = None) -> None:
+        pos = getattr(node, "pos", None) or pos or self.pos
+        if isinstance(node, Literal):
+            self.atom(node.atom, scope, pos)
+        elif isinstance(node, AndEffect):
+            for part in node.parts:
+                self.effect(part, scope, pos)
+        elif isinstance(node, ForallEffect):
+            self.effect(node.body, self._bind(node.variables, scope, pos), pos)
+        elif isinstance(node, When):
+            self.formula(node.condition, scope, pos)
+            self.effect(node.body, scope, pos)
+        else:
+            raise TampError(f"not an effect in {self.where}: {node!r}", pos)
+
+
+# ---------------------------------------------------------------------- problem
+
+
+def _check_problem(problem: Problem) -> None:
+    domain = problem.domain
+    _check_requirements(problem.requirements, problem.positions.get("requirements"))
+    if problem.domain_name is not None and problem.domain_name != domain.name:
+        raise TampError(
+            f"problem {problem.name} is for domain {problem.domain_name}, not {domain.name}",
+            problem.positions.get("domain"),
+        )
+    for obj, type_name in problem.objects.items():
+        pos = problem.positions.get(f"object {obj}")
+        _check_type(domain, type_name, pos, f"object {obj}")
+        if obj in domain.constants:
+            raise TampError(f"object {obj} is already a constant of domain {domain.name}", pos)
+    objects = problem.all_objects()
+    for atom in problem.init:
+        pos = atom.pos or problem.positions.get("init")
+        pred = domain.predicates.get(atom.predicate)
+        if pred is None:
+            raise TampError(f"undefined predicate {atom.predicate} in :init", pos)
+        if len(atom.args) != pred.arity:
+            raise TampError(
+                f"predicate {pred.name} takes {pred.arity} argument{'s' * (pred.arity != 1)}, got {len(atom.args)} in :init",
+                pos,
+            )
+        for arg, param in zip(atom.args, pred.parameters):
+            if is_variable(arg):
+                raise TampError(f"variable {arg} in :init; initial facts must be ground", pos)
+            if arg not in objects:
+                raise TampError(f"undefined object {arg} in :init", pos)
+            if not domain.is_subtype(objects[arg], param.type):
+                raise TampError(
+                    f"object {arg} has type {objects[arg]}, but argument {param.name} of {pred.name} needs {param.type}",
+                    pos,
+                )
+    _Context(domain, problem, problem.positions.get("goal"), "goal").formula(problem.goal, {})

@@ -1,0 +1,463 @@
+"""Parse PDDL text into :class:`Domain` and :class:`Problem` objects (lark, LALR).
+
+Every failure, syntactic or semantic, surfaces as :class:`~tamp.errors.TampError`
+with file, line and column.
+"""
+
+from __future__ import annotations
+
+import re
+from functools import cache
+from pathlib import Path
+from typing import Any
+
+import lark
+from lark import Lark, Token, Transformer, v_args
+from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken, VisitError
+
+from tamp.errors import SourcePos, TampError
+from tamp.model import (
+    And,
+    AndEffect,
+    Atom,
+    Domain,
+    Equals,
+    Exists,
+    Forall,
+    ForallEffect,
+    Imply,
+    Literal,
+    Not,
+    Or,
+    Parameter,
+    Predicate,
+    Problem,
+    Skill,
+    When,
+)
+from tamp.model.domain import SUPPORTED_REQUIREMENTS
+
+GRAMMAR = Path(__file__).with_name("pddl.lark")
+
+# How the parser's terminals read in an error message.
+_TERMINAL_NAMES = {
+    "NAME": "a name",
+    "VARIABLE": "a variable",
+    "REQUIREMENT": "a requirement",
+    "STRING": "a string",
+    "DASH": "'-'",
+    "SKILL_KEYWORD": "':action'",
+    "$END": "end of file",
+}
+
+
+@cache
+def _parser() -> Lark:
+    return Lark(
+        GRAMMAR.read_text(),
+        parser="lalr",
+        start=["start", "gd", "effect"],
+        propagate_positions=True,
+        maybe_placeholders=False,
+    )
+
+
+# ---------------------------------------------------------------------- entry points
+
+
+def parse_domain(text: str, file: str | None = None) -> Domain:
+    """Parse a domain file's text (no semantic checks; see :func:`tamp.lang.loader.load_domain`)."""
+    result = _parse(text, file, "start")
+    if not isinstance(result, Domain):
+        raise TampError("expected a domain, found a problem", result.positions.get("define"), file=file, source=text)
+    return result
+
+
+def parse_problem(text: str, domain: Domain, file: str | None = None) -> Problem:
+    """Parse a problem file's text against ``domain`` (no semantic checks)."""
+    result = _parse(text, file, "start")
+    if not isinstance(result, Problem):
+        raise TampError("expected a problem, found a domain", result.positions.get("define"), file=file, source=text)
+    result.domain = domain
+    return result
+
+
+def parse_formula(text: str) -> Any:
+    """Parse one goal description, e.g. ``"(and (on ?x ?y) (not (clear ?y)))"``."""
+    return _parse(text, None, "gd")
+
+
+def parse_effect(text: str) -> Any:
+    """Parse one effect, e.g. ``"(and (holding ?x) (not (handempty)))"``."""
+    result = _parse(text, None, "effect")
+    return Literal(result, False, result.pos) if isinstance(result, Atom) else result
+
+
+def _parse(text: str, file: str | None, start: str) -> Any:
+    try:
+        tree = _parser().parse(text, start=start)
+    except UnexpectedInput as exc:
+        # An unsupported requirement explains most later syntax errors (":functions",
+        # "increase", durative actions), so it is the better message.
+        _check_requirement_text(text, file)
+        raise _syntax_error(exc, text, file) from None
+    except lark.exceptions.LarkError as exc:  # pragma: no cover - defensive
+        raise TampError(f"cannot parse: {exc}", file=file, source=text) from None
+    try:
+        return _Builder(file).transform(tree)
+    except VisitError as exc:
+        if isinstance(exc.orig_exc, TampError):
+            raise exc.orig_exc.with_source(file, text) from None
+        raise TampError(f"cannot parse: {exc.orig_exc}", file=file, source=text) from None
+    except RecursionError:
+        raise TampError("formula nested too deeply", file=file, source=text) from None
+
+
+def _check_requirement_text(text: str, file: str | None) -> None:
+    for section in re.finditer(r"\(\s*:requirements\b([^()]*)", text, re.IGNORECASE):
+        for req in re.finditer(r":[A-Za-z][A-Za-z0-9_\-]*", section.group(1)):
+            if req.group(0).lower() not in SUPPORTED_REQUIREMENTS:
+                offset = section.start(1) + req.start()
+                line = text.count("\n", 0, offset) + 1
+                column = offset - (text.rfind("\n", 0, offset) + 1) + 1
+                raise TampError(_unsupported(req.group(0)), SourcePos(file, line, column), source=text)
+
+
+def _unsupported(requirement: str) -> str:
+    return f"unsupported requirement {requirement.lower()} (supported: {' '.join(SUPPORTED_REQUIREMENTS)})"
+
+
+def _describe(terminal: str) -> str:
+    if terminal in _TERMINAL_NAMES:
+        return _TERMINAL_NAMES[terminal]
+    try:
+        pattern = _parser().get_terminal(terminal).pattern
+    except KeyError:
+        return terminal.lower()
+    return f"'{pattern.value}'" if pattern.type == "str" else terminal.lower()
+
+
+def _end_position(text: str, file: str | None) -> SourcePos:
+    line = text.count("\n") + 1
+    column = len(text) - (text.rfind("\n") + 1) + 1
+    return SourcePos(file, line, column)
+
+
+def _syntax_error(exc: UnexpectedInput, text: str, file: str | None) -> TampError:
+    if isinstance(exc, UnexpectedCharacters):
+        char = text[exc.pos_in_stream] if exc.pos_in_stream < len(text) else "?"
+        return TampError(f"unexpected character {char!r}", SourcePos(file, exc.line, exc.column), source=text)
+    expected = sorted({_describe(t) for t in getattr(exc, "expected", ()) or ()})
+    hint = "; expected " + ", ".join(expected[:8]) + (" ..." if len(expected) > 8 else "") if expected else ""
+    token = getattr(exc, "token", None)
+    if isinstance(exc, UnexpectedEOF) or (isinstance(exc, UnexpectedToken) and token is not None and token.type == "$END"):
+        depth = _unclosed(text)
+        what = f" ({depth} unclosed '(')" if depth > 0 else ""
+        return TampError(f"unexpected end of file{what}{hint}", _end_position(text, file), source=text)
+    assert isinstance(exc, UnexpectedToken)
+    return TampError(f"unexpected {token.value!r}{hint}", SourcePos(file, exc.line, exc.column), source=text)
+
+
+def _unclosed(text: str) -> int:
+    depth = 0
+    for line in text.splitlines():
+        code = line.split(";", 1)[0]
+        depth += code.count("(") - code.count(")")
+    return depth
+
+
+# ---------------------------------------------------------------------- tree -> model
+
+
+def _pos(file: str | None, item: Token | Any) -> SourcePos | None:
+    line = getattr(item, "line", None)
+    if line is None:
+        meta = getattr(item, "meta", None)
+        if meta is None or getattr(meta, "empty", True):
+            return None
+        return SourcePos(file, meta.line, meta.column)
+    return SourcePos(file, line, item.column)
+
+
+class _TypeMarker:
+    def __init__(self, name: str, pos: SourcePos | None) -> None:
+        self.name, self.pos = name, pos
+
+
+class _Section:
+    """A parsed section: its keyword (for duplicate detection), value and position."""
+
+    def __init__(self, key: str, value: Any, pos: SourcePos | None) -> None:
+        self.key, self.value, self.pos = key, value, pos
+
+
+@v_args(meta=True)
+class _Builder(Transformer):
+    def __init__(self, file: str | None) -> None:
+        super().__init__(visit_tokens=False)
+        self.file = file
+
+    def _p(self, meta: Any) -> SourcePos | None:
+        return SourcePos(self.file, meta.line, meta.column) if not meta.empty else None
+
+    def _tp(self, token: Token) -> SourcePos:
+        return SourcePos(self.file, token.line, token.column)
+
+    # -- typed lists ---------------------------------------------------------
+    def type_marker(self, meta: Any, children: list) -> _TypeMarker:
+        name = children[1]
+        if isinstance(name, Token):
+            return _TypeMarker(name.value.lower(), self._tp(name))
+        return name
+
+    def either(self, meta: Any, children: list) -> _TypeMarker:
+        raise TampError("'either' types are not supported; declare a common supertype instead", self._p(meta))
+
+    def typed_list(self, meta: Any, children: list) -> list[tuple[Token, str, bool]]:
+        """Group names into ``(token, type, typed?)`` triples."""
+        out: list[tuple[Token, str, bool]] = []
+        pending: list[Token] = []
+        for item in children:
+            if isinstance(item, _TypeMarker):
+                if not pending:
+                    raise TampError(f"'- {item.name}' has no names before it", item.pos)
+                out.extend((tok, item.name, True) for tok in pending)
+                pending = []
+            else:
+                pending.append(item)
+        out.extend((tok, "object", False) for tok in pending)
+        return out
+
+    def _params(self, items: list[tuple[Token, str, bool]], what: str, allow_repeats: bool = False) -> tuple[Parameter, ...]:
+        params: list[Parameter] = []
+        seen: set[str] = set()
+        for tok, type_name, _ in items:
+            if tok.type != "VARIABLE":
+                raise TampError(f"expected a variable (?name) in {what}, found {tok.value!r}", self._tp(tok))
+            name = tok.value.lower()
+            if name in seen and not allow_repeats:
+                raise TampError(f"duplicate parameter {name} in {what}", self._tp(tok))
+            seen.add(name)
+            params.append(Parameter(name, type_name, self._tp(tok)))
+        return tuple(params)
+
+    def _names(self, items: list[tuple[Token, str, bool]], what: str) -> list[tuple[str, str, SourcePos]]:
+        out = []
+        for tok, type_name, _ in items:
+            if tok.type != "NAME":
+                raise TampError(f"expected a name in {what}, found variable {tok.value!r}", self._tp(tok))
+            out.append((tok.value.lower(), type_name, self._tp(tok)))
+        return out
+
+    # -- formulas ------------------------------------------------------------
+    def _term(self, tok: Token) -> str:
+        return tok.value.lower()
+
+    def atom(self, meta: Any, children: list) -> Atom:
+        name, *args = children
+        return Atom(name.value.lower(), tuple(self._term(a) for a in args), self._p(meta))
+
+    def and_gd(self, meta: Any, children: list) -> And:
+        return And(tuple(children), self._p(meta))
+
+    def or_gd(self, meta: Any, children: list) -> Or:
+        return Or(tuple(children), self._p(meta))
+
+    def not_gd(self, meta: Any, children: list) -> Not:
+        return Not(children[0], self._p(meta))
+
+    def imply_gd(self, meta: Any, children: list) -> Imply:
+        return Imply(children[0], children[1], self._p(meta))
+
+    def exists_gd(self, meta: Any, children: list) -> Exists:
+        return Exists(self._params(children[0], "exists"), children[1], self._p(meta))
+
+    def forall_gd(self, meta: Any, children: list) -> Forall:
+        return Forall(self._params(children[0], "forall"), children[1], self._p(meta))
+
+    def equals(self, meta: Any, children: list) -> Equals:
+        return Equals(self._term(children[0]), self._term(children[1]), self._p(meta))
+
+    def empty(self, meta: Any, children: list) -> None:
+        return None
+
+    # -- effects -------------------------------------------------------------
+    def _literal(self, item: Any) -> Any:
+        return Literal(item, False, item.pos) if isinstance(item, Atom) else item
+
+    def del_effect(self, meta: Any, children: list) -> Literal:
+        return Literal(children[0], True, self._p(meta))
+
+    def and_effect(self, meta: Any, children: list) -> AndEffect:
+        return AndEffect(tuple(self._literal(c) for c in children), self._p(meta))
+
+    and_cond_effect = and_effect
+
+    def forall_effect(self, meta: Any, children: list) -> ForallEffect:
+        return ForallEffect(self._params(children[0], "forall"), self._effect(children[1]), self._p(meta))
+
+    def when_effect(self, meta: Any, children: list) -> When:
+        return When(children[0], self._effect(children[1]), self._p(meta))
+
+    def _effect(self, item: Any) -> Any:
+        if item is None:
+            return AndEffect(())
+        return self._literal(item)
+
+    # -- domain --------------------------------------------------------------
+    def requirements(self, meta: Any, children: list) -> _Section:
+        reqs = []
+        for tok in children:
+            req = tok.value.lower()
+            if req not in SUPPORTED_REQUIREMENTS:
+                raise TampError(_unsupported(tok.value), self._tp(tok))
+            reqs.append(req)
+        return _Section("requirements", tuple(reqs), self._p(meta))
+
+    def types(self, meta: Any, children: list) -> _Section:
+        return _Section("types", self._names(children[0], ":types"), self._p(meta))
+
+    def constants(self, meta: Any, children: list) -> _Section:
+        return _Section("constants", self._names(children[0], ":constants"), self._p(meta))
+
+    def text(self, meta: Any, children: list) -> _Section:
+        raw = children[0].value
+        return _Section("text", _unquote(raw), self._p(meta))
+
+    def predicate_decl(self, meta: Any, children: list) -> Predicate:
+        name = children[0]
+        params = self._params(children[1], f"predicate {name.value.lower()}", allow_repeats=True)
+        text = children[2].value if len(children) > 2 else None
+        return Predicate(name.value.lower(), params, text, self._tp(name))
+
+    def predicates(self, meta: Any, children: list) -> _Section:
+        return _Section("predicates", children, self._p(meta))
+
+    def parameters(self, meta: Any, children: list) -> _Section:
+        return _Section("parameters", children[0], self._p(meta))
+
+    def precondition(self, meta: Any, children: list) -> _Section:
+        return _Section("precondition", children[0] if children else None, self._p(meta))
+
+    def effect_field(self, meta: Any, children: list) -> _Section:
+        return _Section("effect", self._effect(children[0] if children else None), self._p(meta))
+
+    def skill(self, meta: Any, children: list) -> Skill:
+        keyword, name, *fields = children
+        skill_name = name.value.lower()
+        skill = Skill(skill_name, pos=self._tp(name))
+        seen: set[str] = set()
+        for section in fields:
+            if section.key in seen:
+                raise TampError(f"duplicate :{section.key} in skill {skill_name}", section.pos)
+            seen.add(section.key)
+            if section.key == "parameters":
+                skill.parameters = self._params(section.value, f"skill {skill_name}")
+            elif section.key == "precondition":
+                if section.value is not None:
+                    skill.precondition = section.value
+            elif section.key == "effect":
+                skill.effect = section.value
+            elif section.key == "text":
+                skill.text = section.value
+        return skill
+
+    def domain(self, meta: Any, children: list) -> Domain:
+        name, *items = children
+        domain = Domain(name.value.lower(), file=self.file)
+        domain.positions["define"] = self._p(meta)
+        domain.positions["name"] = self._tp(name)
+        seen: dict[str, SourcePos | None] = {}
+        for item in items:
+            if isinstance(item, Skill):
+                if item.name in domain.skills:
+                    raise TampError(f"duplicate skill {item.name}", item.pos)
+                domain.skills[item.name] = item
+                continue
+            if item.key in seen:
+                raise TampError(f"duplicate (:{item.key} ...) section", item.pos)
+            seen[item.key] = item.pos
+            domain.positions[item.key] = item.pos
+            if item.key == "requirements":
+                domain.requirements = item.value
+            elif item.key == "types":
+                for type_name, parent, pos in item.value:
+                    if type_name in domain.types:
+                        if type_name == "object" and parent == "object":
+                            continue
+                        raise TampError(f"duplicate type {type_name}", pos)
+                    domain.types[type_name] = parent
+                    domain.positions[f"type {type_name}"] = pos
+            elif item.key == "constants":
+                for const, type_name, pos in item.value:
+                    if const in domain.constants:
+                        raise TampError(f"duplicate constant {const}", pos)
+                    domain.constants[const] = type_name
+                    domain.positions[f"object {const}"] = pos
+            elif item.key == "predicates":
+                for pred in item.value:
+                    if pred.name in domain.predicates:
+                        raise TampError(f"duplicate predicate {pred.name}", pred.pos)
+                    domain.predicates[pred.name] = pred
+        return domain
+
+    # -- problem -------------------------------------------------------------
+    def problem_domain(self, meta: Any, children: list) -> _Section:
+        return _Section("domain", (children[0].value.lower(), self._tp(children[0])), self._p(meta))
+
+    def objects(self, meta: Any, children: list) -> _Section:
+        return _Section("objects", self._names(children[0], ":objects"), self._p(meta))
+
+    def ground_atom(self, meta: Any, children: list) -> Atom:
+        name, *args = children
+        return Atom(name.value.lower(), tuple(a.value.lower() for a in args), self._p(meta))
+
+    def negative_init(self, meta: Any, children: list) -> None:
+        return None  # closed world: a negative initial literal says nothing new
+
+    def init(self, meta: Any, children: list) -> _Section:
+        return _Section("init", [a for a in children if a is not None], self._p(meta))
+
+    def goal(self, meta: Any, children: list) -> _Section:
+        return _Section("goal", children[0] if children else None, self._p(meta))
+
+    def instruction(self, meta: Any, children: list) -> _Section:
+        return _Section("instruction", _unquote(children[0].value), self._p(meta))
+
+    def problem(self, meta: Any, children: list) -> Problem:
+        name, *items = children
+        problem = Problem(name.value.lower(), domain=Domain("?"), file=self.file)
+        problem.positions["define"] = self._p(meta)
+        seen: set[str] = set()
+        for item in items:
+            if item.key in seen:
+                raise TampError(f"duplicate (:{item.key} ...) section", item.pos)
+            seen.add(item.key)
+            problem.positions[item.key] = item.pos
+            if item.key == "domain":
+                problem.domain_name, problem.positions["domain"] = item.value
+            elif item.key == "requirements":
+                problem.requirements = item.value
+            elif item.key == "objects":
+                for obj, type_name, pos in item.value:
+                    if obj in problem.objects:
+                        raise TampError(f"duplicate object {obj}", pos)
+                    problem.objects[obj] = type_name
+                    problem.positions[f"object {obj}"] = pos
+            elif item.key == "init":
+                problem.init = item.value
+            elif item.key == "goal":
+                if item.value is not None:
+                    problem.goal = item.value
+            elif item.key == "instruction":
+                problem.instruction = item.value
+        if "domain" not in seen:
+            raise TampError(f"problem {problem.name} has no (:domain NAME) section", problem.positions["define"])
+        return problem
+
+    def start(self, meta: Any, children: list) -> Any:
+        return children[0]
+
+
+def _unquote(raw: str) -> str:
+    return re.sub(r"\\(.)", r"\1", raw[1:-1])

@@ -1,0 +1,100 @@
+"""Domains: types, predicates and skills (PDDL actions).
+
+These are plain dataclasses: the parser builds them, and users can build them in
+Python too. :func:`tamp.lang.checker.check_domain` validates either kind.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from tamp.errors import SourcePos
+from tamp.model.formulas import TRUE, AndEffect, Effect, Formula, Parameter
+
+SUPPORTED_REQUIREMENTS = (
+    ":strips",
+    ":typing",
+    ":negative-preconditions",
+    ":disjunctive-preconditions",
+    ":equality",
+    ":existential-preconditions",
+    ":universal-preconditions",
+    ":quantified-preconditions",
+    ":conditional-effects",
+    ":adl",
+)
+
+
+@dataclass
+class Predicate:
+    """A predicate declaration, with an optional natural-language template.
+
+    The template names parameters in braces, e.g. ``"{?a} is on {?b}"``.
+    """
+
+    name: str
+    parameters: tuple[Parameter, ...] = ()
+    text: str | None = None
+    pos: SourcePos | None = field(default=None, compare=False, repr=False)
+
+    @property
+    def arity(self) -> int:
+        return len(self.parameters)
+
+
+@dataclass
+class Skill:
+    """A parameterised skill: preconditions and effects (a PDDL ``:action``).
+
+    ``text`` is a natural-language template such as ``"pick up {?a}"`` used in LLM
+    prompts. The skill's geometric implementation is bound by name (see ``skills/``).
+    """
+
+    name: str
+    parameters: tuple[Parameter, ...] = ()
+    precondition: Formula = TRUE
+    effect: Effect = AndEffect(())
+    text: str | None = None
+    pos: SourcePos | None = field(default=None, compare=False, repr=False)
+
+    @property
+    def arity(self) -> int:
+        return len(self.parameters)
+
+
+@dataclass
+class Domain:
+    """A planning domain.
+
+    ``types`` maps every type to its parent (``object`` maps to ``None``);
+    ``constants`` maps constant names to types.
+    """
+
+    name: str
+    requirements: tuple[str, ...] = ()
+    types: dict[str, str | None] = field(default_factory=lambda: {"object": None})
+    constants: dict[str, str] = field(default_factory=dict)
+    predicates: dict[str, Predicate] = field(default_factory=dict)
+    skills: dict[str, Skill] = field(default_factory=dict)
+    file: str | None = None
+    source: str | None = field(default=None, repr=False)
+    positions: dict[str, SourcePos] = field(default_factory=dict, repr=False)
+
+    def is_subtype(self, sub: str, sup: str) -> bool:
+        """True if ``sub`` equals ``sup`` or inherits from it."""
+        seen = set()
+        current: str | None = sub
+        while current is not None and current not in seen:
+            if current == sup:
+                return True
+            seen.add(current)
+            current = self.types.get(current)
+        return False
+
+    def skill(self, name: str) -> Skill:
+        return self.skills[name.lower()]
+
+    def to_pddl(self) -> str:
+        from tamp.lang.writer import domain_to_pddl
+
+        return domain_to_pddl(self)

@@ -1,0 +1,43 @@
+"""Problems: objects, initial state, goal and an optional natural-language instruction."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from tamp.errors import SourcePos
+from tamp.model.domain import Domain
+from tamp.model.formulas import TRUE, Atom, Formula
+
+
+@dataclass
+class Problem:
+    """A planning problem over a domain.
+
+    ``objects`` maps object names to types; ``init`` lists the true ground atoms (closed
+    world); ``instruction`` is the task in natural language for LLM planners.
+    """
+
+    name: str
+    domain: Domain
+    objects: dict[str, str] = field(default_factory=dict)
+    init: list[Atom] = field(default_factory=list)
+    goal: Formula = TRUE
+    instruction: str | None = None
+    domain_name: str | None = None
+    requirements: tuple[str, ...] = ()
+    file: str | None = None
+    source: str | None = field(default=None, repr=False)
+    positions: dict[str, SourcePos] = field(default_factory=dict, repr=False)
+
+    def all_objects(self) -> dict[str, str]:
+        """Domain constants and problem objects, name -> type."""
+        return {**self.domain.constants, **self.objects}
+
+    def objects_of_type(self, type_name: str) -> list[str]:
+        """Objects (constants first, then declaration order) whose type is ``type_name`` or a subtype."""
+        return [o for o, t in self.all_objects().items() if self.domain.is_subtype(t, type_name)]
+
+    def to_pddl(self) -> str:
+        from tamp.lang.writer import problem_to_pddl
+
+        return problem_to_pddl(self)

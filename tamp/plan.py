@@ -1,0 +1,78 @@
+"""Plans: symbolic steps plus search statistics, and the IPC plan-file format."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from typing import Iterator
+
+from tamp.errors import SourcePos, TampError
+
+
+@dataclass(frozen=True)
+class Step:
+    """One ground skill application, e.g. ``(pick-up a)``."""
+
+    skill: str
+    args: tuple[str, ...] = ()
+    pos: SourcePos | None = field(default=None, compare=False, repr=False)
+
+    def __str__(self) -> str:
+        return "(" + " ".join((self.skill, *self.args)) + ")"
+
+
+@dataclass
+class Plan:
+    """The result of :func:`tamp.plan`: the steps (when solved), status and statistics."""
+
+    steps: list[Step]
+    planner: str
+    solved: bool
+    status: str
+    reason: str = ""
+    stats: dict = field(default_factory=dict)
+
+    def __len__(self) -> int:
+        return len(self.steps)
+
+    def __iter__(self) -> Iterator[Step]:
+        return iter(self.steps)
+
+    def __bool__(self) -> bool:
+        return self.solved
+
+    def to_ipc(self) -> str:
+        """One ``(skill arg ...)`` per line, as IPC planners and VAL expect."""
+        return "".join(f"{step}\n" for step in self.steps)
+
+    def to_dict(self) -> dict:
+        return {
+            "solved": self.solved,
+            "status": self.status,
+            "planner": self.planner,
+            "plan": [str(s) for s in self.steps],
+            "length": len(self.steps),
+            "reason": self.reason,
+            "stats": self.stats,
+        }
+
+
+_STEP = re.compile(r"\(([^()]*)\)")
+
+
+def parse_plan(text: str, file: str | None = None) -> list[Step]:
+    """Parse an IPC plan: ``(skill a b)`` per line; ``;`` comments and ``0: (...) [1]`` forms allowed."""
+    steps = []
+    for number, line in enumerate(text.splitlines(), 1):
+        code = line.split(";", 1)[0].strip()
+        if not code:
+            continue
+        match = _STEP.search(code)
+        rest = code[match.end() :].strip() if match else code
+        if match is None or (rest and not re.fullmatch(r"\[[0-9.]+\]", rest)):
+            raise TampError("expected a step such as (skill arg ...)", SourcePos(file, number, 1), source=text)
+        words = match.group(1).lower().split()
+        if not words:
+            raise TampError("empty step ()", SourcePos(file, number, match.start() + 1), source=text)
+        steps.append(Step(words[0], tuple(words[1:]), SourcePos(file, number, match.start() + 1)))
+    return steps

@@ -1,0 +1,116 @@
+"""``tamp.plan``: the planner registry and the symbolic search planners registered in it.
+
+A planner is a function ``(problem, **options) -> Plan`` registered by name; LLM and
+geometric planners plug into the same call.
+"""
+
+from __future__ import annotations
+
+import inspect
+import time
+from typing import Callable, Iterator
+
+from tamp.errors import TampError
+from tamp.grounding import GroundTask, ground
+from tamp.model import Problem
+from tamp.plan import Plan, Step
+from tamp.registry import Registry
+from tamp.search import astar, bfs, gbfs
+from tamp.search import enumerate_plans as _enumerate
+from tamp.search.result import SearchResult
+
+PlannerFn = Callable[..., Plan]
+PLANNERS: Registry[PlannerFn] = Registry("planner")
+register_planner = PLANNERS.register
+
+
+def plan(problem: Problem, planner: str = "bfs", **options) -> Plan:
+    """Plan with the planner registered as ``planner``; options go to that planner."""
+    fn = PLANNERS.get(planner)
+    try:
+        inspect.signature(fn).bind(problem, **options)
+    except TypeError:
+        allowed = [p for p in inspect.signature(fn).parameters if p != "problem"]
+        bad = ", ".join(sorted(set(options) - set(allowed))) or "?"
+        raise TampError(f"unknown option {bad} for planner {planner} (options: {', '.join(allowed)})") from None
+    return fn(problem, **options)
+
+
+def steps_of(task: GroundTask, ops: list[int]) -> list[Step]:
+    return [Step(task.ops[i].name, task.ops[i].args) for i in ops]
+
+
+def to_plan(task: GroundTask, result: SearchResult, planner: str, grounding_seconds: float) -> Plan:
+    stats = result.stats.to_dict()
+    stats["grounding"] = {
+        "facts": task.stats.facts,
+        "operators": task.stats.operators,
+        "seconds": round(grounding_seconds, 6),
+    }
+    steps = steps_of(task, result.ops) if result.ops is not None else []
+    return Plan(steps, planner, result.solved, result.status, result.reason, stats)
+
+
+def _timed_ground(problem: Problem) -> tuple[GroundTask, float]:
+    start = time.perf_counter()
+    task = ground(problem)
+    return task, time.perf_counter() - start
+
+
+def _remaining(time_limit: float | None, spent: float) -> float | None:
+    return None if time_limit is None else max(0.0, time_limit - spent)
+
+
+@register_planner("bfs")
+def bfs_planner(
+    problem: Problem, time_limit: float | None = None, node_limit: int | None = None, seed: int | None = None
+) -> Plan:
+    """Breadth-first search: a plan with the fewest skills. Deterministic (``seed`` is unused)."""
+    task, spent = _timed_ground(problem)
+    return to_plan(task, bfs(task, _remaining(time_limit, spent), node_limit), "bfs", spent)
+
+
+@register_planner("gbfs")
+def gbfs_planner(
+    problem: Problem,
+    heuristic: str = "hff",
+    time_limit: float | None = None,
+    node_limit: int | None = None,
+    seed: int | None = None,
+) -> Plan:
+    """Greedy best-first search (fast, plans not optimal)."""
+    task, spent = _timed_ground(problem)
+    result = gbfs(task, heuristic, time_limit=_remaining(time_limit, spent), node_limit=node_limit)
+    return to_plan(task, result, "gbfs", spent)
+
+
+@register_planner("astar")
+def astar_planner(
+    problem: Problem,
+    heuristic: str = "hmax",
+    time_limit: float | None = None,
+    node_limit: int | None = None,
+    seed: int | None = None,
+) -> Plan:
+    """A*; optimal with the admissible ``hmax`` (the default) or ``blind``."""
+    task, spent = _timed_ground(problem)
+    result = astar(task, heuristic, time_limit=_remaining(time_limit, spent), node_limit=node_limit)
+    return to_plan(task, result, "astar", spent)
+
+
+def enumerate_plans(
+    problem: Problem,
+    max_length: int | None = None,
+    allow_loops: bool = False,
+    time_limit: float | None = None,
+    node_limit: int | None = None,
+) -> Iterator[list[Step]]:
+    """Distinct plans (step lists) in nondecreasing length; see :mod:`tamp.search.enumerate`."""
+    task = ground(problem)
+    seen: set[tuple[Step, ...]] = set()
+    for ops in _enumerate(task, max_length, allow_loops, time_limit, node_limit):
+        steps = steps_of(task, ops)
+        key = tuple(steps)
+        if key not in seen:  # split disjunctive preconditions give the same steps twice
+            seen.add(key)
+            yield steps
