@@ -51,14 +51,11 @@ def to_plan(task: GroundTask, result: SearchResult, planner: str, grounding_seco
     return Plan(steps, planner, result.solved, result.status, result.reason, stats)
 
 
-def _timed_ground(problem: Problem) -> tuple[GroundTask, float]:
+def _timed_ground(problem: Problem) -> tuple[GroundTask, float, float]:
+    """The task, the grounding time and the clock start (limits count grounding too)."""
     start = time.perf_counter()
     task = ground(problem)
-    return task, time.perf_counter() - start
-
-
-def _remaining(time_limit: float | None, spent: float) -> float | None:
-    return None if time_limit is None else max(0.0, time_limit - spent)
+    return task, time.perf_counter() - start, start
 
 
 @register_planner("bfs")
@@ -66,8 +63,8 @@ def bfs_planner(
     problem: Problem, time_limit: float | None = None, node_limit: int | None = None, seed: int | None = None
 ) -> Plan:
     """Breadth-first search: a plan with the fewest skills. Deterministic (``seed`` is unused)."""
-    task, spent = _timed_ground(problem)
-    return to_plan(task, bfs(task, _remaining(time_limit, spent), node_limit), "bfs", spent)
+    task, spent, start = _timed_ground(problem)
+    return to_plan(task, bfs(task, time_limit, node_limit, start), "bfs", spent)
 
 
 @register_planner("gbfs")
@@ -79,8 +76,8 @@ def gbfs_planner(
     seed: int | None = None,
 ) -> Plan:
     """Greedy best-first search (fast, plans not optimal)."""
-    task, spent = _timed_ground(problem)
-    result = gbfs(task, heuristic, time_limit=_remaining(time_limit, spent), node_limit=node_limit)
+    task, spent, start = _timed_ground(problem)
+    result = gbfs(task, heuristic, time_limit=time_limit, node_limit=node_limit, start=start)
     return to_plan(task, result, "gbfs", spent)
 
 
@@ -93,8 +90,8 @@ def astar_planner(
     seed: int | None = None,
 ) -> Plan:
     """A*; optimal with the admissible ``hmax`` (the default) or ``blind``."""
-    task, spent = _timed_ground(problem)
-    result = astar(task, heuristic, time_limit=_remaining(time_limit, spent), node_limit=node_limit)
+    task, spent, start = _timed_ground(problem)
+    result = astar(task, heuristic, time_limit=time_limit, node_limit=node_limit, start=start)
     return to_plan(task, result, "astar", spent)
 
 

@@ -67,19 +67,24 @@ def _check_domain(domain: Domain) -> None:
         pos = domain.positions.get(f"type {name}")
         if parent is not None and parent not in types:
             raise TampError(f"type {name} has undefined parent type {parent}", pos)
-        seen = {name}
+        chain = [name]
         current = parent
         while current is not None:
-            if current in seen:
-                raise TampError(f"type {name} inherits from itself (cycle through {current})", pos)
-            seen.add(current)
+            if current in chain:
+                cycle = chain[chain.index(current):] + [current]
+                raise TampError(
+                    f"type {current} inherits from itself: {' -> '.join(cycle)}",
+                    domain.positions.get(f"type {current}", pos),
+                )
+            chain.append(current)
             current = types.get(current)
     for const, type_name in domain.constants.items():
         _check_type(domain, type_name, domain.positions.get(f"object {const}"), f"constant {const}")
     for pred in domain.predicates.values():
         for param in pred.parameters:
             _check_type(domain, param.type, param.pos or pred.pos, f"predicate {pred.name}")
-        _check_template(pred.text, {p.name for p in pred.parameters}, pred.pos, f"predicate {pred.name}")
+        where = f"predicate {pred.name}"
+        _check_template(pred.text, {p.name for p in pred.parameters}, domain.positions.get(f"text {where}") or pred.pos, where)
     for skill in domain.skills.values():
         scope: dict[str, str] = {}
         for param in skill.parameters:
@@ -90,7 +95,8 @@ def _check_domain(domain: Domain) -> None:
         ctx = _Context(domain, None, skill.pos, f"skill {skill.name}")
         ctx.formula(skill.precondition, scope)
         ctx.effect(skill.effect, scope)
-        _check_template(skill.text, set(scope), skill.pos, f"skill {skill.name}")
+        where = f"skill {skill.name}"
+        _check_template(skill.text, set(scope), domain.positions.get(f"text {where}") or skill.pos, where)
 
 
 def _check_type(domain: Domain, type_name: str, pos: SourcePos | None, where: str) -> None:

@@ -48,6 +48,7 @@ _TERMINAL_NAMES = {
     "DASH": "'-'",
     "SKILL_KEYWORD": "':action'",
     "$END": "end of file",
+    "<END-OF-FILE>": "end of file",
 }
 
 
@@ -137,32 +138,75 @@ def _describe(terminal: str) -> str:
     return f"'{pattern.value}'" if pattern.type == "str" else terminal.lower()
 
 
-def _end_position(text: str, file: str | None) -> SourcePos:
-    line = text.count("\n") + 1
-    column = len(text) - (text.rfind("\n") + 1) + 1
-    return SourcePos(file, line, column)
+def _end_position(exc: UnexpectedInput, file: str | None) -> SourcePos:
+    """Just after the last token (lark's end token borrows its position), else 1:1."""
+    token = getattr(exc, "token", None)
+    if token is not None and getattr(token, "end_line", None) is not None:
+        return SourcePos(file, token.end_line, token.end_column)
+    return SourcePos(file, 1, 1)
+
+
+_WORD_CHARS = re.compile(r"[A-Za-z0-9_\-]")
+
+
+def _split_word(text: str, start: int) -> tuple[int, str, str] | None:
+    """If the lexer cut a word after a keyword (``:effects`` read as ``:effect`` + ``s``),
+    return ``(word start, word, keyword)``. Names, variables and requirements are read
+    greedily, so a letter or digit just before ``start`` can only end a keyword."""
+    if not 0 < start < len(text) or not (text[start - 1].isalnum() or text[start - 1] == "_"):
+        return None
+    if not _WORD_CHARS.match(text[start]):
+        return None
+    begin = start
+    while begin > 0 and _WORD_CHARS.match(text[begin - 1]):
+        begin -= 1
+    if begin > 0 and text[begin - 1] in ":?":
+        begin -= 1
+    end = start
+    while end < len(text) and _WORD_CHARS.match(text[end]):
+        end += 1
+    return begin, text[begin:end], text[begin:start]
+
+
+def _offset_position(text: str, offset: int, file: str | None) -> SourcePos:
+    line = text.count("\n", 0, offset) + 1
+    return SourcePos(file, line, offset - (text.rfind("\n", 0, offset) + 1) + 1)
 
 
 def _syntax_error(exc: UnexpectedInput, text: str, file: str | None) -> TampError:
+    token = getattr(exc, "token", None)
+    start = exc.pos_in_stream if isinstance(exc, UnexpectedCharacters) else getattr(token, "start_pos", None)
+    at_end = isinstance(exc, UnexpectedEOF) or getattr(token, "type", None) == "$END"
+    split = _split_word(text, start) if isinstance(start, int) and not at_end else None
+    if split is not None:
+        begin, word, keyword = split
+        return TampError(f"unexpected {word!r} (did you mean {keyword!r}?)", _offset_position(text, begin, file), source=text)
     if isinstance(exc, UnexpectedCharacters):
         char = text[exc.pos_in_stream] if exc.pos_in_stream < len(text) else "?"
-        return TampError(f"unexpected character {char!r}", SourcePos(file, exc.line, exc.column), source=text)
+        pos = SourcePos(file, exc.line, exc.column)
+        if char == '"':
+            return TampError("unterminated string (no closing '\"')", pos, source=text)
+        allowed = sorted({_describe(t) for t in exc.allowed or ()})
+        hint = "; expected " + ", ".join(allowed[:8]) + (" ..." if len(allowed) > 8 else "") if allowed else ""
+        return TampError(f"unexpected character {char!r}{hint}", pos, source=text)
     expected = sorted({_describe(t) for t in getattr(exc, "expected", ()) or ()})
     hint = "; expected " + ", ".join(expected[:8]) + (" ..." if len(expected) > 8 else "") if expected else ""
-    token = getattr(exc, "token", None)
-    if isinstance(exc, UnexpectedEOF) or (isinstance(exc, UnexpectedToken) and token is not None and token.type == "$END"):
+    if at_end:
         depth = _unclosed(text)
         what = f" ({depth} unclosed '(')" if depth > 0 else ""
-        return TampError(f"unexpected end of file{what}{hint}", _end_position(text, file), source=text)
+        return TampError(f"unexpected end of file{what}{hint}", _end_position(exc, file), source=text)
     assert isinstance(exc, UnexpectedToken)
-    return TampError(f"unexpected {token.value!r}{hint}", SourcePos(file, exc.line, exc.column), source=text)
+    pos = SourcePos(file, exc.line, exc.column)
+    if expected == ["end of file"]:
+        early = "; an extra ')' before it may have closed the definition early" if token.value == "(" else ""
+        return TampError(f"unexpected {token.value!r} after the end of the (define ...) form{early}", pos, source=text)
+    return TampError(f"unexpected {token.value!r}{hint}", pos, source=text)
 
 
 def _unclosed(text: str) -> int:
     depth = 0
-    for line in text.splitlines():
-        code = line.split(";", 1)[0]
-        depth += code.count("(") - code.count(")")
+    for match in re.finditer(r'"(?:\\.|[^"\\])*"|;[^\n]*|[()]', text):
+        depth += {"(": 1, ")": -1}.get(match.group(0), 0)
     return depth
 
 
@@ -196,6 +240,7 @@ class _Builder(Transformer):
     def __init__(self, file: str | None) -> None:
         super().__init__(visit_tokens=False)
         self.file = file
+        self.text_pos: dict[str, SourcePos | None] = {}  # "skill NAME" / "predicate NAME" -> its :text
 
     def _p(self, meta: Any) -> SourcePos | None:
         return SourcePos(self.file, meta.line, meta.column) if not meta.empty else None
@@ -328,6 +373,8 @@ class _Builder(Transformer):
         name = children[0]
         params = self._params(children[1], f"predicate {name.value.lower()}", allow_repeats=True)
         text = children[2].value if len(children) > 2 else None
+        if len(children) > 2:
+            self.text_pos[f"predicate {name.value.lower()}"] = children[2].pos
         return Predicate(name.value.lower(), params, text, self._tp(name))
 
     def predicates(self, meta: Any, children: list) -> _Section:
@@ -360,6 +407,7 @@ class _Builder(Transformer):
                 skill.effect = section.value
             elif section.key == "text":
                 skill.text = section.value
+                self.text_pos[f"skill {skill_name}"] = section.pos
         return skill
 
     def domain(self, meta: Any, children: list) -> Domain:
@@ -367,6 +415,8 @@ class _Builder(Transformer):
         domain = Domain(name.value.lower(), file=self.file)
         domain.positions["define"] = self._p(meta)
         domain.positions["name"] = self._tp(name)
+        for where, pos in self.text_pos.items():
+            domain.positions[f"text {where}"] = pos
         seen: dict[str, SourcePos | None] = {}
         for item in items:
             if isinstance(item, Skill):

@@ -6,6 +6,7 @@ Python too. :func:`tamp.lang.checker.check_domain` validates either kind.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 
 from tamp.errors import SourcePos
@@ -25,6 +26,17 @@ SUPPORTED_REQUIREMENTS = (
 )
 
 
+_PLACEHOLDER = re.compile(r"\{\s*(\?[^{}\s]+)\s*\}")
+
+
+def render_template(text: str | None, parameters: tuple[Parameter, ...], args: tuple[str, ...], name: str) -> str:
+    """Fill ``{?x}`` placeholders with arguments; without a template, ``(name arg ...)``."""
+    if text is None:
+        return "(" + " ".join((name, *args)) + ")"
+    values = {p.name: a for p, a in zip(parameters, args)}
+    return _PLACEHOLDER.sub(lambda m: values.get(m.group(1).lower(), m.group(0)), text)
+
+
 @dataclass
 class Predicate:
     """A predicate declaration, with an optional natural-language template.
@@ -40,6 +52,10 @@ class Predicate:
     @property
     def arity(self) -> int:
         return len(self.parameters)
+
+    def describe(self, args: tuple[str, ...]) -> str:
+        """The natural-language text of a ground atom, e.g. ``"red is on top of blue"``."""
+        return render_template(self.text, self.parameters, args, self.name)
 
 
 @dataclass
@@ -60,6 +76,10 @@ class Skill:
     @property
     def arity(self) -> int:
         return len(self.parameters)
+
+    def describe(self, args: tuple[str, ...]) -> str:
+        """The natural-language text of a ground step, e.g. ``"pick up red from the table"``."""
+        return render_template(self.text, self.parameters, args, self.name)
 
 
 @dataclass

@@ -17,13 +17,14 @@ def best_first(
     g_weight: float = 1.0,
     time_limit: float | None = None,
     node_limit: int | None = None,
+    start: float | None = None,
 ) -> SearchResult:
     """Best-first search on ``g_weight * g + h``: 0 gives GBFS, 1 gives A*.
 
     Ties go to the lower h, then to the earlier generated node, so runs are repeatable.
     A node is re-opened when a cheaper path to it is found.
     """
-    limits, stats = Limits(time_limit, node_limit), SearchStats()
+    limits, stats = Limits(time_limit, node_limit, start), SearchStats()
     if task.unreachable:
         return limits.fail(stats, UNREACHABLE, task.unreachable)
     h = HEURISTICS.get(heuristic)(task)
@@ -60,7 +61,7 @@ def best_first(
             counter += 1
             heapq.heappush(queue, (g_weight * g2 + value, value, counter, g2, succ))
         stats.peak_memory_bytes = max(stats.peak_memory_bytes, 200 * len(best_g) + 80 * len(queue))
-    return limits.fail(stats, EXHAUSTED, f"search space exhausted: no plan among {len(best_g)} reachable states;")
+    return limits.fail(stats, EXHAUSTED, "search space exhausted: no plan exists")
 
 
 def _trace(parent: dict[int, tuple[int, int] | None], state: int) -> list[int]:

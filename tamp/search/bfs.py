@@ -15,8 +15,10 @@ from tamp.search.result import EXHAUSTED, UNREACHABLE, SearchResult, SearchStats
 from tamp.search.vector import StateSet, VectorTask
 
 
-def bfs(task: GroundTask, time_limit: float | None = None, node_limit: int | None = None) -> SearchResult:
-    limits, stats = Limits(time_limit, node_limit), SearchStats()
+def bfs(
+    task: GroundTask, time_limit: float | None = None, node_limit: int | None = None, start: float | None = None
+) -> SearchResult:
+    limits, stats = Limits(time_limit, node_limit, start), SearchStats()
     if task.unreachable:
         return limits.fail(stats, UNREACHABLE, task.unreachable)
     if task.is_goal(task.init):
@@ -46,7 +48,7 @@ def bfs(task: GroundTask, time_limit: float | None = None, node_limit: int | Non
         frontier = succ[new]
         seen.add(frontier)
         parents.append(p[new].astype(np.int32)), via.append(o[new].astype(np.int32))
-    return limits.fail(stats, EXHAUSTED, f"search space exhausted: no plan among {len(seen)} reachable states;")
+    return limits.fail(stats, EXHAUSTED, "search space exhausted: no plan exists")
 
 
 def _trace(parents: list[np.ndarray], via: list[np.ndarray], index: int, last_op: int) -> list[int]:

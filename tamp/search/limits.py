@@ -4,14 +4,15 @@ from __future__ import annotations
 
 import time
 
-from tamp.search.result import NODE_LIMIT, SOLVED, TIME_LIMIT, SearchResult, SearchStats
+from tamp.search.result import NODE_LIMIT, SOLVED, TIME_LIMIT, UNREACHABLE, SearchResult, SearchStats
 
 
 class Limits:
     """Checks a search's budget; ``exceeded`` returns the failing result or None."""
 
-    def __init__(self, time_limit: float | None = None, node_limit: int | None = None) -> None:
-        self.start = time.perf_counter()
+    def __init__(self, time_limit: float | None = None, node_limit: int | None = None, start: float | None = None) -> None:
+        """``start`` (a ``time.perf_counter()`` value) lets the clock include work done before the search."""
+        self.start = time.perf_counter() if start is None else start
         self.time_limit = time_limit
         self.node_limit = node_limit
 
@@ -27,7 +28,9 @@ class Limits:
 
     def fail(self, stats: SearchStats, status: str, reason: str) -> SearchResult:
         stats.seconds = self.elapsed()
-        return SearchResult(status, None, stats, f"{reason} after {stats.expanded} states expanded")
+        if status != UNREACHABLE:
+            reason = f"{reason} after {stats.expanded} states expanded"
+        return SearchResult(status, None, stats, reason)
 
     def done(self, stats: SearchStats, ops: list[int]) -> SearchResult:
         stats.seconds = self.elapsed()

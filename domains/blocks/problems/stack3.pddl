@@ -1,0 +1,6 @@
+(define (problem stack3)
+  (:domain blocks)
+  (:instruction "Stack the red block on the green block and the green block on the blue block.")
+  (:objects red green blue - block)
+  (:init (ontable red) (ontable green) (on blue red) (clear green) (clear blue) (handempty))
+  (:goal (and (on red green) (on green blue))))

@@ -1,0 +1,7 @@
+(define (problem stack4)
+  (:domain blocks)
+  (:instruction "Build one tower: yellow at the bottom, then blue, then green, with red on top.")
+  (:objects red green blue yellow - block)
+  (:init (ontable yellow) (on red yellow) (on green red) (ontable blue)
+         (clear green) (clear blue) (handempty))
+  (:goal (and (on red green) (on green blue) (on blue yellow))))

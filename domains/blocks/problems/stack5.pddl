@@ -1,0 +1,7 @@
+(define (problem stack5)
+  (:domain blocks)
+  (:instruction "Make two towers: green on red, and yellow on blue on purple.")
+  (:objects red green blue yellow purple - block)
+  (:init (ontable red) (ontable blue) (on purple red) (on green blue) (on yellow green)
+         (clear purple) (clear yellow) (handempty))
+  (:goal (and (on green red) (on yellow blue) (on blue purple))))

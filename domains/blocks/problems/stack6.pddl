@@ -1,0 +1,6 @@
+(define (problem stack6)
+  (:domain blocks)
+  (:instruction "Reverse the tower of six blocks so that the top block ends at the bottom.")
+  (:objects b1 b2 b3 b4 b5 b6 - block)
+  (:init (ontable b1) (on b2 b1) (on b3 b2) (on b4 b3) (on b5 b4) (on b6 b5) (clear b6) (handempty))
+  (:goal (and (on b1 b2) (on b2 b3) (on b3 b4) (on b4 b5) (on b5 b6) (ontable b6))))

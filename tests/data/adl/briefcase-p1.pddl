@@ -1,0 +1,7 @@
+(define (problem briefcase-p1)
+  (:domain briefcase)
+  (:objects home office shop - location book laptop - item)
+  (:init (at-bag home) (at book home) (at laptop shop))
+  (:goal (and (forall (?i - item) (at ?i office))
+              (not (exists (?i - item) (in ?i)))
+              (locked))))

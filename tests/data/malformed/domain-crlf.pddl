@@ -1,0 +1,3 @@
+; expect: TODO
+(define (domain crlf)
+  (:predicates (on ?x ?y)) (:action stack :parameters (?x ?y) :effect (on ?x ?q)))

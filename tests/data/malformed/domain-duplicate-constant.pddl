@@ -1,0 +1,4 @@
+; expect: TODO
+(define (domain dups)
+  (:constants table floor table)
+  (:predicates (clear ?x)))

@@ -1,0 +1,7 @@
+; expect: TODO
+(define (domain dups)
+  (:predicates (clear ?x) (on ?x ?y))
+  (:action noop
+    :parameters (?x)
+    :effect (clear ?x)
+    :effect (on ?x ?x)))

@@ -1,0 +1,6 @@
+; expect: TODO
+(define (domain dups)
+  (:predicates (on ?x ?y))
+  (:action stack
+    :parameters (?x ?y ?x)
+    :effect (on ?x ?y)))

@@ -1,0 +1,8 @@
+; expect: TODO
+(define (domain scope)
+  (:requirements :existential-preconditions)
+  (:predicates (on ?x ?y) (clear ?x))
+  (:action sweep
+    :parameters (?x)
+    :precondition (exists (?y) (on ?x ?y))
+    :effect (and (clear ?x) (not (on ?x ?y)))))

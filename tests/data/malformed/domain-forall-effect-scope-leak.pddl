@@ -1,0 +1,8 @@
+; expect: TODO
+(define (domain scope)
+  (:requirements :conditional-effects)
+  (:predicates (on ?x ?y) (clear ?x))
+  (:action sweep
+    :parameters (?x)
+    :effect (and (forall (?y) (not (on ?y ?x)))
+                 (clear ?y))))

@@ -1,0 +1,5 @@
+; expect: TODO
+(define (problem p) (:domain corpus)
+  (:objects a b)
+  (:init (clear a))
+  (:goal (on a b)))

@@ -1,0 +1,7 @@
+; expect: TODO
+(define (domain unbound)
+  (:predicates (on ?x ?y) (clear ?x))
+  (:action stack
+    :parameters (?x ?y)
+    :precondition (clear ?x)
+    :effect (and (on ?x ?y) (not (clear ?w)))))

@@ -1,0 +1,7 @@
+; expect: TODO
+(define (domain undef)
+  (:predicates (on ?x ?y) (clear ?x))
+  (:action stack
+    :parameters (?x ?y)
+    :precondition (and (clear ?x) (holding ?x))
+    :effect (on ?x ?y)))

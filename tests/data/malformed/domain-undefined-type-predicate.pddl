@@ -1,0 +1,6 @@
+; expect: TODO
+(define (domain types)
+  (:requirements :typing)
+  (:types block)
+  (:predicates (clear ?x - block)
+               (holding ?r - robot ?x - block)))

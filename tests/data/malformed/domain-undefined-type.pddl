@@ -1,0 +1,8 @@
+; expect: TODO
+(define (domain types)
+  (:requirements :typing)
+  (:types block)
+  (:predicates (clear ?x - block))
+  (:action noop
+    :parameters (?x - blok)
+    :effect (clear ?x)))

@@ -1,0 +1,7 @@
+; expect: TODO
+(define (problem p1)
+  (:domain corpus)
+  (:objects a b c
+            b)
+  (:init (clear a) (on a b) (handempty))
+  (:goal (holding a)))

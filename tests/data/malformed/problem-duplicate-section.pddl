@@ -1,0 +1,7 @@
+; expect: TODO
+(define (problem p1)
+  (:domain corpus)
+  (:objects a b)
+  (:init (clear a) (on a b))
+  (:init (handempty))
+  (:goal (holding a)))

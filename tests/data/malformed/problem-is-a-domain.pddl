@@ -1,0 +1,3 @@
+; expect: TODO
+(define (domain corpus)
+  (:predicates (clear ?x)))

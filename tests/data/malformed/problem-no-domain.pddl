@@ -1,0 +1,5 @@
+; expect: TODO
+(define (problem p1)
+  (:objects a b)
+  (:init (clear a) (on a b) (handempty))
+  (:goal (holding a)))

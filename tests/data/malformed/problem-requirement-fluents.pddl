@@ -1,0 +1,7 @@
+; expect: TODO
+(define (problem p1)
+  (:domain corpus)
+  (:requirements :numeric-fluents)
+  (:objects a b)
+  (:init (clear a) (on a b) (handempty) (= (weight a) 3))
+  (:goal (holding a)))

@@ -1,0 +1,7 @@
+; expect: TODO
+; domain: _typed_domain.pddl
+(define (problem p1)
+  (:domain typed-corpus)
+  (:objects b1 b2 - block r1 - robot)
+  (:init (free r1) (on b1 b2) (on b2 table))
+  (:goal (and (holding r1 b1) (on b2 r1))))

@@ -1,0 +1,4 @@
+; expect: TODO
+(define (domain unknown)
+  (:requirements :strips :teleportation)
+  (:predicates (clear ?x)))

@@ -1,0 +1,5 @@
+; expect: TODO
+(define (domain dashes)
+  (:requirements :typing)
+  (:types block - object - object)
+  (:predicates (clear ?x - block)))

@@ -1,0 +1,8 @@
+; expect: TODO
+(define (domain dashes)
+  (:requirements :typing)
+  (:types block)
+  (:predicates (clear ?x - block))
+  (:action noop
+    :parameters (- block ?x)
+    :effect (clear ?x)))

@@ -1,0 +1,3 @@
+; expect: TODO
+(domain nodefine
+  (:predicates (clear ?x)))

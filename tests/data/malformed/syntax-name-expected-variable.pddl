@@ -1,0 +1,6 @@
+; expect: TODO
+(define (domain names)
+  (:predicates (clear ?x))
+  (:action ?noop
+    :parameters (?x)
+    :effect (clear ?x)))

@@ -1,0 +1,3 @@
+; expect: TODO
+(define (domain 2blocks)
+  (:predicates (clear ?x)))

@@ -1,0 +1,7 @@
+; expect: TODO
+(define (domain nots)
+  (:predicates (clear ?x) (holding ?x))
+  (:action pick
+    :parameters (?x)
+    :precondition (not (clear ?x) (holding ?x))
+    :effect (holding ?x)))

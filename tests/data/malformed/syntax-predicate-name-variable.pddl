@@ -1,0 +1,4 @@
+; expect: TODO
+(define (domain names)
+  (:predicates (clear ?x)
+               (?on ?x ?y)))

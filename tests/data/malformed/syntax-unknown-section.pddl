@@ -1,0 +1,3 @@
+; expect: TODO
+(define (domain sections)
+  (:predicate (clear ?x)))
