@@ -275,6 +275,10 @@ class Result:
         return self.ours.status == self.pyperplan.status == "solved" and self.ours.length == self.pyperplan.length
 
     @property
+    def runs(self) -> tuple[tuple[str, Run], ...]:
+        return ("ours", self.ours), ("pyperplan", self.pyperplan)
+
+    @property
     def speedup(self) -> float | None:
         return _ratio(self.pyperplan.seconds, self.ours.seconds)
 
@@ -335,7 +339,7 @@ def _row(r: Result) -> list[str]:
 
 
 def _note(r: Result) -> str:
-    notes = [f"{who} {run.status}" for who, run in (("ours", r.ours), ("pyperplan", r.pyperplan)) if run.status != "solved"]
+    notes = [f"{who} {run.status}" for who, run in r.runs if run.status != "solved"]
     if r.ours.status == r.pyperplan.status == "solved" and not r.lengths_match:
         notes.append("MISMATCH")
     return ", ".join(notes)
@@ -463,8 +467,7 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _report_crashes(results: list[Result]) -> int:
-    crashed = [(r.problem.label, who, run) for r in results for who, run in (("ours", r.ours), ("pyperplan", r.pyperplan))
-               if run.status == "crash"]  # fmt: skip
+    crashed = [(r.problem.label, who, run) for r in results for who, run in r.runs if run.status == "crash"]
     for label, who, run in crashed:
         print(f"\n{who} crashed on {label}:\n{run.detail}", file=sys.stderr)
     return 1 if crashed else 0

@@ -107,11 +107,13 @@ def _domain_for(name: str, text: str, domains: dict[str, Domain]) -> Domain:
     if wanted in domains:
         return domains[wanted]
     for candidate in sorted(Path(name).parent.glob("*domain*.pddl")):
-        if _DOMAIN_HEAD.search(read_source(candidate)[0]):
+        try:
             domain = load_domain(candidate)
-            if wanted is None or domain.name == wanted:
-                domains[domain.name] = domain
-                return domain
+        except TampError:
+            continue  # not this problem's domain, or broken: it gets its own report when checked
+        if wanted is None or domain.name == wanted:
+            domains[domain.name] = domain
+            return domain
     raise TampError(f"no domain file found for this problem (it names domain {wanted}); pass the domain file too", file=name)
 
 

@@ -45,9 +45,11 @@ class TampError(Exception):
     def source_line(self) -> str | None:
         if self.source is None or self.line is None:
             return None
-        lines = self.source.splitlines()
+        # Lines end at "\n" only, as the parser counts them (splitlines() would also split
+        # at form feeds, lone "\r" and the like, and show the wrong line).
+        lines = self.source.split("\n")
         if 1 <= self.line <= len(lines):
-            return lines[self.line - 1]
+            return lines[self.line - 1].removesuffix("\r")
         return None
 
     def render(self) -> str:

@@ -63,7 +63,7 @@ _STEP = re.compile(r"\(([^()]*)\)")
 def parse_plan(text: str, file: str | None = None) -> list[Step]:
     """Parse an IPC plan: ``(skill a b)`` per line; ``;`` comments and ``0: (...) [1]`` forms allowed."""
     steps = []
-    for number, line in enumerate(text.splitlines(), 1):
+    for number, line in enumerate(text.split("\n"), 1):  # line numbers as TampError counts them
         code = line.split(";", 1)[0].strip()
         if not code:
             continue

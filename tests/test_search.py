@@ -191,3 +191,24 @@ def test_empty_plan_when_goal_holds_initially():
     for planner in ("bfs", "gbfs", "astar"):
         plan = tamp.plan(p, planner)
         assert plan.solved and len(plan) == 0
+
+
+def test_state_set_stays_exact_when_hashes_collide(shared, monkeypatch):
+    """Blocks 7 needs two words per state; hashing only the first word forces collisions."""
+    import numpy as np
+
+    from tamp.search import vector
+
+    task = ground(load(shared, "blocks/probBLOCKS-7-0"))
+    reference = bfs(task)
+    assert vector.VectorTask(task).words == 2
+    monkeypatch.setattr(vector, "row_hash", lambda rows: rows[:, 0].copy())
+    weak = bfs(task)
+    assert len(weak.ops) == len(reference.ops) == 20
+    assert weak.stats.expanded == reference.stats.expanded and weak.stats.generated == reference.stats.generated
+
+    rows = np.array([[1, 0], [1, 1], [1, 0], [2, 5], [1, 1]], dtype=np.uint64)
+    seen = vector.StateSet(2)
+    assert list(seen.insert_new(rows)) == [0, 1, 3]
+    assert list(seen.insert_new(np.array([[1, 2], [1, 1], [2, 5], [1, 2]], dtype=np.uint64))) == [0]
+    assert len(seen) == 4

@@ -110,7 +110,8 @@ def _check_template(text: str | None, names: set[str], pos: SourcePos | None, wh
     for match in _PLACEHOLDER.finditer(text):
         key = match.group(1).strip().lower()
         if key not in names:
-            raise TampError(f"text template of {where} names {{{match.group(1)}}}, which is not a parameter", pos)
+            shown = " ".join(match.group(1).split())  # keep the message on one line
+            raise TampError(f"text template of {where} names {{{shown}}}, which is not a parameter", pos)
 
 
 class _Context:
@@ -217,7 +218,7 @@ def _check_problem(problem: Problem) -> None:
         if obj in domain.constants:
             raise TampError(f"object {obj} is already a constant of domain {domain.name}", pos)
     objects = problem.all_objects()
-    for atom in problem.init:
+    for atom in [*problem.init, *problem.negative_init]:
         pos = atom.pos or problem.positions.get("init")
         pred = domain.predicates.get(atom.predicate)
         if pred is None:

@@ -60,6 +60,7 @@ def _parser() -> Lark:
         start=["start", "gd", "effect"],
         propagate_positions=True,
         maybe_placeholders=False,
+        cache=True,  # a pickled parser in the temp folder: ~5 ms to load instead of ~50 ms to build
     )
 
 
@@ -111,7 +112,8 @@ def _parse(text: str, file: str | None, start: str) -> Any:
             raise exc.orig_exc.with_source(file, text) from None
         raise TampError(f"cannot parse: {exc.orig_exc}", file=file, source=text) from None
     except RecursionError:
-        raise TampError("formula nested too deeply", file=file, source=text) from None
+        depth, pos = _deepest(text, file)
+        raise TampError(f"formula nested too deeply ({depth} levels of parentheses)", pos, source=text) from None
 
 
 def _check_requirement_text(text: str, file: str | None) -> None:
@@ -135,7 +137,14 @@ def _describe(terminal: str) -> str:
         pattern = _parser().get_terminal(terminal).pattern
     except KeyError:
         return terminal.lower()
-    return f"'{pattern.value}'" if pattern.type == "str" else terminal.lower()
+    if pattern.type == "str":
+        return f"'{pattern.value}'"
+    keyword = _KEYWORD_PATTERN.fullmatch(pattern.value)
+    return f"'{keyword.group(1)}'" if keyword else terminal.lower()
+
+
+# Keyword terminals are regexes ending in a word-boundary lookahead: ":goal(?!...)".
+_KEYWORD_PATTERN = re.compile(r"(:?[a-z\-]+)\(\?!.*\)")
 
 
 def _end_position(exc: UnexpectedInput, file: str | None) -> SourcePos:
@@ -146,26 +155,14 @@ def _end_position(exc: UnexpectedInput, file: str | None) -> SourcePos:
     return SourcePos(file, 1, 1)
 
 
-_WORD_CHARS = re.compile(r"[A-Za-z0-9_\-]")
+_WORD = re.compile(r"[:?]?[A-Za-z0-9_\-]+")
 
 
-def _split_word(text: str, start: int) -> tuple[int, str, str] | None:
-    """If the lexer cut a word after a keyword (``:effects`` read as ``:effect`` + ``s``),
-    return ``(word start, word, keyword)``. Names, variables and requirements are read
-    greedily, so a letter or digit just before ``start`` can only end a keyword."""
-    if not 0 < start < len(text) or not (text[start - 1].isalnum() or text[start - 1] == "_"):
-        return None
-    if not _WORD_CHARS.match(text[start]):
-        return None
-    begin = start
-    while begin > 0 and _WORD_CHARS.match(text[begin - 1]):
-        begin -= 1
-    if begin > 0 and text[begin - 1] in ":?":
-        begin -= 1
-    end = start
-    while end < len(text) and _WORD_CHARS.match(text[end]):
-        end += 1
-    return begin, text[begin:end], text[begin:start]
+def _did_you_mean(word: str, allowed: list[str]) -> str:
+    """`` (did you mean ':effect'?)`` when an allowed keyword starts the misspelt word."""
+    keywords = [a.strip("'") for a in allowed if a.startswith("'") and len(a) > 3]
+    close = [k for k in keywords if word.lower().startswith(k) or k.startswith(word.lower())]
+    return f" (did you mean {max(close, key=len)!r}?)" if close else ""
 
 
 def _offset_position(text: str, offset: int, file: str | None) -> SourcePos:
@@ -175,22 +172,20 @@ def _offset_position(text: str, offset: int, file: str | None) -> SourcePos:
 
 def _syntax_error(exc: UnexpectedInput, text: str, file: str | None) -> TampError:
     token = getattr(exc, "token", None)
-    start = exc.pos_in_stream if isinstance(exc, UnexpectedCharacters) else getattr(token, "start_pos", None)
     at_end = isinstance(exc, UnexpectedEOF) or getattr(token, "type", None) == "$END"
-    split = _split_word(text, start) if isinstance(start, int) and not at_end else None
-    if split is not None:
-        begin, word, keyword = split
-        return TampError(f"unexpected {word!r} (did you mean {keyword!r}?)", _offset_position(text, begin, file), source=text)
     if isinstance(exc, UnexpectedCharacters):
         char = text[exc.pos_in_stream] if exc.pos_in_stream < len(text) else "?"
         pos = SourcePos(file, exc.line, exc.column)
         if char == '"':
             return TampError("unterminated string (no closing '\"')", pos, source=text)
         allowed = sorted({_describe(t) for t in exc.allowed or ()})
-        hint = "; expected " + ", ".join(allowed[:8]) + (" ..." if len(allowed) > 8 else "") if allowed else ""
-        return TampError(f"unexpected character {char!r}{hint}", pos, source=text)
+        word = _WORD.match(text, exc.pos_in_stream)
+        if word is not None and len(word.group(0)) > 1:  # a whole word no terminal accepts here
+            suggestion = _did_you_mean(word.group(0), allowed)
+            return TampError(f"unexpected {word.group(0)!r}{suggestion or _expected(allowed)}", pos, source=text)
+        return TampError(f"unexpected character {char!r}{_expected(allowed)}", pos, source=text)
     expected = sorted({_describe(t) for t in getattr(exc, "expected", ()) or ()})
-    hint = "; expected " + ", ".join(expected[:8]) + (" ..." if len(expected) > 8 else "") if expected else ""
+    hint = _expected(expected)
     if at_end:
         depth = _unclosed(text)
         what = f" ({depth} unclosed '(')" if depth > 0 else ""
@@ -200,14 +195,31 @@ def _syntax_error(exc: UnexpectedInput, text: str, file: str | None) -> TampErro
     if expected == ["end of file"]:
         early = "; an extra ')' before it may have closed the definition early" if token.value == "(" else ""
         return TampError(f"unexpected {token.value!r} after the end of the (define ...) form{early}", pos, source=text)
-    return TampError(f"unexpected {token.value!r}{hint}", pos, source=text)
+    return TampError(f"unexpected {token.value!r}{_did_you_mean(str(token.value), expected) or hint}", pos, source=text)
+
+
+def _expected(names: list[str]) -> str:
+    return "; expected " + ", ".join(names[:8]) + (" ..." if len(names) > 8 else "") if names else ""
+
+
+_PARENS = re.compile(r'"(?:\\.|[^"\\])*"|;[^\n]*|[()]')  # parentheses outside strings and comments
 
 
 def _unclosed(text: str) -> int:
     depth = 0
-    for match in re.finditer(r'"(?:\\.|[^"\\])*"|;[^\n]*|[()]', text):
+    for match in _PARENS.finditer(text):
         depth += {"(": 1, ")": -1}.get(match.group(0), 0)
     return depth
+
+
+def _deepest(text: str, file: str | None) -> tuple[int, SourcePos]:
+    """The maximum nesting depth and the position of the first '(' that reaches it."""
+    depth, best, where = 0, 0, 0
+    for match in _PARENS.finditer(text):
+        depth += {"(": 1, ")": -1}.get(match.group(0), 0)
+        if depth > best:
+            best, where = depth, match.start()
+    return best, _offset_position(text, where, file)
 
 
 # ---------------------------------------------------------------------- tree -> model
@@ -462,11 +474,11 @@ class _Builder(Transformer):
         name, *args = children
         return Atom(name.value.lower(), tuple(a.value.lower() for a in args), self._p(meta))
 
-    def negative_init(self, meta: Any, children: list) -> None:
-        return None  # closed world: a negative initial literal says nothing new
+    def negative_init(self, meta: Any, children: list) -> Literal:
+        return Literal(children[0], True, self._p(meta))
 
     def init(self, meta: Any, children: list) -> _Section:
-        return _Section("init", [a for a in children if a is not None], self._p(meta))
+        return _Section("init", children, self._p(meta))
 
     def goal(self, meta: Any, children: list) -> _Section:
         return _Section("goal", children[0] if children else None, self._p(meta))
@@ -495,7 +507,8 @@ class _Builder(Transformer):
                     problem.objects[obj] = type_name
                     problem.positions[f"object {obj}"] = pos
             elif item.key == "init":
-                problem.init = item.value
+                problem.init = [a for a in item.value if isinstance(a, Atom)]
+                problem.negative_init = [lit.atom for lit in item.value if isinstance(lit, Literal)]
             elif item.key == "goal":
                 if item.value is not None:
                     problem.goal = item.value

@@ -14,13 +14,15 @@ class Problem:
     """A planning problem over a domain.
 
     ``objects`` maps object names to types; ``init`` lists the true ground atoms (closed
-    world); ``instruction`` is the task in natural language for LLM planners.
+    world, so ``negative_init``, the ``(not ...)`` facts of ``:init``, is only checked);
+    ``instruction`` is the task in natural language for LLM planners.
     """
 
     name: str
     domain: Domain
     objects: dict[str, str] = field(default_factory=dict)
     init: list[Atom] = field(default_factory=list)
+    negative_init: list[Atom] = field(default_factory=list)
     goal: Formula = TRUE
     instruction: str | None = None
     domain_name: str | None = None

@@ -26,7 +26,7 @@ def bfs(
     vt = VectorTask(task)
     frontier = vt.init_row()
     seen = StateSet(vt.words)
-    seen.add(frontier)
+    seen.insert_new(frontier)
     parents: list[np.ndarray] = []  # per layer >= 1: index of each state's parent in the layer before
     via: list[np.ndarray] = []  # per layer >= 1: the operator that generated each state
     while len(frontier):
@@ -44,9 +44,8 @@ def bfs(
             if (failed := limits.exceeded(stats)) is not None:
                 return failed
         succ, p, o = np.concatenate(rows), np.concatenate(parent), np.concatenate(op)
-        new = seen.unique_new(succ)
+        new = seen.insert_new(succ)
         frontier = succ[new]
-        seen.add(frontier)
         parents.append(p[new].astype(np.int32)), via.append(o[new].astype(np.int32))
     return limits.fail(stats, EXHAUSTED, "search space exhausted: no plan exists")
 

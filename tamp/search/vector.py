@@ -1,8 +1,9 @@
 """Numpy views of a ground task: states as rows of uint64 words, whole-frontier successor generation.
 
-Breadth-first search expands a whole layer per call: applicability of every operator in
-every state is one broadcast comparison, and duplicate detection sorts 64-bit row hashes
-(verified against the rows themselves, so a hash collision can never merge two states).
+Breadth-first search expands a frontier chunk per call: the chunk is transposed into one
+boolean plane per fact, an operator's applicability is an AND of its precondition planes,
+and duplicate detection sorts 64-bit row hashes (verified against the rows themselves, so a
+hash collision can never merge two states).
 """
 
 from __future__ import annotations
@@ -32,71 +33,61 @@ class VectorTask:
         self.task = task
         self.words = w = max(1, -(-task.num_facts // _WORD))
         ops = task.ops
-        self.pre = np.array([pack(op.pre.pos_mask, w) for op in ops], dtype=np.uint64).reshape(len(ops), w)
-        self.neg = np.array([pack(op.pre.neg_mask, w) for op in ops], dtype=np.uint64).reshape(len(ops), w)
         self.add = np.array([pack(op.add_mask, w) for op in ops], dtype=np.uint64).reshape(len(ops), w)
         self.delete_inv = ~np.array([pack(op.del_mask, w) for op in ops], dtype=np.uint64).reshape(len(ops), w)
-        self.has_neg = bool(self.neg.any())
-        self.conditional = [i for i, op in enumerate(ops) if op.conditional]
         self.goal_pos = np.array([pack(g.pos_mask, w) for g in task.goals], dtype=np.uint64).reshape(-1, w)
         self.goal_neg = np.array([pack(g.neg_mask, w) for g in task.goals], dtype=np.uint64).reshape(-1, w)
         self._index_operators()
-        self.chunk = 16384
+        # States per chunk: enough to amortise the per-operator loop, planes kept under ~64 MB.
+        self.chunk = int(max(16384, min(64 * len(ops), (1 << 26) // max(1, task.num_facts))))
 
     def _index_operators(self) -> None:
-        """Key each operator by one precondition fact, the one fewest operators share.
-
-        A state then only tries the operators keyed by its true facts: a few dozen
-        candidates instead of all operators.
-        """
-        ops = self.task.ops
-        uses = np.zeros(max(1, self.task.num_facts), dtype=np.int64)
-        for op in ops:
-            uses[list(op.pre.pos)] += 1
-        keyed: list[list[int]] = [[] for _ in range(self.task.num_facts)]
-        self.unkeyed = np.array([i for i, op in enumerate(ops) if not op.pre.pos], dtype=np.intp)
-        for i, op in enumerate(ops):
-            if op.pre.pos:
-                keyed[min(op.pre.pos, key=lambda f: (uses[f], f))].append(i)
-        self.key_count = np.array([len(k) for k in keyed], dtype=np.intp)
-        self.key_start = np.concatenate(([0], np.cumsum(self.key_count)[:-1])).astype(np.intp)
-        self.key_ops = np.array([i for k in keyed for i in k], dtype=np.intp)
+        """Per operator, its precondition facts as index arrays (padded to a table for pruning)."""
+        ops, f = self.task.ops, self.task.num_facts
+        self.op_pre = [np.array(op.pre.pos, dtype=np.intp) for op in ops]
+        self.op_neg = [np.array(op.pre.neg, dtype=np.intp) for op in ops]
+        width = max((len(op.pre.pos) for op in ops), default=0)
+        # Index ``f`` is a sentinel column that is always "present".
+        self.pre_table = np.array([list(op.pre.pos) + [f] * (width - len(op.pre.pos)) for op in ops], dtype=np.intp)
+        self.pre_table = self.pre_table.reshape(len(ops), width)
 
     def init_row(self) -> np.ndarray:
         return pack(self.task.init, self.words)[None, :]
 
     def successors(self, states: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """All ``(successor rows, parent row index, operator index)``, ordered by parent then operator."""
-        parent, op = self._candidates(states)
-        pre = self.pre[op]
-        ok = np.all((states[parent] & pre) == pre, axis=1)
-        if self.has_neg:
-            ok &= ~np.any(states[parent] & self.neg[op], axis=1)
-        parent, op = parent[ok], op[ok]
-        order = np.argsort(parent * len(self.pre) + op, kind="stable")
-        parent, op = parent[order], op[order]
-        succ = (states[parent] & self.delete_inv[op]) | self.add[op]
-        for index in self.conditional:
-            sel = np.flatnonzero(op == index)
-            if len(sel):
-                succ[sel] = self._conditional(states[parent[sel]], succ[sel], index)
-        return succ, parent, op
+        """All ``(successor rows, parent row index, operator index)``, by parent then operator.
 
-    def _candidates(self, states: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(state, operator) pairs whose key fact holds in the state."""
+        The rows are transposed into one boolean plane per fact, so an operator's
+        applicability over the whole chunk is an AND of a few planes; operators whose
+        precondition facts hold in no state of the chunk are skipped without a look.
+        """
         n, f = len(states), self.task.num_facts
-        truth = np.unpackbits(states.view(np.uint8), axis=1, bitorder="little")[:, :f]
-        state, fact = np.nonzero(truth)
-        counts = self.key_count[fact]
-        total = int(counts.sum())
-        ends = np.cumsum(counts)
-        offset = np.arange(total) - np.repeat(ends - counts, counts)
-        op = self.key_ops[np.repeat(self.key_start[fact], counts) + offset]
-        state = np.repeat(state, counts)
-        if len(self.unkeyed):
-            state = np.concatenate((state, np.repeat(np.arange(n), len(self.unkeyed))))
-            op = np.concatenate((op, np.tile(self.unkeyed, n)))
-        return state, op
+        planes = np.unpackbits(np.ascontiguousarray(states.view(np.uint8).T), axis=0, bitorder="little")[:f]
+        planes = planes.view(bool)
+        present = np.append(planes.any(axis=1), True)
+        rows, parents, ops = [], [], []
+        for o in np.flatnonzero(present[self.pre_table].all(axis=1)):
+            pre, neg = self.op_pre[o], self.op_neg[o]
+            ok = planes[pre[0]] if len(pre) == 1 else np.logical_and.reduce(planes[pre], axis=0) if len(pre) else None
+            if len(neg):
+                free = ~np.logical_or.reduce(planes[neg], axis=0)
+                ok = free if ok is None else ok & free
+            idx = np.arange(n) if ok is None else np.flatnonzero(ok)
+            if not len(idx):
+                continue
+            before = states[idx]
+            after = before & self.delete_inv[o]
+            after |= self.add[o]
+            if self.task.ops[o].conditional:
+                after = self._conditional(before, after, o)
+            rows.append(after), parents.append(idx), ops.append(np.full(len(idx), o, dtype=np.intp))
+        if not rows:
+            return np.empty((0, self.words), dtype=np.uint64), np.empty(0, dtype=np.intp), np.empty(0, dtype=np.intp)
+        parent, op = np.concatenate(parents), np.concatenate(ops)
+        # Parent-major, then operator order: the order of GroundTask.successors, so every
+        # search breaks ties between equally short plans the same way.
+        order = np.argsort(parent * len(self.task.ops) + op)
+        return np.concatenate(rows)[order], parent[order], op[order]
 
     def _conditional(self, before: np.ndarray, after: np.ndarray, index: int) -> np.ndarray:
         w = self.words
@@ -104,7 +95,7 @@ class VectorTask:
         delete = np.zeros_like(add)
         for ce in self.task.ops[index].conditional:
             pos, neg = pack(ce.condition.pos_mask, w), pack(ce.condition.neg_mask, w)
-            fires = np.all((before & pos) == pos, axis=1) & ~np.any(before & neg, axis=1)
+            fires = _covers(before, pos) & _disjoint(before, neg)
             add[fires] |= pack(ce.add_mask, w)
             delete[fires] |= pack(ce.del_mask, w)
         return (after & ~delete) | add
@@ -113,8 +104,26 @@ class VectorTask:
         """Which rows satisfy some goal conjunction."""
         out = np.zeros(len(states), dtype=bool)
         for pos, neg in zip(self.goal_pos, self.goal_neg):
-            out |= np.all((states & pos) == pos, axis=1) & ~np.any(states & neg, axis=1)
+            out |= _covers(states, pos) & _disjoint(states, neg)
         return out
+
+
+def _covers(rows: np.ndarray, masks: np.ndarray) -> np.ndarray:
+    """Per row: every bit of the mask is set. Word by word: faster than a reduce over few words."""
+    masks = np.broadcast_to(masks, rows.shape)
+    out = (rows[:, 0] & masks[:, 0]) == masks[:, 0]
+    for k in range(1, rows.shape[1]):
+        out &= (rows[:, k] & masks[:, k]) == masks[:, k]
+    return out
+
+
+def _disjoint(rows: np.ndarray, masks: np.ndarray) -> np.ndarray:
+    """Per row: no bit of the mask is set."""
+    masks = np.broadcast_to(masks, rows.shape)
+    out = (rows[:, 0] & masks[:, 0]) == 0
+    for k in range(1, rows.shape[1]):
+        out &= (rows[:, k] & masks[:, k]) == 0
+    return out
 
 
 def row_hash(rows: np.ndarray) -> np.ndarray:
@@ -145,56 +154,60 @@ class StateSet:
     def nbytes(self) -> int:
         return self.keys.nbytes + self.rows.nbytes
 
-    def unique_new(self, rows: np.ndarray) -> np.ndarray:
-        """Indices (ascending) of the first occurrence of each row not already in the set."""
+    def insert_new(self, rows: np.ndarray) -> np.ndarray:
+        """Insert the rows not yet in the set; return their indices (first occurrences, ascending)."""
         if not len(rows):
             return np.empty(0, dtype=np.intp)
         h = row_hash(rows)
-        order = np.argsort(h, kind="stable")
+        order = np.argsort(h)  # not stable: the earliest of each run is taken below
         hs = h[order]
         first = np.empty(len(hs), dtype=bool)
         first[0] = True
         np.not_equal(hs[1:], hs[:-1], out=first[1:])
+        starts = np.flatnonzero(first)
         if rows.shape[1] > 1:
-            group_head = order[np.maximum.accumulate(np.where(first, np.arange(len(hs)), 0))]
-            if not np.array_equal(rows[order], rows[group_head]):
-                return self._unique_new_exact(rows)
-        candidates = order[first]
-        found = self._contains(h[candidates], rows[candidates])
-        return np.sort(candidates[~found])
+            dup = np.flatnonzero(~first)
+            head = order[starts[np.cumsum(first)[dup] - 1]]
+            if not np.array_equal(rows[order[dup]], rows[head]):  # two states share a hash
+                return self._insert_new_exact(rows, h)
+        candidates = np.minimum.reduceat(order, starts)
+        keys = hs[starts]
+        at = np.searchsorted(self.keys, keys)
+        new = ~self._found(at, keys, rows[candidates])
+        self._insert(at[new], keys[new], rows[candidates[new]])
+        return np.sort(candidates[new])
 
-    def _contains(self, keys: np.ndarray, rows: np.ndarray) -> np.ndarray:
+    def _found(self, at: np.ndarray, keys: np.ndarray, rows: np.ndarray) -> np.ndarray:
+        """Membership of hash-sorted ``keys`` (with their rows), given their insertion points."""
         if not len(self.keys):
             return np.zeros(len(keys), dtype=bool)
-        pos = np.searchsorted(self.keys, keys)
-        clipped = np.minimum(pos, len(self.keys) - 1)
+        clipped = np.minimum(at, len(self.keys) - 1)
         hit = self.keys[clipped] == keys
         if rows.shape[1] > 1 and hit.any():
             same = np.all(self.rows[clipped] == rows, axis=1)
             for i in np.flatnonzero(hit & ~same):  # a true 64-bit hash collision: scan its run
-                j, end = pos[i], np.searchsorted(self.keys, keys[i], side="right")
-                same[i] = any(np.array_equal(self.rows[k], rows[i]) for k in range(j, end))
+                end = np.searchsorted(self.keys, keys[i], side="right")
+                same[i] = any(np.array_equal(self.rows[k], rows[i]) for k in range(at[i], end))
             hit &= same
         return hit
 
-    def _unique_new_exact(self, rows: np.ndarray) -> np.ndarray:
+    def _insert(self, at: np.ndarray, keys: np.ndarray, rows: np.ndarray) -> None:
+        self.keys = np.insert(self.keys, at, keys)
+        if rows.shape[1] > 1:  # one-word keys are the states themselves
+            self.rows = np.insert(self.rows, at, rows, axis=0)
+
+    def _insert_new_exact(self, rows: np.ndarray, h: np.ndarray) -> np.ndarray:
+        """The slow path for a hash collision inside one batch: rows compared as bytes."""
+        at = np.searchsorted(self.keys, h)
+        found = self._found(at, h, rows)
         seen: set[bytes] = set()
         keep = []
-        h = row_hash(rows)
-        found = self._contains(h, rows)
         for i, row in enumerate(rows):
             key = row.tobytes()
             if key not in seen and not found[i]:
                 seen.add(key)
                 keep.append(i)
-        return np.array(keep, dtype=np.intp)
-
-    def add(self, rows: np.ndarray) -> None:
-        """Insert rows known to be new and distinct."""
-        h = row_hash(rows)
-        order = np.argsort(h, kind="stable")
-        keys, rows = h[order], rows[order]
-        at = np.searchsorted(self.keys, keys)
-        self.keys = np.insert(self.keys, at, keys)
-        if rows.shape[1] > 1:  # one-word keys are the states themselves
-            self.rows = np.insert(self.rows, at, rows, axis=0)
+        new = np.array(keep, dtype=np.intp)
+        order = new[np.argsort(h[new], kind="stable")]
+        self._insert(np.searchsorted(self.keys, h[order]), h[order], rows[order])
+        return new

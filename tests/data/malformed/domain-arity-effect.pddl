@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 7:34: predicate clear takes 1 argument, got 2
 (define (domain arity)
   (:predicates (on ?x ?y) (clear ?x))
   (:action stack

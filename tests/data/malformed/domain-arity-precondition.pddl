@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 6:35: predicate on takes 2 arguments, got 1
 (define (domain arity)
   (:predicates (on ?x ?y) (clear ?x))
   (:action stack

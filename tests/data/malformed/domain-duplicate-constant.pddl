@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 3:27: duplicate constant table
 (define (domain dups)
   (:constants table floor table)
   (:predicates (clear ?x)))

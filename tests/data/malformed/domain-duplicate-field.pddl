@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 7:5: duplicate :effect in skill noop
 (define (domain dups)
   (:predicates (clear ?x) (on ?x ?y))
   (:action noop

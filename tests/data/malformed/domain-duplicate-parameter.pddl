@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 5:24: duplicate parameter ?x
 (define (domain dups)
   (:predicates (on ?x ?y))
   (:action stack

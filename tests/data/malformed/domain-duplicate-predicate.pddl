@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 5:17: duplicate predicate clear
 (define (domain dups)
   (:predicates (clear ?x)
                (on ?x ?y)

@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 5:11: duplicate type block
 (define (domain dups)
   (:requirements :typing)
   (:types block robot

@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 8:34: unbound variable ?y
 (define (domain scope)
   (:requirements :existential-preconditions)
   (:predicates (on ?x ?y) (clear ?x))

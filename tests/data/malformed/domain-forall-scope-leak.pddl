@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 8:24: unbound variable ?y
 (define (domain scope)
   (:requirements :universal-preconditions)
   (:predicates (on ?x ?y) (clear ?x))

@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 2:1: expected a domain, found a problem
 (define (problem p) (:domain corpus)
   (:objects a b)
   (:init (clear a))

@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 6:33: predicate clear takes 1 argument, got 2
 (define (domain tabs)
 	(:predicates (on ?x ?y) (clear ?x))
 	(:action stack

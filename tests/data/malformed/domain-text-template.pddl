@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 7:5: names {?z}, which is not a parameter
 (define (domain text)
   (:predicates (holding ?x))
   (:action pick

@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 8:13: undefined constant table
 (define (domain consts)
   (:constants floor)
   (:predicates (on ?x ?y) (clear ?x))

@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 4:11: undefined parent type vehicle
 (define (domain types)
   (:requirements :typing)
   (:types truck car - vehicle

@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 6:35: undefined predicate holding
 (define (domain undef)
   (:predicates (on ?x ?y) (clear ?x))
   (:action stack

@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 6:25: undefined type robot
 (define (domain types)
   (:requirements :typing)
   (:types block)

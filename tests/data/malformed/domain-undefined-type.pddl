@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 7:18: undefined type blok
 (define (domain types)
   (:requirements :typing)
   (:types block)

@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 5:13: duplicate object b
 (define (problem p1)
   (:domain corpus)
   (:objects a b c

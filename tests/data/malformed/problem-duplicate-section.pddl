@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 6:3: duplicate (:init ...) section
 (define (problem p1)
   (:domain corpus)
   (:objects a b)

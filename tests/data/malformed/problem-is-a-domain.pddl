@@ -1,3 +1,3 @@
-; expect: TODO
+; expect: 2:1: expected a problem, found a domain
 (define (domain corpus)
   (:predicates (clear ?x)))

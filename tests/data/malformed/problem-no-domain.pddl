@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 2:1: has no (:domain NAME) section
 (define (problem p1)
   (:objects a b)
   (:init (clear a) (on a b) (handempty))

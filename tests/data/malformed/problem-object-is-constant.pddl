@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 4:17: object table is already a constant
 (define (problem p1)
   (:domain corpus)
   (:objects a b table)

@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 4:18: unsupported requirement :numeric-fluents
 (define (problem p1)
   (:domain corpus)
   (:requirements :numeric-fluents)

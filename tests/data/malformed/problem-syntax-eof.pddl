@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 6:22: unexpected end of file (1 unclosed '(')
 (define (problem p1)
   (:domain corpus)
   (:objects a b)

@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 6:19: predicate on takes 2 arguments, got 3 in :init
 ; domain: _typed_domain.pddl
 (define (problem p1)
 	(:domain typed-corpus)

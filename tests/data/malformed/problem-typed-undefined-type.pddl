@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 5:27: undefined type robt
 ; domain: _typed_domain.pddl
 (define (problem p1)
   (:domain typed-corpus)

@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 5:20: variable ?x in :init; initial facts must be ground
 (define (problem p1)
   (:domain corpus)
   (:objects a b)

@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 3:12: is for domain blocksworld, not corpus
 (define (problem p1)
   (:domain blocksworld)
   (:objects a b)

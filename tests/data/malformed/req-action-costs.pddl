@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 3:26: unsupported requirement :action-costs
 (define (domain costs)
   (:requirements :strips :action-costs)
   (:predicates (clear ?x))

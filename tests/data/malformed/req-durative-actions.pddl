@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 4:18: unsupported requirement :durative-actions
 (define (domain durative)
   (:requirements :typing
                  :durative-actions)

@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 3:26: unsupported requirement :fluents
 (define (domain fluents)
   (:requirements :strips :fluents)
   (:functions (fuel ?x))

@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 3:26: unsupported requirement :teleportation
 (define (domain unknown)
   (:requirements :strips :teleportation)
   (:predicates (clear ?x)))

@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 4:28: '- object' has no names before it
 (define (domain dashes)
   (:requirements :typing)
   (:types block - object - object)

@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 7:20: '- block' has no names before it
 (define (domain dashes)
   (:requirements :typing)
   (:types block)

@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 5:27: unexpected ')'; expected '(', a name
 (define (domain dashes)
   (:requirements :typing)
   (:types block)

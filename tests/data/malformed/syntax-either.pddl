@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 5:28: 'either' types are not supported
 (define (domain either)
   (:requirements :typing)
   (:types block ball)

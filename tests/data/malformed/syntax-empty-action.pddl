@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 4:11: unexpected ')'; expected a name
 (define (domain empty)
   (:predicates (clear ?x))
   (:action)

@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 6:25: unexpected ')'
 (define (domain empty)
   (:predicates (clear ?x) (holding ?x))
   (:action pick

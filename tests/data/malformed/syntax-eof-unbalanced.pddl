@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 7:24: unexpected end of file (1 unclosed '(')
 (define (domain eof)
   (:predicates (clear ?x))
   (:action noop

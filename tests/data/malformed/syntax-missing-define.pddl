@@ -1,3 +1,3 @@
-; expect: TODO
+; expect: 2:2: unexpected 'domain'; expected 'define'
 (domain nodefine
   (:predicates (clear ?x)))

@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 4:12: unexpected '?noop'; expected a name
 (define (domain names)
   (:predicates (clear ?x))
   (:action ?noop

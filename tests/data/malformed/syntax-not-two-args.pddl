@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 6:35: unexpected '('; expected ')'
 (define (domain nots)
   (:predicates (clear ?x) (holding ?x))
   (:action pick

@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 5:17: unexpected '?x'; expected '('
 (define (domain params)
   (:predicates (on ?x ?y))
   (:action stack

@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 5:15: unexpected '?x'; expected '('
 (define (domain tabs)
 	(:predicates	(on ?x ?y)	(clear ?x))
 	(:action stack

@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 6:26: unexpected character '['
 (define (domain chars)
   (:predicates (on ?x ?y))
   (:action stack

@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 6:5: unexpected ':effects' (did you mean ':effect'?)
 (define (domain fields)
   (:predicates (clear ?x))
   (:action noop

@@ -1,3 +1,3 @@
-; expect: TODO
+; expect: 3:4: unexpected ':predicate'
 (define (domain sections)
   (:predicate (clear ?x)))

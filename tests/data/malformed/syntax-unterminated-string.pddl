@@ -1,4 +1,4 @@
-; expect: TODO
+; expect: 7:11: unterminated string
 (define (domain strings)
   (:predicates (clear ?x))
   (:action noop

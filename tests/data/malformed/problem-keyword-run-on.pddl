@@ -1,0 +1,6 @@
+; expect: 3:4: unexpected ':domaincorpus' (did you mean ':domain'?)
+(define (problem p1)
+  (:domaincorpus)
+  (:objects a b)
+  (:init (clear a))
+  (:goal (holding a)))

@@ -1,0 +1,5 @@
+; expect: 5:24: unexpected end of file (1 unclosed '(')
+(define (domain crlf)
+  (:predicates (clear ?x))
+  (:action noop :parameters (?x)
+    :effect (clear ?x))

@@ -1,0 +1,3 @@
+; expect: 2:10: unexpected 'domainfoo' (did you mean 'domain'?)
+(define (domainfoo)
+  (:predicates (p)))
