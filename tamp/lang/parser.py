@@ -451,11 +451,7 @@ class _Builder(Transformer):
                     domain.types[type_name] = parent
                     domain.positions[f"type {type_name}"] = pos
             elif item.key == "constants":
-                for const, type_name, pos in item.value:
-                    if const in domain.constants:
-                        raise TampError(f"duplicate constant {const}", pos)
-                    domain.constants[const] = type_name
-                    domain.positions[f"object {const}"] = pos
+                _add_objects(domain.constants, domain.positions, item.value, "constant")
             elif item.key == "predicates":
                 for pred in item.value:
                     if pred.name in domain.predicates:
@@ -501,11 +497,7 @@ class _Builder(Transformer):
             elif item.key == "requirements":
                 problem.requirements = item.value
             elif item.key == "objects":
-                for obj, type_name, pos in item.value:
-                    if obj in problem.objects:
-                        raise TampError(f"duplicate object {obj}", pos)
-                    problem.objects[obj] = type_name
-                    problem.positions[f"object {obj}"] = pos
+                _add_objects(problem.objects, problem.positions, item.value, "object")
             elif item.key == "init":
                 problem.init = [a for a in item.value if isinstance(a, Atom)]
                 problem.negative_init = [lit.atom for lit in item.value if isinstance(lit, Literal)]
@@ -520,6 +512,15 @@ class _Builder(Transformer):
 
     def start(self, meta: Any, children: list) -> Any:
         return children[0]
+
+
+def _add_objects(target: dict[str, str], positions: dict, items, kind: str) -> None:
+    """Add typed ``(name, type, pos)`` items to ``target``; a repeated name is an error."""
+    for name, type_name, pos in items:
+        if name in target:
+            raise TampError(f"duplicate {kind} {name}", pos)
+        target[name] = type_name
+        positions[f"object {name}"] = pos
 
 
 def _unquote(raw: str) -> str:

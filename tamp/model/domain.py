@@ -37,8 +37,24 @@ def render_template(text: str | None, parameters: tuple[Parameter, ...], args: t
     return _PLACEHOLDER.sub(lambda m: values.get(m.group(1).lower(), m.group(0)), text)
 
 
+class _Templated:
+    """Shared by predicates and skills: arity and the natural-language rendering."""
+
+    name: str
+    parameters: tuple[Parameter, ...]
+    text: str | None
+
+    @property
+    def arity(self) -> int:
+        return len(self.parameters)
+
+    def describe(self, args: tuple[str, ...]) -> str:
+        """The text of a ground atom or step, e.g. ``"red is on top of blue"``; ``(name args)`` without one."""
+        return render_template(self.text, self.parameters, args, self.name)
+
+
 @dataclass
-class Predicate:
+class Predicate(_Templated):
     """A predicate declaration, with an optional natural-language template.
 
     The template names parameters in braces, e.g. ``"{?a} is on {?b}"``.
@@ -49,17 +65,9 @@ class Predicate:
     text: str | None = None
     pos: SourcePos | None = field(default=None, compare=False, repr=False)
 
-    @property
-    def arity(self) -> int:
-        return len(self.parameters)
-
-    def describe(self, args: tuple[str, ...]) -> str:
-        """The natural-language text of a ground atom, e.g. ``"red is on top of blue"``."""
-        return render_template(self.text, self.parameters, args, self.name)
-
 
 @dataclass
-class Skill:
+class Skill(_Templated):
     """A parameterised skill: preconditions and effects (a PDDL ``:action``).
 
     ``text`` is a natural-language template such as ``"pick up {?a}"`` used in LLM
@@ -73,13 +81,6 @@ class Skill:
     text: str | None = None
     pos: SourcePos | None = field(default=None, compare=False, repr=False)
 
-    @property
-    def arity(self) -> int:
-        return len(self.parameters)
-
-    def describe(self, args: tuple[str, ...]) -> str:
-        """The natural-language text of a ground step, e.g. ``"pick up red from the table"``."""
-        return render_template(self.text, self.parameters, args, self.name)
 
 
 @dataclass
