@@ -1,0 +1,1 @@
+"""Geometry: scenes, shapes, kinematics, collision checking and motion planning."""
