@@ -8,6 +8,12 @@ holds; the symbolic state of a geometric problem is computed from them::
     @register_predicate("on")
     def on(scene, a, b) -> bool:
         ...
+
+Built in (importing this package registers them):
+
+* :mod:`predicates.spatial` -- ``on``, ``ontable``, ``clear``, ``under``
+* :mod:`predicates.grasp` -- ``inhand``, ``handempty``
+* :mod:`predicates.reach` -- ``inworkspace`` (an approximation; IK is the real test)
 """
 
 from typing import Any, Callable
@@ -24,4 +30,7 @@ def classify(scene: Any, predicate: str, args: tuple[str, ...]) -> bool:
     return bool(PREDICATES.get(predicate)(scene, *args))
 
 
-__all__ = ["PREDICATES", "Classifier", "classify", "register_predicate"]
+# Imported last: these modules register their classifiers with the registry above.
+from predicates import grasp, reach, spatial  # noqa: E402
+
+__all__ = ["PREDICATES", "Classifier", "classify", "grasp", "reach", "register_predicate", "spatial"]

@@ -20,3 +20,6 @@ SKILLS: Registry[type[SkillImplementation]] = Registry("skill implementation")
 register_skill = SKILLS.register
 
 __all__ = ["SKILLS", "SkillImplementation", "register_skill"]
+
+# The built-in implementations register themselves on import.
+from skills import hook, manipulation  # noqa: E402,F401

@@ -1,28 +1,64 @@
-"""The interface every geometric skill implementation provides."""
+"""The interface every geometric skill implementation provides, and what a check returns."""
 
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from typing import Any, Iterator
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any, Iterator
+
+import numpy as np
+
+from tamp.geometry.scene import Scene
+
+if TYPE_CHECKING:  # the context imports robot models; skills only need its type here
+    from tamp.verify.context import GeometryContext
+
+
+@dataclass
+class Segment:
+    """One piece of a skill's motion: a joint path and what the hand carries or moves.
+
+    ``kind`` is transit, approach, retreat, transfer, pull or push; ``held`` is the body
+    rigidly attached to the hand; ``pushed`` a body moved by contact (pull/push with the hook).
+    """
+
+    kind: str
+    path: np.ndarray
+    held: str | None = None
+    pushed: str | None = None
+
+
+@dataclass
+class StepOutcome:
+    """The result of checking one step with one parameter sample.
+
+    On success ``scene`` is the scene after the step and ``segments`` the motions; on
+    failure ``reason`` says why (no IK, in collision with X, no path within T s).
+    """
+
+    ok: bool
+    reason: str = ""
+    scene: Scene | None = None
+    segments: list[Segment] = field(default_factory=list)
+    params: dict[str, Any] = field(default_factory=dict)
 
 
 class SkillImplementation(ABC):
     """A skill's geometric side: parameter sampler, effect model and feasibility check.
 
-    ``scene`` is the geometric state; ``args`` are the symbolic arguments of the step,
-    e.g. ``("red_box",)`` for ``(pick red_box)``.
+    ``args`` are the symbolic arguments of the step, e.g. ``("red",)`` for ``(pick red)``.
     """
 
     name: str = ""
 
     @abstractmethod
-    def sample(self, scene: Any, args: tuple[str, ...], rng: Any) -> Iterator[Any]:
-        """Candidate continuous parameters (grasp, placement pose, ...) for this step."""
+    def sample(self, ctx: "GeometryContext", scene: Scene, args: tuple[str, ...]) -> Iterator[dict[str, Any]]:
+        """Candidate continuous parameters (grasp, placement pose, hook pose) for this step."""
 
     @abstractmethod
-    def effect(self, scene: Any, args: tuple[str, ...], params: Any) -> Any:
-        """The scene after executing the step with ``params``."""
+    def effect(self, ctx: "GeometryContext", scene: Scene, args: tuple[str, ...], params: dict[str, Any]) -> Scene:
+        """The scene after the step with ``params``, without planning motions (a fast model)."""
 
     @abstractmethod
-    def check(self, scene: Any, args: tuple[str, ...], params: Any) -> Any:
-        """Feasibility of the step: IK, collisions and a motion plan, or the reason it fails."""
+    def check(self, ctx: "GeometryContext", scene: Scene, args: tuple[str, ...], params: dict[str, Any]) -> StepOutcome:
+        """Feasibility of the step: IK, collisions and motion plans, with the resulting scene."""

@@ -45,7 +45,8 @@ def _build_parser() -> argparse.ArgumentParser:
     p.add_argument("--node-limit", type=int, metavar="N")
     p.add_argument("--seed", type=int)
     p.add_argument("--out", metavar="PLANFILE", help="also write the plan to this file")
-    p.add_argument("--json", metavar="JSONFILE", help="write the result as JSON")
+    p.add_argument("--json", metavar="JSONFILE", help="write the result as JSON (with replay data for scenes)")
+    p.add_argument("--render", metavar="OUT", help="draw key frames of a geometric plan (.png or .gif)")
 
     v = sub.add_parser("validate", help="validate a plan file")
     v.add_argument("domain", metavar="DOMAIN")
@@ -119,7 +120,7 @@ def _domain_for(name: str, text: str, domains: dict[str, Domain]) -> Domain:
 
 def _plan(args) -> int:
     domain = load_domain(Path(args.domain))
-    problem = load_problem(Path(args.problem), domain)
+    problem = load_problem(Path(args.problem), domain, seed=args.seed)
     options = {"time_limit": args.time_limit, "node_limit": args.node_limit, "seed": args.seed}
     if args.heuristic:
         options["heuristic"] = args.heuristic
@@ -139,6 +140,12 @@ def _plan(args) -> int:
     print(f"{summary}, length {len(result)}", file=sys.stderr)
     if args.out:
         Path(args.out).write_text(result.to_ipc())
+    if args.render:
+        if result.geometry is None:
+            raise TampError("--render needs a problem with a :scene", file=args.problem)
+        from tamp.sim.render import render  # PyBullet only when drawing
+
+        print(f"; rendered {render(problem.initial_scene, result.geometry, args.render)}", file=sys.stderr)
     return EXIT_OK
 
 

@@ -31,6 +31,7 @@ class Plan:
     status: str
     reason: str = ""
     stats: dict = field(default_factory=dict)
+    geometry: dict | None = None  # for geometric problems: everything needed to replay the plan
 
     def __len__(self) -> int:
         return len(self.steps)
@@ -54,6 +55,7 @@ class Plan:
             "length": len(self.steps),
             "reason": self.reason,
             "stats": self.stats,
+            **({"geometry": self.geometry} if self.geometry is not None else {}),
         }
 
 

@@ -40,6 +40,20 @@ def steps_of(task: GroundTask, ops: list[int]) -> list[Step]:
     return [Step(task.ops[i].name, task.ops[i].args) for i in ops]
 
 
+def geometric(problem: Problem) -> bool:
+    """True when the problem carries a scene: plans must then pass geometric verification."""
+    return getattr(problem, "initial_scene", None) is not None
+
+
+def finish(problem: Problem, symbolic: Plan, seed: int | None, time_limit: float | None) -> Plan:
+    """For a geometric problem, the first candidate plan that passes verification; else ``symbolic``."""
+    if not geometric(problem):
+        return symbolic
+    from tamp.verify.planner import plan_with_geometry  # geometry loads only when a scene needs it
+
+    return plan_with_geometry(problem, symbolic, seed=0 if seed is None else seed, time_limit=time_limit or 30.0)
+
+
 def to_plan(task: GroundTask, result: SearchResult, planner: str, grounding_seconds: float) -> Plan:
     stats = result.stats.to_dict()
     stats["grounding"] = {
@@ -62,9 +76,10 @@ def _timed_ground(problem: Problem) -> tuple[GroundTask, float, float]:
 def bfs_planner(
     problem: Problem, time_limit: float | None = None, node_limit: int | None = None, seed: int | None = None
 ) -> Plan:
-    """Breadth-first search: a plan with the fewest skills. Deterministic (``seed`` is unused)."""
+    """Breadth-first search: a plan with the fewest skills (the fewest that pass geometric
+    verification, for a problem with a scene; ``seed`` seeds the geometric sampling)."""
     task, spent, start = _timed_ground(problem)
-    return to_plan(task, bfs(task, time_limit, node_limit, start), "bfs", spent)
+    return finish(problem, to_plan(task, bfs(task, time_limit, node_limit, start), "bfs", spent), seed, time_limit)
 
 
 @register_planner("gbfs")
@@ -78,7 +93,7 @@ def gbfs_planner(
     """Greedy best-first search (fast, plans not optimal)."""
     task, spent, start = _timed_ground(problem)
     result = gbfs(task, heuristic, time_limit=time_limit, node_limit=node_limit, start=start)
-    return to_plan(task, result, "gbfs", spent)
+    return finish(problem, to_plan(task, result, "gbfs", spent), seed, time_limit)
 
 
 @register_planner("astar")
@@ -92,7 +107,7 @@ def astar_planner(
     """A*; optimal with the admissible ``hmax`` (the default) or ``blind``."""
     task, spent, start = _timed_ground(problem)
     result = astar(task, heuristic, time_limit=time_limit, node_limit=node_limit, start=start)
-    return to_plan(task, result, "astar", spent)
+    return finish(problem, to_plan(task, result, "astar", spent), seed, time_limit)
 
 
 def enumerate_plans(

@@ -88,19 +88,17 @@ def aabb(body: Body) -> tuple[np.ndarray, np.ndarray]:
 
 
 def penetration(a: list[fcl.CollisionObject], b: list[fcl.CollisionObject], tolerance: float = 1e-4) -> bool:
-    """True when the two object sets interpenetrate by more than ``tolerance`` (touching is fine)."""
+    """True when the two object sets interpenetrate by more than ``tolerance`` (touching is fine).
+
+    Decided by contact depths: FCL's signed distance misreports bodies that only touch
+    (a rotated box resting on a table can come back at -0.8 m).
+    """
+    request = fcl.CollisionRequest(num_max_contacts=16, enable_contact=True)
     for oa in a:
         for ob in b:
-            result = fcl.DistanceResult()
-            request = fcl.DistanceRequest(enable_signed_distance=True)
-            if fcl.distance(oa, ob, request, result) < -tolerance:
+            result = fcl.CollisionResult()
+            if fcl.collide(oa, ob, request, result) and any(c.penetration_depth > tolerance for c in result.contacts):
                 return True
-            if result.min_distance <= 0:
-                # Signed distance is not available for every pair (meshes): fall back to contacts.
-                creq = fcl.CollisionRequest(num_max_contacts=8, enable_contact=True)
-                cres = fcl.CollisionResult()
-                if fcl.collide(oa, ob, creq, cres) and any(c.penetration_depth > tolerance for c in cres.contacts):
-                    return True
     return False
 
 

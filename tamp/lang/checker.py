@@ -7,6 +7,7 @@ Each check raises :class:`~tamp.errors.TampError` at the position of the offendi
 from __future__ import annotations
 
 import re
+from typing import TYPE_CHECKING
 
 from tamp.errors import SourcePos, TampError
 from tamp.model import (
@@ -28,6 +29,9 @@ from tamp.model import (
     is_variable,
 )
 from tamp.model.domain import SUPPORTED_REQUIREMENTS
+
+if TYPE_CHECKING:  # the geometry model loads only for problems with a scene
+    from tamp.geometry.scene_spec import MeshSpec, SceneSpec
 
 _PLACEHOLDER = re.compile(r"\{([^{}]*)\}")
 
@@ -239,3 +243,63 @@ def _check_problem(problem: Problem) -> None:
                     pos,
                 )
     _Context(domain, problem, problem.positions.get("goal"), "goal").formula(problem.goal, {})
+    if problem.scene is not None:
+        _check_scene(problem)
+
+
+# ---------------------------------------------------------------------- scene
+
+
+def _check_scene(problem: Problem) -> None:
+    """Check a problem's scene against its objects and the file system.
+
+    * Every body is named after a problem object or a domain constant.
+    * A problem object needs a body when a registered geometric classifier decides some
+      predicate about objects of its type (e.g. ``on ?a - block ?b - block`` with the
+      ``on`` classifier makes every block need a body). Objects of other types (rooms,
+      abstract locations) and domain constants may go without one.
+    * Every mesh file exists and loads.
+    """
+    spec = problem.scene
+    assert spec is not None
+    domain = problem.domain
+    objects = problem.all_objects()
+    for name, body in spec.bodies.items():
+        if name not in objects:
+            raise spec.error(
+                f"scene body {name} is not an object of the problem or a constant of domain {domain.name}", body.pos
+            )
+    from predicates import PREDICATES  # the classifier registry; only geometric problems need it
+
+    decided = [p for p in domain.predicates.values() if p.parameters and p.name in PREDICATES]
+    for obj, type_name in problem.objects.items():
+        if obj in spec.bodies:
+            continue
+        for pred in decided:
+            param = next((p for p in pred.parameters if domain.is_subtype(type_name, p.type)), None)
+            if param is not None:
+                raise TampError(
+                    f"object {obj} has no body in the scene, but predicate {pred.name} is decided geometrically "
+                    f"for objects of type {param.type}",
+                    problem.positions.get(f"object {obj}") or spec.pos,
+                )
+    for _, mesh in spec.meshes():
+        _check_mesh(spec, mesh)
+
+
+def _check_mesh(spec: SceneSpec, mesh: MeshSpec) -> None:
+    """The mesh file exists and trimesh reads at least one triangle from it."""
+    from tamp.geometry.shapes import load_mesh
+
+    path = mesh.resolved(spec.base_dir)
+    if not path.is_file():
+        where = f" (looked for {path})" if str(path) != mesh.path else ""
+        raise spec.error(f"mesh file {mesh.path} not found{where}", mesh.pos)
+    try:
+        loaded = load_mesh(str(path))
+    except TampError as err:
+        raise spec.error(err.message, mesh.pos) from None
+    except Exception as exc:  # noqa: BLE001 - trimesh raises many kinds of errors on bad files
+        raise spec.error(f"cannot load mesh {mesh.path}: {exc}", mesh.pos) from None
+    if len(loaded.faces) == 0:
+        raise spec.error(f"mesh file {mesh.path} has no triangles", mesh.pos)

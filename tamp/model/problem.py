@@ -1,12 +1,17 @@
-"""Problems: objects, initial state, goal and an optional natural-language instruction."""
+"""Problems: objects, initial state, goal, an optional natural-language instruction and scene."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 from tamp.errors import SourcePos
 from tamp.model.domain import Domain
 from tamp.model.formulas import TRUE, Atom, Formula
+
+if TYPE_CHECKING:  # the symbolic model does not import the geometry stack
+    from tamp.geometry.scene import Scene
+    from tamp.geometry.scene_spec import SceneSpec
 
 
 @dataclass
@@ -16,6 +21,11 @@ class Problem:
     ``objects`` maps object names to types; ``init`` lists the true ground atoms (closed
     world, so ``negative_init``, the ``(not ...)`` facts of ``:init``, is only checked);
     ``instruction`` is the task in natural language for LLM planners.
+
+    A geometric problem has a ``scene`` (its ``(:scene ...)`` section, or the file named
+    by ``scene_file``, relative to the problem file); :func:`tamp.load_problem` samples it
+    into ``initial_scene`` and, when the problem has no ``:init``, computes ``init`` from
+    that scene with the predicate classifiers.
     """
 
     name: str
@@ -30,6 +40,9 @@ class Problem:
     file: str | None = None
     source: str | None = field(default=None, repr=False)
     positions: dict[str, SourcePos] = field(default_factory=dict, repr=False)
+    scene: SceneSpec | None = field(default=None, repr=False)
+    scene_file: str | None = None
+    initial_scene: Scene | None = field(default=None, repr=False)
 
     def all_objects(self) -> dict[str, str]:
         """Domain constants and problem objects, name -> type."""

@@ -1,0 +1,20 @@
+"""Gripper classifiers: ``inhand`` and ``handempty`` (from the scene's held object)."""
+
+from __future__ import annotations
+
+from predicates import register_predicate
+from predicates.surfaces import body, is_held
+from tamp.geometry.scene import Scene
+
+
+@register_predicate("inhand")
+def inhand(scene: Scene, a: str) -> bool:
+    """The hand holds ``a``."""
+    body(scene, a)
+    return is_held(scene, a)
+
+
+@register_predicate("handempty")
+def handempty(scene: Scene) -> bool:
+    """The hand holds nothing."""
+    return scene.held is None

@@ -1,0 +1,161 @@
+"""Tool use with the L-shaped hook (Text2Motion's TableEnv): pull a box into reach, push one under the rack.
+
+The hook's frame: the handle runs along +x from the origin, the head sits at the far end
+and extends along +y (see ``domains/tableenv``). Both skills hold the hook, lower it onto
+the table next to the box, slide it in a straight line (the box moves with it by
+contact), and lift it again.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from typing import Any, Iterator
+
+import numpy as np
+
+from skills import register_skill
+from skills.base import Segment, SkillImplementation, StepOutcome
+from skills.grasping import bottom_offset, lift, top_of
+from skills.manipulation import TABLE, follow_hand
+from tamp.geometry.scene import Box, Compound, Scene
+from tamp.geometry.shapes import aabb
+from tamp.geometry.transforms import Pose, rpy_to_quat
+
+HOVER = 0.08  # how high the hook travels above the table before it is lowered (m)
+GAP = 0.01  # clearance between the hook head and the box before the slide (m)
+REACH = 0.55  # where a pulled box ends, as a planar distance from the robot base (m)
+
+
+def head_geometry(shape: Compound) -> tuple[float, float, float]:
+    """(x of the head's centre, its half thickness along x, y of its middle) in the hook frame."""
+    boxes = [(part, pose) for part, pose in shape.parts if isinstance(part, Box)]
+    handle = max(boxes, key=lambda item: item[0].size[0])
+    head = max((b for b in boxes if b is not handle), key=lambda item: item[1].position[0])
+    part, pose = head
+    return pose.position[0], part.size[0] / 2, pose.position[1]
+
+
+def hook_pose_for(box_xy: np.ndarray, direction: np.ndarray, box_half: float, shape: Compound, z: float, push: bool) -> Pose:
+    """The hook pose with its head against the box, ready to slide it along ``direction``.
+
+    Pulling: the handle points away from the direction (the head is behind the box);
+    pushing: the handle points along it (the head is behind the box on the near side).
+    """
+    head_x, head_half, head_y = head_geometry(shape)
+    x_axis = direction if push else -direction
+    yaw = float(np.arctan2(x_axis[1], x_axis[0]))
+    along = head_x + head_half + box_half + GAP if push else head_x - head_half - box_half - GAP
+    rot = np.array([[np.cos(yaw), -np.sin(yaw)], [np.sin(yaw), np.cos(yaw)]])
+    origin = box_xy - rot @ np.array([along, head_y])
+    return Pose((float(origin[0]), float(origin[1]), z), rpy_to_quat(0.0, 0.0, yaw))
+
+
+class _Slide(SkillImplementation):
+    """Shared by pull and push: place the hook at the box, slide, lift."""
+
+    push = False
+
+    def target(self, scene: Scene, args: tuple[str, ...], rng: np.random.Generator) -> np.ndarray:
+        raise NotImplementedError
+
+    def sample(self, ctx, scene: Scene, args) -> Iterator[dict[str, Any]]:
+        box = args[0]
+        start = np.asarray(scene.body(box).pose.position[:2])
+        for _ in range(ctx.options.samples_per_step):
+            goal = self.target(scene, args, ctx.rng)
+            if goal is not None and np.linalg.norm(goal - start) > 0.02:
+                yield {"box_goal": goal}
+
+    def plan_geometry(self, scene: Scene, args, params):
+        box, hook = args[0], args[1]
+        body, tool = scene.body(box), scene.body(hook)
+        start = np.asarray(body.pose.position[:2])
+        goal = np.asarray(params["box_goal"])
+        delta = goal - start
+        direction = delta / np.linalg.norm(delta)
+        half = float(max(aabb(body)[1][:2] - aabb(body)[0][:2]) / 2)
+        z = top_of(scene.body(TABLE)) + bottom_offset(tool) + 1e-3  # the hook slides on the table
+        hook_start = hook_pose_for(start, direction, half, tool.shape, z, self.push)
+        return box, hook, delta, hook_start
+
+    def effect(self, ctx, scene: Scene, args, params) -> Scene:
+        box, hook, delta, hook_start = self.plan_geometry(scene, args, params)
+        moved = scene.body(box).pose
+        new_box = Pose((moved.position[0] + delta[0], moved.position[1] + delta[1], moved.position[2]), moved.quat)
+        return scene.with_pose(box, new_box)
+
+    def check(self, ctx, scene: Scene, args, params) -> StepOutcome:
+        box, hook = args[0], args[1]
+        if scene.held is None or scene.held.body != hook:
+            return StepOutcome(False, f"the hand does not hold {hook}")
+        box, hook, delta, hook_start = self.plan_geometry(scene, args, params)
+        after = self.effect(ctx, scene, args, params)
+        blocked = [b for b in ctx.use(after).body_contacts(box) if b not in (TABLE, hook)]
+        if blocked:
+            return StepOutcome(False, f"{box} would end in collision with {blocked[0]}")
+        to_tcp = scene.held.hand_to_object.inverse().matrix()
+        slide_start = hook_start.matrix() @ to_tcp
+        slide_end = slide_start.copy()
+        slide_end[:2, 3] += delta
+        hover = lift(slide_start, HOVER)
+        q0 = np.asarray(scene.robot.q)
+        q_hover = ctx.ik(scene, hover, q0)
+        if q_hover is None:
+            return StepOutcome(False, f"no IK solution to hold {hook} at {box}")
+        lower = ctx.linear(scene, q_hover, slide_start)
+        if lower.path is None:
+            return StepOutcome(False, f"lowering {hook} next to {box}: {lower.reason}")
+        # During the slide the box moves with the hook: it is left out of the collision world.
+        sliding = _without(scene, box)
+        slide = ctx.linear(sliding, lower.path[-1], slide_end)
+        if slide.path is None:
+            return StepOutcome(False, f"sliding {box} with {hook}: {slide.reason}")
+        raise_ = ctx.linear(after, slide.path[-1], lift(slide_end, HOVER))
+        if raise_.path is None:
+            return StepOutcome(False, f"lifting {hook} after moving {box}: {raise_.reason}")
+        transfer = ctx.move(scene, q0, q_hover)
+        if transfer.path is None:
+            return StepOutcome(False, f"carrying {hook} to {box}: {transfer.reason}")
+        segments = [
+            Segment("transfer", transfer.path, held=hook),
+            Segment("approach", lower.path, held=hook),
+            Segment(self.name, slide.path, held=hook, pushed=box),
+            Segment("retreat", raise_.path, held=hook),
+        ]
+        return StepOutcome(True, scene=follow_hand(ctx, after, raise_.path[-1]), segments=segments, params=params)
+
+
+def _without(scene: Scene, name: str) -> Scene:
+    return replace(scene, bodies={n: b for n, b in scene.bodies.items() if n != name})
+
+
+@register_skill("pull")
+class Pull(_Slide):
+    """``(pull box hook)``: drag an out-of-reach box toward the robot until it is in reach."""
+
+    name = "pull"
+    push = False
+
+    def target(self, scene: Scene, args, rng) -> np.ndarray:
+        base = np.asarray(scene.robot.base.position[:2])
+        start = np.asarray(scene.body(args[0]).pose.position[:2])
+        away = start - base
+        distance = np.linalg.norm(away)
+        end = REACH + rng.uniform(-0.05, 0.05)
+        if distance <= end:
+            return None
+        return base + away / distance * end
+
+
+@register_skill("push")
+class Push(_Slide):
+    """``(push box hook rack)``: slide a box along the table until it is under the rack."""
+
+    name = "push"
+    push = True
+
+    def target(self, scene: Scene, args, rng) -> np.ndarray:
+        rack = scene.body(args[2])
+        low, high = aabb(rack)
+        margin = 0.05
+        return rng.uniform(low[:2] + margin, high[:2] - margin)

@@ -1,0 +1,155 @@
+"""Pick and place (and the block-stacking skills of seed 001, which are pick and place too).
+
+pick(obj):          transit to a pre-grasp above obj, approach down, grasp, retreat up.
+place(obj, [on]):   transfer to a pre-place above the placement, lower, release, retreat.
+stack(obj, base):   place obj centred on base.        unstack(obj, base): pick obj.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Iterator
+
+import numpy as np
+
+from skills import register_skill
+from skills.base import Segment, SkillImplementation, StepOutcome
+from skills.grasping import grasp_candidates, lift, placements
+from tamp.geometry.scene import Grasp, Scene
+from tamp.geometry.transforms import Pose
+
+TABLE = "table"
+
+
+def _motion_failure(what: str, result) -> StepOutcome:
+    return StepOutcome(False, f"{what}: {result.reason}")
+
+
+def _held_pose(ctx, q, grasp: Grasp) -> Pose:
+    return Pose.from_matrix(ctx.robot.tcp(q) @ grasp.hand_to_object.matrix())
+
+
+def follow_hand(ctx, scene: Scene, q) -> Scene:
+    """``scene`` with the arm at ``q`` and the held body where the hand holds it."""
+    scene = scene.with_q(q)
+    if scene.held is not None:
+        scene = scene.with_pose(scene.held.body, _held_pose(ctx, q, scene.held))
+    return scene
+
+
+@register_skill("pick")
+class Pick(SkillImplementation):
+    """Top-down grasp of a movable body; params: ``grasp`` (object-to-tcp Pose)."""
+
+    name = "pick"
+
+    def sample(self, ctx, scene: Scene, args: tuple[str, ...]) -> Iterator[dict[str, Any]]:
+        obj = args[0]
+        for grasp in grasp_candidates(scene.body(obj), ctx.rng, ctx.options.samples_per_step):
+            yield {"grasp": grasp}
+
+    def effect(self, ctx, scene: Scene, args, params) -> Scene:
+        obj = args[0]
+        return scene.grasping(Grasp(obj, params["grasp"].inverse()))
+
+    def check(self, ctx, scene: Scene, args, params) -> StepOutcome:
+        obj = args[0]
+        if scene.held is not None:
+            return StepOutcome(False, f"the hand already holds {scene.held.body}")
+        body = scene.body(obj)
+        if not body.movable:
+            return StepOutcome(False, f"{obj} is fixed")
+        grasp_tcp = body.pose.matrix() @ params["grasp"].matrix()
+        pre = lift(grasp_tcp, ctx.options.approach)
+        q0 = np.asarray(scene.robot.q)
+        q_pre = ctx.ik(scene, pre, q0)
+        if q_pre is None:
+            return StepOutcome(False, f"no IK solution for the pre-grasp above {obj}")
+        approach = ctx.linear(scene, q_pre, grasp_tcp)
+        if approach.path is None:
+            return _motion_failure(f"approach to {obj}", approach)
+        held = scene.grasping(Grasp(obj, params["grasp"].inverse()))
+        retreat = ctx.linear(held, approach.path[-1], pre)
+        if retreat.path is None:
+            return _motion_failure(f"lifting {obj}", retreat)
+        transit = ctx.move(scene, q0, q_pre)
+        if transit.path is None:
+            return _motion_failure(f"transit to {obj}", transit)
+        after = follow_hand(ctx, held, retreat.path[-1])
+        segments = [
+            Segment("transit", transit.path),
+            Segment("approach", approach.path),
+            Segment("retreat", retreat.path, held=obj),
+        ]
+        return StepOutcome(True, scene=after, segments=segments, params=params)
+
+
+@register_skill("place")
+class Place(SkillImplementation):
+    """Put the held body down on a support (default: the table); params: ``pose`` of the body."""
+
+    name = "place"
+
+    def support(self, args: tuple[str, ...]) -> str:
+        return args[1] if len(args) > 1 else TABLE
+
+    def sample(self, ctx, scene: Scene, args) -> Iterator[dict[str, Any]]:
+        obj, support = args[0], self.support(args)
+        if support not in scene.bodies:
+            return
+        for pose in placements(scene, obj, support, ctx.rng, ctx.options.samples_per_step, self.region(ctx, scene)):
+            yield {"pose": pose}
+
+    def region(self, ctx, scene: Scene):
+        """Placements on the table stay where the arm reaches comfortably."""
+        base = np.asarray(scene.robot.base.position[:2])
+        return base + np.array([0.25, -0.45]), base + np.array([0.7, 0.45])
+
+    def effect(self, ctx, scene: Scene, args, params) -> Scene:
+        return scene.grasping(None).with_pose(args[0], params["pose"])
+
+    def check(self, ctx, scene: Scene, args, params) -> StepOutcome:
+        obj = args[0]
+        if scene.held is None or scene.held.body != obj:
+            return StepOutcome(False, f"the hand does not hold {obj}")
+        placed = self.effect(ctx, scene, args, params)
+        blocked = [b for b in ctx.use(placed).body_contacts(obj) if b != self.support(args)]
+        if blocked:
+            return StepOutcome(False, f"{obj} placed there would be in collision with {blocked[0]}")
+        place_tcp = params["pose"].matrix() @ scene.held.hand_to_object.inverse().matrix()
+        pre = lift(place_tcp, ctx.options.approach)
+        q0 = np.asarray(scene.robot.q)
+        q_pre = ctx.ik(scene, pre, q0)
+        if q_pre is None:
+            return StepOutcome(False, f"no IK solution above the placement of {obj}")
+        lower = ctx.linear(scene, q_pre, place_tcp)
+        if lower.path is None:
+            return _motion_failure(f"lowering {obj}", lower)
+        retreat = ctx.linear(placed, lower.path[-1], pre)
+        if retreat.path is None:
+            return _motion_failure(f"retreat from {obj}", retreat)
+        transfer = ctx.move(scene, q0, q_pre)
+        if transfer.path is None:
+            return _motion_failure(f"carrying {obj}", transfer)
+        segments = [
+            Segment("transfer", transfer.path, held=obj),
+            Segment("approach", lower.path, held=obj),
+            Segment("retreat", retreat.path),
+        ]
+        return StepOutcome(True, scene=placed.with_q(retreat.path[-1]), segments=segments, params=params)
+
+
+@register_skill("stack")
+class Stack(Place):
+    """``(stack a b)``: place a centred on block b."""
+
+    name = "stack"
+
+    def support(self, args: tuple[str, ...]) -> str:
+        return args[1]
+
+
+@register_skill("unstack")
+class Unstack(Pick):
+    """``(unstack a b)``: pick a off b."""
+
+    name = "unstack"

@@ -1,0 +1,614 @@
+"""Collision checking of the robot (and the object it holds) against a scene, with python-fcl.
+
+Geometry:
+
+- Robot links are the **convex hulls** of their URDF collision meshes, as ``fcl.Convex`` solids.
+  PyBullet does the same with ``.obj`` collision meshes (one hull per mesh), so the two
+  checkers see the same solids; a hull is also a solid, so a body fully inside a link is a
+  collision (a triangle-soup BVH would miss it). The hulls are built once per
+  :class:`~tamp.geometry.robot.RobotModel` (and padding) and shared by every world.
+- ``padding`` grows the robot's hulls (and the held object's boxes, cylinders and spheres) by
+  that many metres. PyBullet adds a 1 mm margin (:data:`PYBULLET_MARGIN`) to URDF hulls, so
+  ``padding=PYBULLET_MARGIN`` reproduces its robot geometry.
+- Scene bodies come from :func:`tamp.geometry.shapes.body_objects`; the held body
+  (``scene.held``) is removed from the environment and rides on the tcp at
+  ``grasp.hand_to_object``.
+
+Pairs checked:
+
+- every robot part (links and held object) against every environment body, except a robot
+  link that no joint moves (the Panda's ``panda_link0``) against a fixed body it already
+  touches when the world is built (the table it stands on): that contact is the mounting,
+  not a collision, and it is the same at every configuration;
+- with ``self_collision``: link pairs not in ``robot.adjacent``, and the held object against
+  every link except those rigidly carried with it at or below the tcp's link (the hand and
+  fingers, which grip it).
+
+Speed: the broadphase is numpy, over all configurations of a batch at once: world AABBs of every
+robot part from one ``fk_batch`` call, tested against the static environment's AABBs and each
+other. Only the surviving pairs reach FCL's narrowphase (GJK on the convex hulls), and a
+part's FCL transform is set only when a surviving pair needs it. That measured faster than
+FCL's ``DynamicAABBTreeCollisionManager`` for the robot, whose every candidate pair costs a
+Python callback; the manager does serve the environment-only query :meth:`body_contacts`.
+"""
+
+from __future__ import annotations
+
+import math
+import weakref
+from dataclasses import dataclass, field
+
+import fcl
+import numpy as np
+
+from tamp.errors import TampError
+from tamp.geometry.robot import TCP, RobotModel, resolve_urdf
+from tamp.geometry.scene import Body, Box, Compound, Cylinder, Mesh, Scene, Shape, Sphere
+from tamp.geometry.shapes import body_objects, fcl_geometries, fcl_transform, load_mesh, penetration
+
+__all__ = ["PYBULLET_MARGIN", "Contact", "CollisionWorld", "held_name"]
+
+PYBULLET_MARGIN = 0.001  # m: Bullet's collision margin on URDF convex hulls (gUrdfDefaultCollisionMargin)
+MOUNT_TOLERANCE = 1e-3  # m: a static link this close to a fixed body stands on it
+TOUCH_TOLERANCE = 1e-4  # m: body_contacts ignores touching within this depth
+
+
+@dataclass(frozen=True)
+class Contact:
+    """Two named things in contact: links (``panda_link5``), bodies (``rack``) or ``held:<body>``."""
+
+    a: str
+    b: str
+    distance: float | None = None
+
+
+def held_name(body: str) -> str:
+    return f"held:{body}"
+
+
+# ---------------------------------------------------------------------- geometry tables
+
+
+@dataclass(frozen=True, eq=False)
+class _RobotGeometry:
+    """FCL solids of a robot's links, with local boxes for the numpy broadphase (shared)."""
+
+    links: list[str]  # owner link of each part
+    frames: np.ndarray  # (R,) index into robot.links of each part's link
+    geoms: list  # fcl geometries
+    local: np.ndarray  # (R, 4, 4) part frame in the link frame
+    centre: np.ndarray  # (R, 3) bounding-box centre in the link frame
+    half: np.ndarray  # (R, 3) bounding-box half extents, in the part frame
+    rot: np.ndarray  # (R, 3, 3) part frame rotation in the link frame (for the box axes)
+
+
+_ROBOT_GEOMETRY: "weakref.WeakKeyDictionary[RobotModel, dict[float, _RobotGeometry]]" = weakref.WeakKeyDictionary()
+
+
+def _convex(vertices: np.ndarray, faces: np.ndarray) -> fcl.Convex:
+    return fcl.Convex(vertices, len(faces), np.hstack([np.full((len(faces), 1), 3), faces]).ravel())
+
+
+def robot_geometry(robot: RobotModel, padding: float = 0.0) -> _RobotGeometry:
+    """The robot's FCL link solids (convex hulls, grown by ``padding``), built once per model."""
+    per_model = _ROBOT_GEOMETRY.setdefault(robot, {})
+    if padding not in per_model:
+        links, frames, geoms, local, centre, half, rot = [], [], [], [], [], [], []
+        for link in robot.collision_links:
+            for k, element in enumerate(robot.geometry[link]):
+                v, f = robot.hull(link, k, padding)
+                lo, hi = v.min(axis=0), v.max(axis=0)
+                links.append(link)
+                frames.append(robot.link_index[link])
+                geoms.append(_convex(v, f))
+                local.append(element.origin)
+                rot.append(element.origin[:3, :3])
+                centre.append(element.origin[:3, :3] @ ((lo + hi) / 2) + element.origin[:3, 3])
+                half.append((hi - lo) / 2)
+        per_model[padding] = _RobotGeometry(
+            links, np.array(frames), geoms, np.array(local), np.array(centre), np.array(half), np.array(rot)
+        )
+    return per_model[padding]
+
+
+def _shape_boxes(shape: Shape) -> list[tuple[np.ndarray, np.ndarray]]:
+    """(centre, half extents) in each FCL geometry's own frame, in ``fcl_geometries`` order."""
+    if isinstance(shape, Box):
+        return [(np.zeros(3), np.array(shape.size) / 2)]
+    if isinstance(shape, Cylinder):
+        return [(np.zeros(3), np.array([shape.radius, shape.radius, shape.height / 2]))]
+    if isinstance(shape, Sphere):
+        return [(np.zeros(3), np.full(3, shape.radius))]
+    if isinstance(shape, Mesh):
+        lo, hi = load_mesh(shape.path, shape.scale).bounds
+        return [((lo + hi) / 2, (hi - lo) / 2)]
+    if isinstance(shape, Compound):
+        return [box for part, _ in shape.parts for box in _shape_boxes(part)]
+    raise TypeError(f"not a shape: {shape!r}")
+
+
+def _padded(geom, padding: float):
+    """A primitive grown by ``padding`` (boxes keep sharp edges: a slight over-approximation)."""
+    if padding <= 0:
+        return geom
+    if isinstance(geom, fcl.Box):
+        return fcl.Box(*(np.asarray(geom.side) + 2 * padding))
+    if isinstance(geom, fcl.Sphere):
+        return fcl.Sphere(geom.radius + padding)
+    if isinstance(geom, fcl.Cylinder):
+        return fcl.Cylinder(geom.radius + padding, geom.length + 2 * padding)
+    return geom  # meshes are used as they are
+
+
+def _world_boxes(centre: np.ndarray, half: np.ndarray, rot: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """AABB corners of oriented boxes: centres (..., 3), half extents (..., 3), rotations (..., 3, 3)."""
+    extent = np.einsum("...ij,...j->...i", np.abs(rot), half)
+    return centre - extent, centre + extent
+
+
+def _separated(
+    ca: np.ndarray, ra: np.ndarray, ha: np.ndarray, cb: np.ndarray, rb: np.ndarray, hb: np.ndarray
+) -> np.ndarray:
+    """(K,) True where oriented boxes a and b are certainly disjoint.
+
+    Boxes: centres (K, 3), rotations (K, 3, 3) whose columns are the box axes, half extents
+    (K, 3). The separating-axis test on the six face normals only: the nine edge-edge axes
+    would reject about 4 % more pairs here but triple the cost. Never reports overlapping
+    boxes as disjoint, so the narrowphase still decides every pair that matters.
+    """
+    r = np.swapaxes(ra, 1, 2) @ rb  # b's axes in a's frame
+    t = np.einsum("kji,kj->ki", ra, cb - ca)  # b's centre in a's frame
+    abs_r = np.abs(r) + 1e-9  # slack: rounding must not separate boxes that just touch
+    sep = np.any(np.abs(t) > ha + np.einsum("kij,kj->ki", abs_r, hb), axis=1)
+    sep |= np.any(np.abs(np.einsum("ki,kij->kj", t, r)) > np.einsum("ki,kij->kj", ha, abs_r) + hb, axis=1)
+    return sep
+
+
+@dataclass(eq=False)
+class _Environment:
+    """The static scene bodies as FCL objects with their bounding boxes (exact for boxes).
+
+    The objects are what :func:`tamp.geometry.shapes.body_objects` makes (``fcl_geometries``
+    placed with ``fcl_transform``); they are built here from those two pieces so that the
+    geometries are at hand to name the FCL manager's results.
+    """
+
+    names: list[str]  # owner body of each part
+    objects: list[fcl.CollisionObject]
+    local: np.ndarray  # (E, 4, 4) part frame in its body frame
+    box_centre: np.ndarray  # (E, 3) box centre in the part frame
+    half: np.ndarray  # (E, 3)
+    parts: dict[str, list[int]]  # body name -> its part indices
+    manager: fcl.DynamicAABBTreeCollisionManager
+    by_geometry: dict[int, str]  # id(fcl geometry) -> body name
+    centre: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))  # (E, 3) world box centres
+    rot: np.ndarray = field(default_factory=lambda: np.zeros((0, 3, 3)))  # (E, 3, 3) world box axes
+    lo: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))  # (E, 3) world AABB
+    hi: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+
+    def place(self, bodies: dict[str, Body]) -> None:
+        """Move every part to its body's pose (objects, boxes and the manager)."""
+        world = np.array([bodies[name].pose.matrix() for name in self.names]).reshape(-1, 4, 4) @ self.local
+        for obj, t in zip(self.objects, world):
+            obj.setTransform(fcl_transform(t))
+        self.rot = world[:, :3, :3]
+        self.centre = np.einsum("eij,ej->ei", self.rot, self.box_centre) + world[:, :3, 3]
+        self.lo, self.hi = _world_boxes(self.centre, self.half, self.rot)
+        self.manager.update()
+
+
+def _environment(bodies: list[Body]) -> _Environment:
+    names, objects, local, box_centre, half = [], [], [], [], []
+    parts: dict[str, list[int]] = {}
+    by_geometry: dict[int, str] = {}
+    for body in bodies:
+        for (geom, pose), (c, h) in zip(fcl_geometries(body.shape), _shape_boxes(body.shape), strict=True):
+            parts.setdefault(body.name, []).append(len(names))
+            names.append(body.name)
+            objects.append(fcl.CollisionObject(geom, fcl_transform(body.pose.matrix() @ pose.matrix())))
+            local.append(pose.matrix())
+            box_centre.append(c)
+            half.append(h)
+            by_geometry[id(geom)] = body.name
+    manager = fcl.DynamicAABBTreeCollisionManager()
+    manager.registerObjects(objects)
+    manager.setup()
+    env = _Environment(
+        names,
+        objects,
+        np.array(local, dtype=float).reshape(-1, 4, 4),
+        np.array(box_centre, dtype=float).reshape(-1, 3),
+        np.array(half, dtype=float).reshape(-1, 3),
+        parts,
+        manager,
+        by_geometry,
+    )
+    env.place({b.name: b for b in bodies})
+    return env
+
+
+def _same_layout(a: Scene, b: Scene) -> bool:
+    """Same body names, shapes and fixed/movable flags (poses may differ)."""
+    return a.bodies.keys() == b.bodies.keys() and all(
+        a.bodies[n].shape == b.bodies[n].shape and a.bodies[n].movable == b.bodies[n].movable for n in a.bodies
+    )
+
+
+@dataclass(eq=False)
+class _Moving:
+    """The parts that move with q: link solids, then the held object's, with broadphase boxes."""
+
+    names: list[str]
+    objects: list[fcl.CollisionObject]
+    frame: np.ndarray  # (M,) index into robot.links of the frame each part rides on
+    local: np.ndarray  # (M, 4, 4) part frame in that frame
+    centre: np.ndarray  # (M, 3) box centre in that frame
+    rot: np.ndarray  # (M, 3, 3) box axes in that frame
+    half: np.ndarray  # (M, 3)
+
+
+# ---------------------------------------------------------------------- the world
+
+
+class CollisionWorld:
+    """Collision queries for one robot model in one scene (see the module docstring).
+
+    ``set_scene`` moves bodies or changes the held object without rebuilding the robot's
+    geometry. Queries take arm configurations: length-7 sequences, or (N, 7) arrays for
+    :meth:`check_batch`.
+    """
+
+    # Below this many AABB-overlapping pairs the oriented-box test costs more (numpy call
+    # overhead) than the FCL calls it would save.
+    SAT_MIN_PAIRS = 24
+
+    def __init__(self, robot: RobotModel, scene: Scene, self_collision: bool = True, padding: float = 0.0) -> None:
+        self.robot = robot
+        self.self_collision = self_collision
+        self.padding = float(padding)
+        self._geometry = robot_geometry(robot, self.padding)
+        # One FCL object per link part, made once; only their transforms change afterwards.
+        self._link_objects = [fcl.CollisionObject(geom, fcl.Transform()) for geom in self._geometry.geoms]
+        self._request = fcl.CollisionRequest()
+        self._distance_request = fcl.DistanceRequest()
+        self.scene: Scene | None = None
+        self.set_scene(scene)
+
+    # -------------------------------------------------------------- scene
+
+    def set_scene(self, scene: Scene) -> None:
+        """Use ``scene``'s bodies and held object (the robot model stays the same).
+
+        The environment is rebuilt only when the bodies or the held object changed.
+        """
+        self._check_robot(scene)
+        held = scene.held.body if scene.held is not None else None
+        if held is not None and held not in scene.bodies:
+            raise TampError(f"held object {held!r} is not a body of the scene")
+        previous, self.scene = self.scene, scene
+        if previous is not None and previous.held == scene.held and _same_layout(previous, scene):
+            if previous.bodies != scene.bodies:  # only poses changed: move, do not rebuild
+                self._env.place(scene.bodies)
+                if any(previous.bodies[n].pose != b.pose for n, b in scene.bodies.items() if not b.movable):
+                    self._build_pairs(scene)  # a fixed body moved: the mounting may differ
+            return
+        self._env = _environment([b for name, b in scene.bodies.items() if name != held])
+        self._moving = self._moving_parts(scene)
+        self._build_pairs(scene)
+
+    def _check_robot(self, scene: Scene) -> None:
+        if resolve_urdf(scene.robot.urdf) != self.robot.urdf or scene.robot.base != self.robot.base:
+            raise TampError(
+                f"scene robot ({scene.robot.urdf} at {scene.robot.base}) is not the model "
+                f"({self.robot.urdf} at {self.robot.base})"
+            )
+
+    def _moving_parts(self, scene: Scene) -> _Moving:
+        """Link parts, plus the held body's parts riding on the tcp at ``hand_to_object``."""
+        g = self._geometry
+        names, objects = list(g.links), list(self._link_objects)
+        frame, local, centre, rot, half = list(g.frames), list(g.local), list(g.centre), list(g.rot), list(g.half)
+        if scene.held is not None:
+            body = scene.bodies[scene.held.body]
+            grasp = scene.held.hand_to_object.matrix()
+            for (geom, pose), (c, h) in zip(fcl_geometries(body.shape), _shape_boxes(body.shape), strict=True):
+                t = grasp @ pose.matrix()
+                names.append(held_name(body.name))
+                objects.append(fcl.CollisionObject(_padded(geom, self.padding), fcl.Transform()))
+                frame.append(self.robot.link_index[TCP])
+                local.append(t)
+                centre.append(t[:3, :3] @ c + t[:3, 3])
+                rot.append(t[:3, :3])
+                half.append(h + self.padding)
+        moving = _Moving(names, objects, np.array(frame), np.array(local), np.array(centre), np.array(rot), np.array(half))
+        self._moving_identity = bool(np.allclose(moving.local, np.eye(4)) and np.allclose(moving.rot, np.eye(3)))
+        return moving
+
+    # -------------------------------------------------------------- pair tables
+
+    def _build_pairs(self, scene: Scene) -> None:
+        """Index arrays of the part pairs to test (rules in the module docstring).
+
+        Environment pairs (moving part, environment part) come first, then self pairs (two
+        moving parts): a configuration's candidates are tried in that order.
+        """
+        g, robot, mv = self._geometry, self.robot, self._moving
+        n_links = len(g.links)
+        mounted = self._mounted_pairs(scene)
+        env_pairs = [
+            (i, e)
+            for i in range(len(mv.names))
+            for e in range(len(self._env.names))
+            if (mv.names[i], self._env.names[e]) not in mounted
+        ]
+        self_pairs: list[tuple[int, int]] = []
+        if self.self_collision:
+            self_pairs = [
+                (i, j)
+                for i in range(n_links)
+                for j in range(i + 1, n_links)
+                if frozenset((g.links[i], g.links[j])) not in robot.adjacent and g.links[i] != g.links[j]
+            ]
+            gripping = self._gripping_links()
+            self_pairs += [(i, h) for h in range(n_links, len(mv.names)) for i in range(n_links) if g.links[i] not in gripping]
+        self._env_a = np.array([a for a, _ in env_pairs], dtype=np.int64)
+        self._env_b = np.array([b for _, b in env_pairs], dtype=np.int64)
+        # Dense (moving part, environment part) tables: the broadphase tests all of them at once.
+        self._env_allowed = np.zeros((len(mv.names), len(self._env.names)), dtype=bool)
+        self._env_allowed[self._env_a, self._env_b] = True
+        self._env_id = np.full(self._env_allowed.shape, -1, dtype=np.int64)
+        self._env_id[self._env_a, self._env_b] = np.arange(len(env_pairs))
+        self._self_a = np.array([a for a, _ in self_pairs], dtype=np.int64)
+        self._self_b = np.array([b for _, b in self_pairs], dtype=np.int64)
+        # (moving part a, part b, b is an environment part), indexed by pair id.
+        self._table = [(a, b, True) for a, b in env_pairs] + [(a, b, False) for a, b in self_pairs]
+        self._pair_names = [(mv.names[a], self._env.names[b]) for a, b in env_pairs]
+        self._pair_names += [(mv.names[a], mv.names[b]) for a, b in self_pairs]
+
+    def _gripping_links(self) -> set[str]:
+        """The tcp's link and the links below it with no joint between (hand, fingers)."""
+        robot = self.robot
+        tcp_link = robot.parent_collision_link(TCP)
+
+        def below(link: str | None) -> bool:
+            while link is not None and link != tcp_link:
+                link = robot.parent_collision_link(link)
+            return link == tcp_link
+
+        return {link for link in robot.collision_links if below(link) and robot.rigid_with(link, tcp_link)}
+
+    def _mounted_pairs(self, scene: Scene) -> set[tuple[str, str]]:
+        """(static link, fixed body) pairs already in contact: the robot standing on its table."""
+        g, robot = self._geometry, self.robot
+        frames = robot.fk_batch(np.zeros((1, len(robot.arm_joints))))[0]
+        out = set()
+        for i, link in enumerate(g.links):
+            if not robot.is_static(link):
+                continue
+            obj = fcl.CollisionObject(g.geoms[i], fcl_transform(frames[g.frames[i]] @ g.local[i]))
+            for name, env_obj in zip(self._env.names, self._env.objects):
+                if scene.bodies[name].movable:
+                    continue
+                d = fcl.distance(obj, env_obj, self._distance_request, fcl.DistanceResult())
+                if d <= MOUNT_TOLERANCE:  # FCL reports -1 for overlapping pairs
+                    out.add((link, name))
+        return out
+
+    def pairs(self) -> list[tuple[str, str]]:
+        """The named pairs checked (robot link or held object first), environment pairs first.
+
+        Another checker given exactly these pairs answers the same question (the benchmark's
+        PyBullet baseline does).
+        """
+        return list(dict.fromkeys(self._pair_names))
+
+    # -------------------------------------------------------------- broadphase
+
+    def _boxes(self, frames: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Moving parts' world transforms (N, M, 4, 4) and boxes: centres (N, M, 3), axes
+        (N, M, 3, 3), and AABB corners lo, hi laid out (3, N, M) so each axis is contiguous."""
+        mv = self._moving
+        carrier = frames[:, mv.frame]  # (N, M, 4, 4)
+        rot = carrier[..., :3, :3]
+        if self._moving_identity:  # the Panda's link geometry sits at the link frames
+            world, box_rot = carrier, rot
+        else:
+            world, box_rot = carrier @ mv.local, rot @ mv.rot
+        centre = np.einsum("nmij,mj->nmi", rot, mv.centre) + carrier[..., :3, 3]
+        extent = np.einsum("nmij,mj->inm", np.abs(box_rot), mv.half)
+        centre_t = centre.transpose(2, 0, 1)
+        return world, centre, box_rot, centre_t - extent, centre_t + extent
+
+    def _broadphase(self, frames: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """World transforms of the moving parts and the candidate (configuration, pair id) rows.
+
+        AABB overlap over every pair of every configuration first, then (when there are
+        enough survivors to pay for it) the oriented-box test on the survivors. Candidates
+        come sorted by configuration, environment pairs before self pairs.
+        """
+        world, centre, rot, lo, hi = self._boxes(frames)
+        env, mv = self._env, self._moving
+        # Environment pairs, dense over (configuration, moving part, environment part).
+        env_hit = (lo[0][:, :, None] <= env.hi[:, 0]) & (env.lo[:, 0] <= hi[0][:, :, None])
+        for x in (1, 2):
+            env_hit &= lo[x][:, :, None] <= env.hi[:, x]
+            env_hit &= env.lo[:, x] <= hi[x][:, :, None]
+        env_hit &= self._env_allowed
+        n_env, a, b = np.nonzero(env_hit)
+        k_env = self._env_id[a, b]
+        # Self pairs.
+        sa, sb = self._self_a, self._self_b
+        n_self, k_self = np.nonzero(((lo[:, :, sa] <= hi[:, :, sb]) & (lo[:, :, sb] <= hi[:, :, sa])).all(axis=0))
+        if len(n_env) + len(n_self) >= self.SAT_MIN_PAIRS:
+            keep = ~_separated(centre[n_env, a], rot[n_env, a], mv.half[a], env.centre[b], env.rot[b], env.half[b])
+            n_env, k_env = n_env[keep], k_env[keep]
+            a, b = sa[k_self], sb[k_self]
+            keep = ~_separated(centre[n_self, a], rot[n_self, a], mv.half[a], centre[n_self, b], rot[n_self, b], mv.half[b])
+            n_self, k_self = n_self[keep], k_self[keep]
+        if len(n_self) == 0:
+            return world, n_env, k_env
+        rows = np.concatenate([n_env, n_self])
+        order = np.argsort(rows, kind="stable")
+        return world, rows[order], np.concatenate([k_env, k_self + len(self._env_a)])[order]
+
+    # -------------------------------------------------------------- narrowphase
+
+    def _narrowphase(self, world: np.ndarray, ids: list[int], first_only: bool) -> list[int]:
+        """Pair ids (of ``ids``, in order) that FCL finds in contact for one configuration.
+
+        ``world`` is that configuration's (M, 4, 4) moving-part transforms; a part's FCL object
+        is moved there the first time a pair needs it.
+        """
+        rot, trans = world[:, :3, :3], world[:, :3, 3]
+        objects, env_objects, table = self._moving.objects, self._env.objects, self._table
+        posed = [False] * len(objects)
+        collide, request, result = fcl.collide, self._request, fcl.CollisionResult()
+        found = []
+        for k in ids:
+            a, b, b_env = table[k]
+            oa = objects[a]
+            if not posed[a]:
+                oa.setRotation(rot[a])
+                oa.setTranslation(trans[a])
+                posed[a] = True
+            if b_env:
+                ob = env_objects[b]
+            else:
+                ob = objects[b]
+                if not posed[b]:
+                    ob.setRotation(rot[b])
+                    ob.setTranslation(trans[b])
+                    posed[b] = True
+            if collide(oa, ob, request, result):
+                found.append(k)
+                if first_only:
+                    break
+                result = fcl.CollisionResult()  # the wrapper accumulates contacts into it
+        return found
+
+    def _single(self, q) -> tuple[np.ndarray, list[int]]:
+        """One configuration's moving-part transforms (M, 4, 4) and candidate pair ids.
+
+        The same AABB test as :meth:`_broadphase` on 2-D arrays: for a single q numpy's
+        per-call overhead, not arithmetic, is the cost, and this halves the calls. The
+        oriented-box test is skipped (below ``SAT_MIN_PAIRS`` it costs more than it saves).
+        """
+        frames = self.robot.fk_array(q)
+        mv, env = self._moving, self._env
+        carrier = frames[mv.frame]
+        rot = carrier[:, :3, :3]
+        if self._moving_identity:
+            world, box_rot = carrier, rot
+        else:
+            world, box_rot = carrier @ mv.local, rot @ mv.rot
+        centre = (rot @ mv.centre[:, :, None])[:, :, 0] + carrier[:, :3, 3]
+        extent = (np.abs(box_rot) @ mv.half[:, :, None])[:, :, 0]
+        lo, hi = centre - extent, centre + extent
+        env_hit = ((lo[:, None] <= env.hi) & (env.lo <= hi[:, None])).all(axis=2) & self._env_allowed
+        sa, sb = self._self_a, self._self_b
+        self_hit = ((lo[sa] <= hi[sb]) & (lo[sb] <= hi[sa])).all(axis=1)
+        ids = self._env_id[env_hit].tolist()  # row-major: the pair table's order
+        ids += (np.flatnonzero(self_hit) + len(self._env_a)).tolist()
+        return world, ids
+
+    def _contact(self, pair: int) -> Contact:
+        return Contact(*self._pair_names[pair])
+
+    # -------------------------------------------------------------- queries
+
+    def check(self, q) -> Contact | None:
+        """The first contact found at configuration ``q``, or None when it is collision-free."""
+        world, ids = self._single(q)
+        found = self._narrowphase(world, ids, first_only=True)
+        return self._contact(found[0]) if found else None
+
+    def contacts(self, q) -> list[Contact]:
+        """Every pair in contact at ``q`` (one entry per named pair)."""
+        world, ids = self._single(q)
+        pairs = dict.fromkeys(self._pair_names[k] for k in self._narrowphase(world, ids, first_only=False))
+        return [Contact(a, b) for a, b in pairs]
+
+    def valid(self, q) -> bool:
+        """True when ``q`` is collision-free."""
+        return self.check(q) is None
+
+    def check_batch(self, Q: np.ndarray) -> np.ndarray:
+        """(N,) booleans, True where the configuration is collision-free (one ``fk_batch`` call)."""
+        Q = np.asarray(Q, dtype=float).reshape(-1, len(self.robot.arm_joints))
+        free = np.ones(len(Q), dtype=bool)
+        if len(Q) == 0:
+            return free
+        world, rows, ids = self._broadphase(self.robot.fk_batch(Q))
+        if len(rows) == 0:
+            return free
+        starts = np.flatnonzero(np.r_[True, rows[1:] != rows[:-1]])
+        ends = np.r_[starts[1:], len(rows)]
+        id_list = ids.tolist()
+        for n, s, e in zip(rows[starts].tolist(), starts.tolist(), ends.tolist()):
+            free[n] = not self._narrowphase(world[n], id_list[s:e], first_only=True)
+        return free
+
+    def distance(self, q) -> float:
+        """Minimum distance (m) of the robot and held object to the environment; 0.0 in contact.
+
+        Pairs are visited in order of their AABB gap (a lower bound on their distance); the
+        search stops once that bound reaches the best distance found.
+        """
+        q = np.asarray(q, dtype=float).reshape(1, len(self.robot.arm_joints))
+        world, _, _, lo, hi = self._boxes(self.robot.fk_batch(q))
+        world, lo, hi = world[0], lo[:, 0].T, hi[:, 0].T
+        ea, eb, env = self._env_a, self._env_b, self._env
+        if len(ea) == 0:
+            return math.inf
+        gap = np.maximum(0.0, np.maximum(env.lo[eb] - hi[ea], lo[ea] - env.hi[eb]))
+        bound = np.linalg.norm(gap, axis=1)
+        objects, posed = self._moving.objects, set()
+        best = math.inf
+        for k in np.argsort(bound, kind="stable").tolist():
+            if bound[k] >= best:
+                break
+            a, b = int(ea[k]), int(eb[k])
+            if a not in posed:
+                objects[a].setRotation(world[a, :3, :3])
+                objects[a].setTranslation(world[a, :3, 3])
+                posed.add(a)
+            d = fcl.distance(objects[a], env.objects[b], self._distance_request, fcl.DistanceResult())
+            if d <= 0:  # FCL gives -1 for overlapping pairs
+                return 0.0
+            best = min(best, d)
+        return best
+
+    def body_contacts(self, name: str) -> list[str]:
+        """Scene bodies that body ``name`` interpenetrates (touching within 1e-4 m is not contact).
+
+        The environment's FCL manager finds candidates (bodies whose parts collide with the
+        body's); :func:`tamp.geometry.shapes.penetration` then discounts mere touching. The held
+        body is tested at its pose at the scene's ``robot.q``; it is not part of the
+        environment, so it is never in another body's answer.
+        """
+        assert self.scene is not None
+        scene = self.scene
+        if name not in scene.bodies:
+            raise TampError(f"no body {name!r} in the scene")
+        if scene.held is not None and name == scene.held.body:
+            world = self.robot.tcp(scene.robot.q) @ scene.held.hand_to_object.matrix()
+            objects = body_objects(scene.bodies[name], world)
+        else:
+            objects = [self._env.objects[i] for i in self._env.parts[name]]
+        candidates: set[str] = set()
+        request = fcl.CollisionRequest(num_max_contacts=1, enable_contact=True)
+
+        def collect(o1, o2, _data) -> bool:
+            result = fcl.CollisionResult()
+            if fcl.collide(o1, o2, request, result):
+                for contact in result.contacts:
+                    for geom in (contact.o1, contact.o2):
+                        owner = self._env.by_geometry.get(id(geom))
+                        if owner is not None and owner != name:
+                            candidates.add(owner)
+            return False  # keep going: every candidate is wanted
+
+        for obj in objects:
+            self._env.manager.collide(obj, fcl.CollisionData(), collect)
+        env = self._env
+        return sorted(o for o in candidates if penetration(objects, [env.objects[i] for i in env.parts[o]], TOUCH_TOLERANCE))

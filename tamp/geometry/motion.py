@@ -1,0 +1,486 @@
+"""Joint-space motion planning with OMPL, and straight-line Cartesian segments.
+
+The planner knows nothing about robots or scenes: it takes a validity callable
+``valid(q) -> bool`` over joint vectors (plus, optionally, ``valid_batch(Q) -> bool
+array`` and ``explain(q) -> str | None`` for failure messages), so any checker plugs in
+(``tamp.geometry.collision.CollisionWorld`` in practice, a synthetic box in the tests).
+
+:func:`plan_motion` follows OMPL's separation of concerns, all of it in
+:func:`_ompl_solve`, the only function here that touches OMPL:
+
+* state space -- ``RealVectorStateSpace(dof)`` bounded by the joint limits;
+* validity checker -- the callable, with OMPL's motion-checking resolution set so that
+  edge checks are ``resolution`` rad apart (as a fraction of the space's extent);
+* problem definition -- start and goal states (through ``SimpleSetup``);
+* planner -- any class of ``ompl.geometric`` chosen by name (``RRTConnect`` by default).
+
+Before OMPL is asked, the start and goal are checked (so a failure names what collides)
+and the joint-space straight line is tried, in one ``valid_batch`` call when given: in a
+tabletop scene most queries between nearby poses are free, and a straight line is both
+the fastest answer and the shortest path.
+
+OMPL 2 (nanobind bindings) specifics, found out on ompl 2.0.1:
+
+* Leak warnings. nanobind prints "nanobind: leaked N instances!" at interpreter exit
+  for every OMPL object still alive then. The bindings expose no switch to turn that
+  off (no ``set_leak_warnings`` in any ``ompl`` submodule; nanobind's switch is C++-only
+  and lives in the extension's own internals). So :func:`_ompl_solve` owns every OMPL
+  object it makes and returns only numpy arrays and strings: once it returns, nothing
+  of OMPL is alive and nothing is reported. If the validity callable raises, the
+  frames in the traceback are cleared before the exception propagates, since they
+  would otherwise keep the OMPL objects alive until exit.
+* Seeding. ``ompl.util.RNG.setSeed`` re-seeds OMPL's global seed generator, from which
+  every RNG constructed afterwards (the planner's samplers, the path simplifier) draws
+  its seed. The call works at any time, even after RNGs exist, although OMPL then logs
+  a misleading "Random number generation already started" error: we mute the log around
+  the call. Because every OMPL object here is built afresh after the seed is set, the
+  same seed gives the same path, within one process and across processes. There is
+  no per-planner seed in the bindings. The limits: planners that stop at their first
+  solution and run on one thread are deterministic (RRTConnect, RRT, KPIECE1,
+  BKPIECE1, LBKPIECE1, FMT, BFMT, ...); anytime planners (RRTstar, BITstar, AORRTC,
+  ...) refine until the time limit, so how far they get depends on the machine's
+  speed; PRM grows its roadmap while a second thread checks for a solution, so its
+  path depends on thread timing. ``seed=None`` leaves OMPL's seed generator as it is.
+* OMPL's console output is set to warnings and errors only when this module is
+  imported (``ompl.util.setLogLevel(LOG_WARN)``).
+* Python callables cannot be used as planner termination conditions: PRM evaluates
+  the condition on a helper thread while ``solve`` holds the GIL, which deadlocks. Time
+  limits go to OMPL as plain seconds.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+import traceback
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Any, Callable, Sequence
+
+import numpy as np
+from ompl import base as ob
+from ompl import geometric as og
+from ompl import util as ou
+
+from tamp.errors import TampError
+
+Validity = Callable[[np.ndarray], bool]
+BatchValidity = Callable[[np.ndarray], np.ndarray]
+Explain = Callable[[np.ndarray], "str | None"]
+
+# OMPL logs every solve at INFO level ("RRTConnect: Created 42 states ..."): users see
+# warnings and errors only.
+ou.setLogLevel(ou.LOG_WARN)
+
+#: Cartesian segments: largest allowed distance of a waypoint's tcp from the line (m),
+#: and of its orientation from the interpolated one (rad).
+CARTESIAN_POSITION_TOLERANCE = 0.005
+CARTESIAN_ANGLE_TOLERANCE = 0.05
+
+
+@dataclass
+class MotionResult:
+    """The outcome of a motion query.
+
+    ``path`` is K x dof with the start and goal included and consecutive waypoints at
+    most ``resolution`` rad apart in every joint; every waypoint was checked valid.
+    ``status`` is one of "solved", "start-invalid", "goal-invalid", "no-path", "timeout"
+    (Cartesian segments: "solved", "start-invalid", "blocked", "ik-failed",
+    "deviation", "joint-jump"), and ``reason`` says why in words. ``straight_line`` is
+    true when the joint-space straight line was free and no sampling planner ran.
+    ``length`` is the joint-space (Euclidean) length of ``path``, 0 without a path.
+    """
+
+    path: np.ndarray | None
+    status: str
+    reason: str
+    planner: str
+    seconds: float
+    length: float = 0.0
+    straight_line: bool = False
+
+    @property
+    def solved(self) -> bool:
+        return self.status == "solved"
+
+    def __bool__(self) -> bool:
+        return self.solved
+
+
+# ---------------------------------------------------------------------- helpers
+
+
+def path_length(path: np.ndarray) -> float:
+    """Joint-space length: the sum of the Euclidean lengths of the segments."""
+    if path is None or len(path) < 2:
+        return 0.0
+    return float(np.linalg.norm(np.diff(path, axis=0), axis=1).sum())
+
+
+def interpolate(waypoints: np.ndarray, resolution: float) -> np.ndarray:
+    """Subdivide each segment into ``ceil(euclidean length / resolution)`` equal steps.
+
+    This is the count OMPL's discrete motion validator uses to check an edge at the
+    same resolution, so the interpolated waypoints are the very states OMPL checked;
+    and since no joint moves more than the Euclidean step, no joint moves more than
+    ``resolution`` between consecutive waypoints.
+    """
+    waypoints = np.asarray(waypoints, dtype=float)
+    pieces = [waypoints[:1]]
+    for a, b in zip(waypoints[:-1], waypoints[1:]):
+        n = max(1, math.ceil(float(np.linalg.norm(b - a)) / resolution - 1e-9))
+        t = np.arange(1, n + 1, dtype=float)[:, None] / n
+        pieces.append(a + t * (b - a))
+    return np.concatenate(pieces)
+
+
+def _all_valid(path: np.ndarray, valid: Validity, valid_batch: BatchValidity | None) -> np.ndarray:
+    """Validity of every row, in one batch call when a batch checker is given."""
+    if valid_batch is not None:
+        return np.asarray(valid_batch(path), dtype=bool).reshape(len(path))
+    return np.fromiter((bool(valid(q)) for q in path), dtype=bool, count=len(path))
+
+
+def _describe(what: str, q: np.ndarray, lower: np.ndarray, upper: np.ndarray, explain: Explain | None) -> str:
+    """Why ``q`` is rejected: the joint limit it breaks, or the contact ``explain`` names."""
+    low = np.flatnonzero(q < lower)
+    high = np.flatnonzero(q > upper)
+    if low.size or high.size:
+        j = int(low[0]) if low.size else int(high[0])
+        rel, bound = ("<", lower[j]) if low.size else (">", upper[j])
+        return f"{what} configuration outside the joint limits: joint {j} = {q[j]:.4f} {rel} {bound:.4f}"
+    detail = explain(q) if explain is not None else None
+    return f"{what} configuration in collision: {detail}" if detail else f"{what} configuration is invalid"
+
+
+def _in_limits(q: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> bool:
+    return bool(np.all(q >= lower) and np.all(q <= upper))
+
+
+# ---------------------------------------------------------------------- OMPL
+
+
+@lru_cache(maxsize=1)
+def available_planners() -> tuple[str, ...]:
+    """Names of the geometric planners the installed OMPL bindings provide."""
+    return tuple(
+        sorted(
+            name
+            for name in dir(og)
+            if isinstance(getattr(og, name), type) and issubclass(getattr(og, name), ob.Planner)
+        )
+    )
+
+
+def _planner_class(name: str) -> Any:
+    if name not in available_planners():
+        raise TampError(f"unknown motion planner {name!r}; available: {', '.join(available_planners())}")
+    return getattr(og, name)
+
+
+def _seed_ompl(seed: int) -> None:
+    """Re-seed OMPL's global seed generator (see the module docstring).
+
+    OMPL rejects 0 and logs an error when RNGs already exist although the new seed does
+    take effect; the log is muted for this call only.
+    """
+    level = ou.getLogLevel()
+    ou.setLogLevel(ou.LOG_NONE)
+    try:
+        ou.RNG.setSeed(int(seed) % 4_294_967_295 + 1)  # 1 .. 2**32 - 1
+    finally:
+        ou.setLogLevel(level)
+
+
+def _ompl_solve(
+    valid: Validity,
+    start: np.ndarray,
+    goal: np.ndarray,
+    lower: np.ndarray,
+    upper: np.ndarray,
+    planner: str,
+    time_limit: float,
+    resolution: float,
+    seed: int | None,
+    simplify: bool,
+) -> tuple[np.ndarray | None, str]:
+    """Plan with OMPL; return the (simplified, not yet interpolated) waypoints and the
+    planner's status string. Every OMPL object lives and dies inside this call."""
+    planner_cls = _planner_class(planner)
+    if seed is not None:
+        _seed_ompl(seed)  # before any OMPL object that owns an RNG is made
+    dof = len(start)
+
+    # State space: the joint box.
+    space = ob.RealVectorStateSpace(dof)
+    bounds = ob.RealVectorBounds(dof)
+    for j in range(dof):
+        bounds.setLow(j, float(lower[j]))
+        bounds.setHigh(j, float(upper[j]))
+    space.setBounds(bounds)
+
+    # Validity checker: OMPL hands us a state; the user's callable gets a numpy vector.
+    def check(state: Any) -> bool:
+        q = np.fromiter((state[j] for j in range(dof)), dtype=float, count=dof)
+        del state  # a traceback through this frame must not keep an OMPL object alive
+        return bool(valid(q))
+
+    setup = og.SimpleSetup(space)
+    setup.setStateValidityChecker(check)
+    si = setup.getSpaceInformation()
+    # Edges are checked every `resolution` rad (Euclidean), OMPL's resolution being a
+    # fraction of the space's maximum extent.
+    si.setStateValidityCheckingResolution(resolution / space.getMaximumExtent())
+
+    # Problem definition: start and goal.
+    s, g = space.allocState(), space.allocState()
+    for j in range(dof):
+        s[j] = float(start[j])
+        g[j] = float(goal[j])
+    setup.setStartAndGoalStates(s, g)
+
+    # Planner, made last: its RNG seeds come from the generator seeded above.
+    setup.setPlanner(planner_cls(si))
+    status = setup.solve(float(time_limit))
+    status_text = str(status)
+    if not setup.haveExactSolutionPath():
+        return None, status_text
+    path = setup.getSolutionPath()
+    if simplify:
+        # Shortcutting with a fixed number of steps (not a time budget) keeps the
+        # result deterministic; reduceVertices removes detours, collapseCloseVertices
+        # the clusters RRT leaves near the tree roots.
+        simplifier = og.PathSimplifier(si)
+        simplifier.reduceVertices(path)
+        simplifier.collapseCloseVertices(path)
+        simplifier.partialShortcutPath(path)
+        simplifier.reduceVertices(path)
+    waypoints = np.array([[st[j] for j in range(dof)] for st in path.getStates()], dtype=float)
+    return waypoints, status_text
+
+
+# ---------------------------------------------------------------------- planning
+
+
+def plan_motion(
+    valid: Validity,
+    start: Sequence[float] | np.ndarray,
+    goal: Sequence[float] | np.ndarray,
+    lower: Sequence[float] | np.ndarray,
+    upper: Sequence[float] | np.ndarray,
+    *,
+    planner: str = "RRTConnect",
+    time_limit: float = 1.0,
+    resolution: float = 0.05,
+    seed: int | None = None,
+    simplify: bool = True,
+    explain: Explain | None = None,
+    valid_batch: BatchValidity | None = None,
+) -> MotionResult:
+    """Plan a collision-free joint-space path from ``start`` to ``goal``.
+
+    ``valid(q)`` decides a single configuration; ``valid_batch(Q)`` (optional) decides
+    the rows of a K x dof array in one call and is used for the straight line and the
+    final re-check; ``explain(q)`` (optional) names what a rejected start or goal
+    touches. ``planner`` is the name of an ``ompl.geometric`` planner (see
+    :func:`available_planners`; an unknown name raises :class:`tamp.TampError`).
+    ``resolution`` (rad) is both the edge-checking resolution and the largest joint
+    step between returned waypoints. ``seed`` makes the sampling reproducible (see the
+    module docstring for which planners honour it fully).
+    """
+    t0 = time.perf_counter()
+    start_q = np.asarray(start, dtype=float).reshape(-1)
+    goal_q = np.asarray(goal, dtype=float).reshape(-1)
+    lo = np.asarray(lower, dtype=float).reshape(-1)
+    hi = np.asarray(upper, dtype=float).reshape(-1)
+    dof = len(start_q)
+    if not (len(goal_q) == len(lo) == len(hi) == dof):
+        raise ValueError(f"start, goal, lower and upper must have one length, got {dof}, {len(goal_q)}, {len(lo)}, {len(hi)}")
+    if resolution <= 0:
+        raise ValueError(f"resolution must be positive, got {resolution}")
+    _planner_class(planner)  # an unknown name is an error even when no planner runs
+
+    def result(path: np.ndarray | None, status: str, reason: str, straight: bool = False) -> MotionResult:
+        return MotionResult(path, status, reason, planner, time.perf_counter() - t0, path_length(path), straight)
+
+    if not (_in_limits(start_q, lo, hi) and valid(start_q)):
+        return result(None, "start-invalid", _describe("start", start_q, lo, hi, explain))
+    if not (_in_limits(goal_q, lo, hi) and valid(goal_q)):
+        return result(None, "goal-invalid", _describe("goal", goal_q, lo, hi, explain))
+
+    line = interpolate(np.stack([start_q, goal_q]), resolution)
+    if _all_valid(line, valid, valid_batch).all():
+        return result(line, "solved", "straight line is free", straight=True)
+
+    # A sampling planner. The re-check after interpolation only fails if `valid` is not
+    # a pure function or rounding moved a state across an obstacle's surface; then try
+    # once more at a finer checking resolution within the time left.
+    check_resolution = resolution
+    for _attempt in range(2):
+        remaining = time_limit - (time.perf_counter() - t0)
+        if remaining <= 0:
+            break
+        try:
+            waypoints, status_text = _ompl_solve(
+                valid, start_q, goal_q, lo, hi, planner, remaining, check_resolution, seed, simplify
+            )
+        except BaseException as exc:
+            # The traceback's frames hold the OMPL objects; free them now, not at exit.
+            traceback.clear_frames(exc.__traceback__)
+            raise
+        if waypoints is None:
+            if "timeout" in status_text.lower() or "approximate" in status_text.lower():
+                return result(None, "timeout", f"no path within {time_limit:g} s ({planner})")
+            return result(None, "no-path", f"{planner} found no path ({status_text.lower()})")
+        # OMPL's path ends at the goal up to rounding: pin the ends exactly.
+        waypoints[0], waypoints[-1] = start_q, goal_q
+        path = interpolate(waypoints, resolution)
+        ok = _all_valid(path, valid, valid_batch)
+        if ok.all():
+            return result(path, "solved", f"{planner} path with {len(waypoints)} vertices")
+        check_resolution /= 2
+    return result(None, "no-path", f"no path within {time_limit:g} s ({planner}): the path found had invalid interpolated waypoints")
+
+
+# ---------------------------------------------------------------------- Cartesian
+
+
+def _rotation_log(r: np.ndarray) -> np.ndarray:
+    """Axis-angle vector of a 3x3 rotation (the inverse of Rodrigues' formula)."""
+    cos = np.clip((np.trace(r) - 1.0) / 2.0, -1.0, 1.0)
+    angle = math.acos(cos)
+    w = np.array([r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]])
+    if angle < 1e-9:
+        return 0.5 * w
+    if math.pi - angle < 1e-6:
+        # Near pi the antisymmetric part vanishes; R = 2 k k^T - I there, so any column
+        # of (R + I) / 2 is the axis k scaled by one of its components: take the largest.
+        kk = (r + np.eye(3)) / 2.0
+        col = kk[:, int(np.argmax(np.diag(kk)))]
+        return angle * col / np.linalg.norm(col)
+    return angle / (2.0 * math.sin(angle)) * w
+
+
+def _rotation_exp(w: np.ndarray) -> np.ndarray:
+    """3x3 rotation of an axis-angle vector (Rodrigues' formula)."""
+    angle = float(np.linalg.norm(w))
+    if angle < 1e-12:
+        return np.eye(3)
+    k = w / angle
+    kx = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    return np.eye(3) + math.sin(angle) * kx + (1 - math.cos(angle)) * kx @ kx
+
+
+def _pose_error(target: np.ndarray, current: np.ndarray) -> np.ndarray:
+    """6-vector (position; rotation) from ``current`` to ``target``, in the world frame."""
+    return np.concatenate([target[:3, 3] - current[:3, 3], _rotation_log(target[:3, :3] @ current[:3, :3].T)])
+
+
+def _dls_ik(
+    robot: Any, q: np.ndarray, target: np.ndarray, lower: np.ndarray, upper: np.ndarray, *, iterations: int = 30, damping: float = 0.02
+) -> tuple[np.ndarray, float, float]:
+    """Damped least squares from ``q`` towards ``target``; returns (q, position error,
+    angle error). Used with a nearby seed, it follows the line without jumping to
+    another IK branch, which a global IK solver might."""
+    for _ in range(iterations):
+        err = _pose_error(target, robot.tcp(q))
+        pos_err, ang_err = float(np.linalg.norm(err[:3])), float(np.linalg.norm(err[3:]))
+        if pos_err < 1e-4 and ang_err < 1e-3:
+            break
+        jac = np.asarray(robot.jacobian(q), dtype=float)
+        dq = jac.T @ np.linalg.solve(jac @ jac.T + damping**2 * np.eye(6), err)
+        q = np.clip(q + dq, lower, upper)
+    err = _pose_error(target, robot.tcp(q))
+    return q, float(np.linalg.norm(err[:3])), float(np.linalg.norm(err[3:]))
+
+
+def cartesian_path(
+    robot: Any,
+    start_q: Sequence[float] | np.ndarray,
+    target_tcp: np.ndarray,
+    valid: Validity,
+    *,
+    step: float = 0.01,
+    max_joint_step: float = 0.05,
+    explain: Explain | None = None,
+) -> MotionResult:
+    """Move the tcp along the straight line from its pose at ``start_q`` to ``target_tcp``.
+
+    The tcp position moves linearly and its orientation along the geodesic, in steps of
+    at most ``step`` m (and 0.05 rad); each step is solved by damped least squares from
+    the previous configuration using ``robot.jacobian`` (6 x dof, linear over angular
+    velocity, world frame) and ``robot.tcp``. A step whose joints would move more than
+    ``max_joint_step`` is halved (down to 1/16), so the returned waypoints honour it.
+    Every waypoint is checked for validity, for its tcp staying within 5 mm (and 0.05
+    rad) of the line, and for joint limits. ``robot`` needs ``lower``, ``upper``,
+    ``tcp(q) -> 4x4`` and ``jacobian(q)``.
+    """
+    t0 = time.perf_counter()
+    name = "cartesian"
+    q = np.asarray(start_q, dtype=float).reshape(-1).copy()
+    lower = np.asarray(robot.lower, dtype=float)
+    upper = np.asarray(robot.upper, dtype=float)
+    target = np.asarray(target_tcp, dtype=float)
+
+    def result(path: np.ndarray | None, status: str, reason: str) -> MotionResult:
+        return MotionResult(path, status, reason, name, time.perf_counter() - t0, path_length(path), False)
+
+    def where(s: float) -> str:
+        return f"{100 * s:.0f}%"
+
+    if not (_in_limits(q, lower, upper) and valid(q)):
+        return result(None, "start-invalid", _describe("start", q, lower, upper, explain))
+
+    begin = np.asarray(robot.tcp(q), dtype=float)
+    p0, p1 = begin[:3, 3], target[:3, 3]
+    r0 = begin[:3, :3]
+    rot = _rotation_log(target[:3, :3] @ r0.T)  # total rotation, world frame
+    distance = float(np.linalg.norm(p1 - p0))
+    n = max(1, math.ceil(max(distance / step, float(np.linalg.norm(rot)) / 0.05) - 1e-9))
+
+    def pose_at(s: float) -> np.ndarray:
+        t = np.eye(4)
+        t[:3, :3] = _rotation_exp(s * rot) @ r0
+        t[:3, 3] = p0 + s * (p1 - p0)
+        return t
+
+    def deviation(qk: np.ndarray, s: float) -> tuple[float, float]:
+        """Distance of the tcp from the segment p0-p1, and angle from the pose at s."""
+        tk = np.asarray(robot.tcp(qk), dtype=float)
+        p = tk[:3, 3]
+        u = float(np.clip(np.dot(p - p0, p1 - p0) / max(distance**2, 1e-18), 0.0, 1.0))
+        off = float(np.linalg.norm(p - (p0 + u * (p1 - p0))))
+        ang = float(np.linalg.norm(_rotation_log(pose_at(s)[:3, :3] @ tk[:3, :3].T)))
+        return off, ang
+
+    path = [q.copy()]
+    s, ds = 0.0, 1.0 / n
+    while s < 1.0 - 1e-12:
+        s_next = min(1.0, s + ds)
+        q_next, pos_err, ang_err = _dls_ik(robot, q, pose_at(s_next), lower, upper)
+        jump = float(np.max(np.abs(q_next - q)))
+        if pos_err > 1e-3 or ang_err > 1e-2 or jump > max_joint_step:
+            if ds > 1.0 / (16 * n):  # a smaller step may stay on the branch
+                ds /= 2
+                continue
+            if pos_err > 1e-3 or ang_err > 1e-2:
+                return result(
+                    None, "ik-failed", f"IK diverged at {where(s_next)} of the Cartesian path (tcp error {1000 * pos_err:.1f} mm, {ang_err:.3f} rad)"
+                )
+            return result(
+                None,
+                "joint-jump",
+                f"Cartesian path needs a joint jump of {jump:.3f} rad (> {max_joint_step:g}) at {where(s_next)}, near a singularity or joint limit",
+            )
+        off, ang = deviation(q_next, s_next)
+        if off > CARTESIAN_POSITION_TOLERANCE or ang > CARTESIAN_ANGLE_TOLERANCE:
+            return result(
+                None, "deviation", f"Cartesian path leaves the line at {where(s_next)}: tcp {1000 * off:.1f} mm, {ang:.3f} rad off"
+            )
+        if not valid(q_next):
+            detail = explain(q_next) if explain is not None else None
+            return result(None, "blocked", f"Cartesian path blocked at {where(s_next)}" + (f": {detail}" if detail else ""))
+        path.append(q_next)
+        q, s = q_next, s_next
+        ds = min(1.0 / n, ds * 2)  # grow back after a hard stretch
+    return result(np.array(path), "solved", f"Cartesian path of {distance * 100:.1f} cm in {len(path) - 1} steps")

@@ -1,0 +1,1 @@
+"""Simulation with PyBullet: scenes as PyBullet worlds, replay, rendering."""

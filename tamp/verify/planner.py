@@ -1,0 +1,92 @@
+"""Task and motion planning: symbolic candidates, geometric verification, the first feasible plan.
+
+Candidates come from the plan enumerator in breadth-first (nondecreasing length) order,
+after the symbolic planner's own plan. Loops are allowed: a skill whose effect is purely
+geometric (pulling a box into reach) leaves the symbolic state as it was. A plan whose verification
+fails at step k proves its prefix of k+1 steps infeasible (within the sampling budget),
+so every later candidate with that prefix is skipped without a look.
+"""
+
+from __future__ import annotations
+
+import itertools
+import time
+from typing import Iterable
+
+from tamp.model import Problem
+from tamp.plan import Plan, Step
+from tamp.planning import enumerate_plans
+from tamp.verify.context import GeometryContext, VerifyOptions
+from tamp.verify.replay import replay_data
+from tamp.verify.verifier import PrefixCache, Verification, verify
+
+
+def plan_with_geometry(
+    problem: Problem,
+    symbolic: Plan,
+    *,
+    seed: int | None = 0,
+    time_limit: float = 30.0,
+    max_candidates: int | None = None,
+    max_length: int | None = None,
+    options: VerifyOptions | None = None,
+) -> Plan:
+    """The shortest (in enumeration order) symbolic plan that passes geometric verification."""
+    start = time.perf_counter()
+    scene = problem.initial_scene
+    options = options or VerifyOptions()
+    options.time_limit = time_limit
+    ctx = GeometryContext(scene, options, seed)
+    if not symbolic.solved:
+        return _with_geometry_stats(symbolic, ctx, 0, start, None)
+    cache: PrefixCache = {}
+    dead: set[tuple[Step, ...]] = set()
+    tried = 0
+    last: Verification | None = None
+    limit = max_length if max_length is not None else len(symbolic) + 6
+    candidates: Iterable[list[Step]] = itertools.chain(
+        [symbolic.steps], enumerate_plans(problem, max_length=limit, allow_loops=True, time_limit=time_limit)
+    )
+    seen: set[tuple[Step, ...]] = set()
+    for steps in candidates:
+        key = tuple(steps)
+        if key in seen or any(key[:k] in dead for k in range(1, len(key) + 1)):
+            continue
+        seen.add(key)
+        if time.perf_counter() - start > time_limit or (max_candidates is not None and tried >= max_candidates):
+            break
+        tried += 1
+        last = verify(ctx, scene, steps, cache)
+        if last.ok:
+            plan = Plan(list(steps), symbolic.planner, True, "solved", "", dict(symbolic.stats))
+            plan.geometry = replay_data(ctx, last)
+            return _with_geometry_stats(plan, ctx, tried, start, last)
+        if last.reason.startswith("verification budget"):
+            break
+        dead.add(key[: last.failed_step + 1])
+    reason = "no symbolic plan passed geometric verification"
+    if last is not None:
+        reason += f" ({tried} tried; the last failed at {last.message()})"
+    elapsed = time.perf_counter() - start
+    if elapsed > time_limit:
+        reason += f"; time limit of {time_limit:g} s reached"
+    failed = Plan([], symbolic.planner, False, "geometry-failed", reason, dict(symbolic.stats))
+    return _with_geometry_stats(failed, ctx, tried, start, last)
+
+
+def _with_geometry_stats(plan: Plan, ctx: GeometryContext, tried: int, start: float, last) -> Plan:
+    plan.stats["geometry"] = {
+        "candidates_verified": tried,
+        "seconds": round(time.perf_counter() - start, 4),
+        "samples": ctx.stats.samples,
+        "ik_calls": ctx.stats.ik_calls,
+        "motion_plans": ctx.stats.motion_plans,
+        "cartesian_paths": ctx.stats.cartesian_paths,
+    }
+    if last is not None and not last.ok:
+        plan.stats["geometry"]["last_failure"] = {
+            "step": last.failed_step + 1,
+            "skill": last.skill,
+            "reason": last.reason,
+        }
+    return plan

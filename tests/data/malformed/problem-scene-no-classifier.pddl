@@ -1,0 +1,9 @@
+; expect: 5:3: predicate holding has no geometric classifier
+(define (problem p)
+  (:domain corpus)
+  (:objects a b)
+  (:scene
+    (fixed table :box (1 1 0.04) :pose (0.4 0 -0.02))
+    (movable a :box (0.05 0.05 0.05) :pose (0.4 0 0.025))
+    (movable b :box (0.05 0.05 0.05) :pose (0.3 0.2 0.025)))
+  (:goal (holding a)))

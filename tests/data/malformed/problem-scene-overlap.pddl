@@ -1,0 +1,10 @@
+; expect: 9:14: body b overlaps body a: the pose of b is inside a
+; domain: _scene_domain.pddl
+(define (problem p)
+  (:domain scene-corpus)
+  (:objects a b - block)
+  (:scene
+    (fixed table :box (1 1 0.04) :pose (0.4 0 -0.02))
+    (movable a :box (0.05 0.05 0.05) :pose (0.4 0 0.025))
+    (movable b :box (0.05 0.05 0.05) :pose (0.42 0.01 0.03)))
+  (:goal (on a b)))

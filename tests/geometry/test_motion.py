@@ -1,0 +1,271 @@
+"""Motion planning: OMPL behind a validity callable, the straight-line shortcut, failure
+statuses, seeding, and Cartesian segments. Real OMPL throughout; the synthetic checks are
+axis-aligned boxes in a 7-D joint space, so the ground truth is exact."""
+
+from __future__ import annotations
+
+import hashlib
+import math
+import os
+import subprocess
+import sys
+import textwrap
+
+import numpy as np
+import pytest
+
+from tamp import TampError
+from tamp.geometry.motion import MotionResult, available_planners, cartesian_path, interpolate, plan_motion
+
+DOF = 7
+LOWER = np.full(DOF, -math.pi)
+UPPER = np.full(DOF, math.pi)
+START = np.array([-1.5, 0, 0, 0, 0, 0, 0], dtype=float)
+GOAL = np.array([1.5, 0, 0, 0, 0, 0, 0], dtype=float)
+
+
+def box_valid(q: np.ndarray) -> bool:
+    """Free unless inside a wall |q0| < 0.5 that spans |qi| < 2 in the other joints, so
+    the straight line from START to GOAL is blocked and a detour exists."""
+    q = np.asarray(q)
+    return not (abs(q[0]) < 0.5 and bool(np.all(np.abs(q[1:]) < 2.0)))
+
+
+def box_valid_batch(Q: np.ndarray) -> np.ndarray:
+    Q = np.asarray(Q)
+    return ~((np.abs(Q[:, 0]) < 0.5) & np.all(np.abs(Q[:, 1:]) < 2.0, axis=1))
+
+
+def assert_good_path(result: MotionResult, start: np.ndarray, goal: np.ndarray, valid, resolution: float = 0.05) -> None:
+    assert result.status == "solved", result.reason
+    path = result.path
+    assert path is not None and path.shape[1] == DOF and len(path) >= 2
+    np.testing.assert_array_equal(path[0], start)
+    np.testing.assert_array_equal(path[-1], goal)
+    assert np.abs(np.diff(path, axis=0)).max() <= resolution + 1e-12
+    assert all(valid(q) for q in path)
+    assert np.all(path >= LOWER) and np.all(path <= UPPER)
+    assert result.length == pytest.approx(float(np.linalg.norm(np.diff(path, axis=0), axis=1).sum()))
+
+
+# ---------------------------------------------------------------------- planning
+
+
+def test_rrtconnect_goes_around_a_box():
+    result = plan_motion(box_valid, START, GOAL, LOWER, UPPER, seed=1, valid_batch=box_valid_batch)
+    assert_good_path(result, START, GOAL, box_valid)
+    assert not result.straight_line
+    assert result.planner == "RRTConnect"
+    assert result.length > np.linalg.norm(GOAL - START)  # a detour
+    # Some waypoint leaves the wall's cross-section in a joint other than q0.
+    assert np.abs(result.path[:, 1:]).max() >= 2.0
+
+
+def test_without_batch_checker_and_without_simplification():
+    result = plan_motion(box_valid, START, GOAL, LOWER, UPPER, seed=2, simplify=False)
+    assert_good_path(result, START, GOAL, box_valid)
+    simplified = plan_motion(box_valid, START, GOAL, LOWER, UPPER, seed=2)
+    assert simplified.length <= result.length + 1e-9
+
+
+@pytest.mark.parametrize("resolution", [0.02, 0.1])
+def test_resolution_is_respected(resolution):
+    result = plan_motion(box_valid, START, GOAL, LOWER, UPPER, seed=3, resolution=resolution)
+    assert_good_path(result, START, GOAL, box_valid, resolution)
+
+
+def test_straight_line_when_free_is_checked_in_one_batch_call():
+    calls = {"valid": 0, "batch": 0, "rows": 0}
+
+    def valid(q):
+        calls["valid"] += 1
+        return True
+
+    def valid_batch(Q):
+        calls["batch"] += 1
+        calls["rows"] += len(Q)
+        return np.ones(len(Q), dtype=bool)
+
+    start, goal = np.zeros(DOF), np.full(DOF, 0.3)
+    result = plan_motion(valid, start, goal, LOWER, UPPER, valid_batch=valid_batch)
+    assert calls["batch"] == 1 and calls["rows"] == len(result.path)
+    assert calls["valid"] == 2  # start and goal only
+    assert_good_path(result, start, goal, valid)
+    assert result.straight_line
+    assert result.length == pytest.approx(np.linalg.norm(goal - start))
+    # The straight line's waypoints are evenly spaced on the segment.
+    assert len(result.path) == math.ceil(np.linalg.norm(goal - start) / 0.05) + 1
+
+
+def test_interpolate_keeps_vertices_and_step():
+    waypoints = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 0.33]])
+    path = interpolate(waypoints, 0.1)
+    for w in waypoints:
+        assert np.any(np.all(np.isclose(path, w), axis=1))
+    assert np.linalg.norm(np.diff(path, axis=0), axis=1).max() <= 0.1 + 1e-12
+    assert len(path) == 1 + 10 + 4
+
+
+# ---------------------------------------------------------------------- failures
+
+
+def test_start_invalid_names_the_contact():
+    q_bad = np.zeros(DOF)
+    result = plan_motion(box_valid, q_bad, GOAL, LOWER, UPPER, explain=lambda q: "panda_link5 with rack")
+    assert result.status == "start-invalid" and result.path is None and not result
+    assert result.reason == "start configuration in collision: panda_link5 with rack"
+
+
+def test_goal_invalid_without_explain_and_outside_limits():
+    result = plan_motion(box_valid, START, np.zeros(DOF), LOWER, UPPER)
+    assert result.status == "goal-invalid"
+    assert result.reason == "goal configuration is invalid"
+    beyond = GOAL.copy()
+    beyond[3] = 4.0
+    result = plan_motion(box_valid, START, beyond, LOWER, UPPER)
+    assert result.status == "goal-invalid"
+    assert "outside the joint limits: joint 3 = 4.0000 > 3.1416" in result.reason
+
+
+def test_enclosed_goal_times_out_with_the_limit_in_the_reason():
+    def enclosed(q):
+        d = np.abs(np.asarray(q) - GOAL).max()
+        return not (0.3 < d < 0.6)  # a hollow box around the goal
+
+    result = plan_motion(enclosed, START, GOAL, LOWER, UPPER, time_limit=0.2, seed=4)
+    assert result.status in ("timeout", "no-path")
+    assert result.path is None and result.length == 0.0
+    assert "0.2 s" in result.reason
+    assert 0.15 <= result.seconds < 2.0
+
+
+# ---------------------------------------------------------------------- planners
+
+
+@pytest.mark.parametrize("name", ["RRT", "KPIECE1", "BKPIECE1", "LBKPIECE1", "PRM", "RRTstar", "BITstar", "FMT"])
+def test_planner_selected_by_name(name):
+    assert name in available_planners()
+    # Anytime planners (RRTstar, BITstar) refine until the limit: keep it short.
+    result = plan_motion(box_valid, START, GOAL, LOWER, UPPER, planner=name, time_limit=0.5, seed=5)
+    assert result.planner == name
+    assert_good_path(result, START, GOAL, box_valid)
+
+
+def test_unknown_planner_lists_the_available_ones():
+    with pytest.raises(TampError) as info:
+        plan_motion(box_valid, START, GOAL, LOWER, UPPER, planner="NoSuchPlanner")
+    message = str(info.value)
+    assert "NoSuchPlanner" in message
+    assert "RRTConnect" in message and "KPIECE1" in message
+
+
+def test_shape_mismatch_is_a_value_error():
+    with pytest.raises(ValueError):
+        plan_motion(box_valid, START[:6], GOAL, LOWER, UPPER)
+
+
+def path_digest(path: np.ndarray) -> str:
+    return hashlib.sha256(np.ascontiguousarray(path).tobytes()).hexdigest()
+
+
+def test_same_seed_same_path():
+    first = plan_motion(box_valid, START, GOAL, LOWER, UPPER, seed=7)
+    other = plan_motion(box_valid, START, GOAL, LOWER, UPPER, seed=8)
+    second = plan_motion(box_valid, START, GOAL, LOWER, UPPER, seed=7)
+    assert not first.straight_line
+    np.testing.assert_array_equal(first.path, second.path)
+    assert first.path.shape != other.path.shape or not np.array_equal(first.path, other.path)
+
+
+# ---------------------------------------------------------------------- process exit
+
+SUBPROCESS = textwrap.dedent(
+    """
+    import hashlib, numpy as np
+    import tests.geometry.test_motion as t
+    from tamp.geometry.motion import plan_motion
+    r = plan_motion(t.box_valid, t.START, t.GOAL, t.LOWER, t.UPPER, seed=7)
+    print(t.path_digest(r.path))
+    # A validity callable that raises: the error reaches the caller, and the OMPL
+    # objects of the failed call are still released before exit.
+    def broken(q):
+        if q[0] > -1.0:
+            raise RuntimeError("checker broke")
+        return t.box_valid(q)
+    try:
+        plan_motion(broken, t.START, t.GOAL, t.LOWER, t.UPPER, seed=7)
+    except RuntimeError as exc:
+        print("raised", exc)
+    """
+)
+
+
+def test_no_nanobind_leak_warnings_at_exit_and_seed_holds_across_processes():
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    proc = subprocess.run(
+        [sys.executable, "-c", SUBPROCESS], capture_output=True, text=True, cwd=root, timeout=120, check=False
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert "leaked" not in proc.stderr, proc.stderr
+    assert "nanobind" not in proc.stderr, proc.stderr
+    lines = proc.stdout.split()
+    assert "raised" in proc.stdout and "checker broke" in proc.stdout
+    here = plan_motion(box_valid, START, GOAL, LOWER, UPPER, seed=7)
+    assert lines[0] == path_digest(here.path)
+
+
+# ---------------------------------------------------------------------- Cartesian
+
+
+@pytest.fixture(scope="module")
+def panda():
+    from tamp.geometry.robot import RobotModel
+
+    return RobotModel.load()
+
+
+def test_cartesian_approach_is_straight(panda):
+    from tamp.geometry.scene import PANDA_HOME
+
+    q0 = np.array(PANDA_HOME)
+    target = panda.tcp(q0)
+    target[2, 3] -= 0.10
+    result = cartesian_path(panda, q0, target, lambda q: True)
+    assert result.status == "solved", result.reason
+    assert result.planner == "cartesian"
+    path = result.path
+    np.testing.assert_array_equal(path[0], q0)
+    assert np.abs(np.diff(path, axis=0)).max() <= 0.05
+    start_p = panda.tcp(q0)[:3, 3]
+    for q in path:
+        t = panda.tcp(q)
+        off = t[:3, 3] - start_p
+        assert np.linalg.norm(off[:2]) < 0.005  # on the vertical line
+        assert np.allclose(t[:3, :3], target[:3, :3], atol=0.02)  # orientation held
+    np.testing.assert_allclose(panda.tcp(path[-1])[:3, 3], target[:3, 3], atol=1e-3)
+
+
+def test_cartesian_blocked_names_progress_and_contact(panda):
+    from tamp.geometry.scene import PANDA_HOME
+
+    q0 = np.array(PANDA_HOME)
+    z0 = panda.tcp(q0)[2, 3]
+    target = panda.tcp(q0)
+    target[2, 3] -= 0.10
+    floor = z0 - 0.04  # a "table" 4 cm below the tcp
+
+    result = cartesian_path(panda, q0, target, lambda q: panda.tcp(q)[2, 3] > floor, explain=lambda q: "panda_hand with table")
+    assert result.status == "blocked" and result.path is None
+    assert result.reason == "Cartesian path blocked at 50%: panda_hand with table"
+
+
+def test_cartesian_unreachable_target_fails_cleanly(panda):
+    from tamp.geometry.scene import PANDA_HOME
+
+    q0 = np.array(PANDA_HOME)
+    target = panda.tcp(q0)
+    target[0, 3] += 1.0  # beyond the arm's reach
+    result = cartesian_path(panda, q0, target, lambda q: True)
+    assert result.status in ("ik-failed", "joint-jump", "deviation")
+    assert result.path is None
+    assert "%" in result.reason
