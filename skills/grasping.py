@@ -61,7 +61,7 @@ def _handle_grasps(shape: Compound, rng: np.random.Generator, count: int) -> lis
     for s in offsets:
         local = (s, 0.0, rise) if along_x else (0.0, s, rise)
         centre = pose @ Pose(local)
-        yaw = np.pi / 2 if along_x else 0.0  # fingers close across the handle
+        yaw = 0.0 if along_x else np.pi / 2  # the fingers close along the tcp y axis: across the handle
         out.append(Pose(centre.position) @ object_to_tcp(yaw + pose.yaw))
     return out
 

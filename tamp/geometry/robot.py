@@ -434,8 +434,9 @@ class RobotModel:
         order, joints, geometry = parse_urdf(self.urdf)
         movable = [joints[n] for n in order if n in joints and joints[n].kind in ("revolute", "continuous")]
         self.arm_joints: list[str] = [j.name for j in movable]
-        self.lower = np.array([max(j.lower, -math.pi) for j in movable])
-        self.upper = np.array([min(j.upper, math.pi) for j in movable])
+        # Continuous joints (no limits) are sampled over one turn.
+        self.lower = np.array([j.lower if math.isfinite(j.lower) else -math.pi for j in movable])
+        self.upper = np.array([j.upper if math.isfinite(j.upper) else math.pi for j in movable])
         self.joints = joints
         self._frames = self._build_frames(order, joints)
         self.links: list[str] = [f.name for f in self._frames]  # fk_batch's link axis; "tcp" last

@@ -253,7 +253,8 @@ def _check_problem(problem: Problem) -> None:
 def _check_scene(problem: Problem) -> None:
     """Check a problem's scene against its objects and the file system.
 
-    * Every body is named after a problem object or a domain constant.
+    * Every movable body is named after a problem object or a domain constant (fixed
+      bodies may be unnamed scenery, such as a table the domain never mentions).
     * A problem object needs a body when a registered geometric classifier decides some
       predicate about objects of its type (e.g. ``on ?a - block ?b - block`` with the
       ``on`` classifier makes every block need a body). Objects of other types (rooms,
@@ -265,9 +266,12 @@ def _check_scene(problem: Problem) -> None:
     domain = problem.domain
     objects = problem.all_objects()
     for name, body in spec.bodies.items():
-        if name not in objects:
+        # Fixed bodies may be scenery (a table the blocks domain never names); whatever
+        # the robot can move must be an object the planner reasons about.
+        if name not in objects and body.movable:
             raise spec.error(
-                f"scene body {name} is not an object of the problem or a constant of domain {domain.name}", body.pos
+                f"movable scene body {name} is not an object of the problem or a constant of domain {domain.name}",
+                body.pos,
             )
     from predicates import PREDICATES  # the classifier registry; only geometric problems need it
 

@@ -13,6 +13,7 @@ import numpy as np
 
 from tamp.geometry.transforms import Pose
 from tamp.sim.world import PyBulletWorld
+from tamp.verify.replay import pose_from_list
 
 TCP_OFFSET = 0.1034  # panda_hand to the tool-centre point, along the hand's z axis
 
@@ -31,19 +32,15 @@ class Frame:
     last: bool  # last waypoint of the segment
 
 
-def _pose(values: list[float]) -> Pose:
-    return Pose(tuple(values[:3]), tuple(values[3:]))
-
-
 def replay(world: PyBulletWorld, geometry: dict) -> Iterator[Frame]:
     """Move ``world`` through every waypoint of ``geometry`` (``Plan.geometry``)."""
     for number, step in enumerate(geometry["steps"]):
         for body in step["scene"]["bodies"]:
-            world.set_pose(body["name"], _pose(body["pose"]))
+            world.set_pose(body["name"], pose_from_list(body["pose"]))
         for segment in step["segments"]:
             grasp = None
             if segment["held"] is not None:
-                grasp = _pose(_grasp_of(geometry, number, segment["held"]))
+                grasp = pose_from_list(_grasp_of(geometry, number, segment["held"]))
             pushed_offset = None
             path = segment["waypoints"]
             for i, q in enumerate(path):
@@ -53,7 +50,7 @@ def replay(world: PyBulletWorld, geometry: dict) -> Iterator[Frame]:
                     world.set_pose(segment["held"], Pose.from_matrix(tcp @ grasp.matrix()))
                 if segment["pushed"] is not None:
                     if pushed_offset is None:
-                        start = _pose(next(b["pose"] for b in step["scene"]["bodies"] if b["name"] == segment["pushed"]))
+                        start = pose_from_list(next(b["pose"] for b in step["scene"]["bodies"] if b["name"] == segment["pushed"]))
                         pushed_offset = start.matrix()[:3, 3] - tcp[:3, 3]
                         pushed_quat = start.quat
                     position = tcp[:3, 3] + pushed_offset

@@ -8,7 +8,8 @@ from __future__ import annotations
 
 from dataclasses import asdict
 
-from tamp.geometry.scene import Body, Box, Compound, Cylinder, Mesh, Scene, Shape, Sphere
+from tamp.geometry.scene import Body, Box, Compound, Cylinder, Grasp, Mesh, Robot, Scene, Shape, Sphere
+from tamp.geometry.transforms import Pose
 from tamp.verify.context import GeometryContext
 from tamp.verify.verifier import Verification
 
@@ -69,3 +70,36 @@ def replay_data(ctx: GeometryContext, verification: Verification) -> dict:
         "final_scene": scene_data(final),
         "options": asdict(ctx.options),
     }
+
+
+# ---------------------------------------------------------------------- reading it back
+
+
+def shape_from_data(data: dict) -> Shape:
+    kind = data["type"]
+    if kind == "box":
+        return Box(tuple(data["size"]))
+    if kind == "cylinder":
+        return Cylinder(data["radius"], data["height"])
+    if kind == "sphere":
+        return Sphere(data["radius"])
+    if kind == "mesh":
+        return Mesh(data["path"], data["scale"])
+    if kind == "compound":
+        return Compound(tuple((shape_from_data(p["shape"]), pose_from_list(p["pose"])) for p in data["parts"]))
+    raise ValueError(f"unknown shape type {kind!r}")
+
+
+def pose_from_list(values: list[float]) -> Pose:
+    return Pose(tuple(values[:3]), tuple(values[3:]))
+
+
+def scene_from_data(data: dict, robot: dict) -> Scene:
+    """The :class:`Scene` that :func:`scene_data` wrote (with the plan's ``robot`` entry)."""
+    bodies = {
+        b["name"]: Body(b["name"], shape_from_data(b["shape"]), pose_from_list(b["pose"]), b["movable"], tuple(b["color"]))
+        for b in data["bodies"]
+    }
+    held = data["held"]
+    grasp = None if held is None else Grasp(held["body"], pose_from_list(held["hand_to_object"]))
+    return Scene(Robot(robot["urdf"], pose_from_list(robot["base"]), tuple(data["q"])), bodies, grasp)

@@ -1,4 +1,4 @@
-; expect: 10:14: scene body ghost is not an object of the problem or a constant of domain scene-corpus
+; expect: 10:14: movable scene body ghost is not an object of the problem or a constant of domain scene-corpus
 ; domain: _scene_domain.pddl
 (define (problem p)
   (:domain scene-corpus)

@@ -1,0 +1,18 @@
+; TableEnv task4 (Text2Motion, Fig. 3). No :init: the symbolic state comes from the scene.
+(define (problem task4-out-of-reach)
+  (:domain tableenv)
+  (:instruction "Put one box on the rack. The boxes are too far away to reach.")
+  (:objects red blue - box hook - hook)
+  (:scene
+    (robot panda :base (0 0 0))
+    (fixed table :box (1.6 1.6 0.04) :pose (0.45 0 -0.02) :color (0.82 0.71 0.55 1))
+    (fixed rack :compound ((box (0.22 0.40 0.02) :at (0 0 0.13))
+                           (box (0.02 0.02 0.12) :at (0.1 0.19 0.06))  (box (0.02 0.02 0.12) :at (-0.1 0.19 0.06))
+                           (box (0.02 0.02 0.12) :at (0.1 -0.19 0.06)) (box (0.02 0.02 0.12) :at (-0.1 -0.19 0.06)))
+                :pose (0.55 -0.38 0) :color (0.4 0.3 0.25 1))
+    (movable hook :compound ((box (0.30 0.02 0.02) :at (0.15 0 0)) (box (0.02 0.10 0.02) :at (0.30 0.04 0)))
+                  :pose ((uniform 0.25 0.32) (uniform 0.28 0.36) 0.0101) :yaw (uniform -0.2 0.2) :color (0.3 0.3 0.35 1))
+    (movable red :box (0.05 0.05 0.05) :pose ((uniform 0.90 0.95) (uniform 0.02 0.10) 0.0251) :yaw (uniform -0.3 0.3) :color red)
+    (movable blue :box (0.05 0.05 0.05) :pose ((uniform 0.90 0.95) (uniform -0.16 -0.08) 0.0251) :yaw (uniform -0.3 0.3) :color blue)
+  )
+  (:goal (exists (?b - box) (on ?b rack))))
