@@ -55,6 +55,7 @@ __all__ = [
     "RobotModel",
     "convex_hull",
     "inflate_hull",
+    "sphere_directions",
     "resolve_urdf",
 ]
 
@@ -264,6 +265,7 @@ def convex_hull(points: np.ndarray, rel_tol: float = 1e-9) -> tuple[np.ndarray, 
     faces: dict[int, tuple[int, int, int]] = {}
     edge_face: dict[tuple[int, int], int] = {}
     ids = itertools.count()
+    next_id = [0]
 
     def add(tri: tuple[int, int, int]) -> None:
         nonlocal normals, offsets, alive
@@ -271,6 +273,7 @@ def convex_hull(points: np.ndarray, rel_tol: float = 1e-9) -> tuple[np.ndarray, 
         if n[0] * centre[0] + n[1] * centre[1] + n[2] * centre[2] > d:  # point away from the inside
             tri, n, d = (tri[0], tri[2], tri[1]), (-n[0], -n[1], -n[2]), -d
         fid = next(ids)
+        next_id[0] = fid + 1
         if fid >= len(offsets):
             normals, offsets = np.vstack([normals, np.zeros_like(normals)]), np.concatenate([offsets, np.zeros_like(offsets)])
             alive = np.concatenate([alive, np.zeros_like(alive)])
@@ -285,7 +288,8 @@ def convex_hull(points: np.ndarray, rel_tol: float = 1e-9) -> tuple[np.ndarray, 
     others = np.setdiff1d(np.arange(len(p)), simplex)
     # Far points first: most later points then fall inside and are skipped cheaply.
     for i in others[np.argsort(-np.linalg.norm(p[others] - centre, axis=1))].tolist():
-        dist = np.where(alive, normals @ p[i] - offsets, -np.inf)
+        used = next_id[0]  # face ids only grow: rows past this were never written
+        dist = np.where(alive[:used], normals[:used] @ p[i] - offsets[:used], -np.inf)
         start = int(np.argmax(dist))
         if dist[start] <= tol:
             continue
@@ -330,12 +334,25 @@ def _visible_region(
     return region
 
 
-def inflate_hull(vertices: np.ndarray, faces: np.ndarray, radius: float) -> tuple[np.ndarray, np.ndarray]:
-    """The hull grown by ``radius`` (Minkowski sum with a ball, approximated from inside).
+def sphere_directions(n: int) -> np.ndarray:
+    """``n`` unit vectors spread evenly over the sphere (a Fibonacci lattice; deterministic)."""
+    k = np.arange(n) + 0.5
+    z = 1.0 - 2.0 * k / n
+    phi = k * math.pi * (3.0 - math.sqrt(5.0))
+    ring = np.sqrt(1.0 - z * z)
+    return np.column_stack([ring * np.cos(phi), ring * np.sin(phi), z])
 
-    Every vertex is pushed along the normal of each face around it and along its mean normal;
-    the hull of those points is exact on faces and within ``radius * (1 - cos(dihedral / 2))``
-    of the rounded sum at edges (micrometres for the Panda's cylinder-like links).
+
+def inflate_hull(
+    vertices: np.ndarray, faces: np.ndarray, radius: float, directions: int = 2048
+) -> tuple[np.ndarray, np.ndarray]:
+    """The hull grown by ``radius``: its Minkowski sum with a ball, approximated from inside.
+
+    The sum's support in a direction d is the hull's plus ``radius``. Its points: every face
+    pushed out along its normal (exact on the faces), and for ``directions`` evenly spread
+    unit vectors d, the hull's extreme vertex in direction d plus ``radius * d`` (the rounded
+    edges and corners). With 2,048 directions (about 2.6 degrees apart at most) the result
+    is within ``radius * (1 - cos 2.6deg)`` (1 um per mm) of the exact sum, and never outside it.
     """
     if radius <= 0:
         return vertices, faces
@@ -343,10 +360,9 @@ def inflate_hull(vertices: np.ndarray, faces: np.ndarray, radius: float) -> tupl
     normals = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
     normals /= np.linalg.norm(normals, axis=1, keepdims=True)
     pushed = (tri + radius * normals[:, None, :]).reshape(-1, 3)
-    vertex_normals = np.zeros_like(vertices)
-    np.add.at(vertex_normals, faces.ravel(), np.repeat(normals, 3, axis=0))
-    vertex_normals /= np.linalg.norm(vertex_normals, axis=1, keepdims=True)
-    return convex_hull(np.vstack([pushed, vertices + radius * vertex_normals]))
+    d = sphere_directions(directions)
+    extreme = vertices[np.argmax(vertices @ d.T, axis=0)]
+    return convex_hull(np.vstack([pushed, extreme + radius * d]))
 
 
 # ---------------------------------------------------------------------- kinematics helpers

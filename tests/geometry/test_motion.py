@@ -168,10 +168,11 @@ def path_digest(path: np.ndarray) -> str:
     return hashlib.sha256(np.ascontiguousarray(path).tobytes()).hexdigest()
 
 
-def test_same_seed_same_path():
-    first = plan_motion(box_valid, START, GOAL, LOWER, UPPER, seed=7)
-    other = plan_motion(box_valid, START, GOAL, LOWER, UPPER, seed=8)
-    second = plan_motion(box_valid, START, GOAL, LOWER, UPPER, seed=7)
+@pytest.mark.parametrize("batch", [None, box_valid_batch], ids=["per-state", "batched"])
+def test_same_seed_same_path(batch):
+    first = plan_motion(box_valid, START, GOAL, LOWER, UPPER, seed=7, valid_batch=batch)
+    other = plan_motion(box_valid, START, GOAL, LOWER, UPPER, seed=8, valid_batch=batch)
+    second = plan_motion(box_valid, START, GOAL, LOWER, UPPER, seed=7, valid_batch=batch)
     assert not first.straight_line
     np.testing.assert_array_equal(first.path, second.path)
     assert first.path.shape != other.path.shape or not np.array_equal(first.path, other.path)
@@ -186,6 +187,9 @@ SUBPROCESS = textwrap.dedent(
     from tamp.geometry.motion import plan_motion
     r = plan_motion(t.box_valid, t.START, t.GOAL, t.LOWER, t.UPPER, seed=7)
     print(t.path_digest(r.path))
+    # With a batch checker OMPL gets a Python MotionValidator subclass: released too.
+    r = plan_motion(t.box_valid, t.START, t.GOAL, t.LOWER, t.UPPER, seed=7, valid_batch=t.box_valid_batch)
+    assert r.status == "solved"
     # A validity callable that raises: the error reaches the caller, and the OMPL
     # objects of the failed call are still released before exit.
     def broken(q):
@@ -269,3 +273,105 @@ def test_cartesian_unreachable_target_fails_cleanly(panda):
     assert result.status in ("ik-failed", "joint-jump", "deviation")
     assert result.path is None
     assert "%" in result.reason
+
+
+# ---------------------------------------------------------------------- a real Panda scene
+
+
+def top_down(position, yaw: float = 0.0) -> np.ndarray:
+    """tcp pose at ``position``, tool z pointing down, turned by ``yaw`` about the vertical."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    t = np.eye(4)
+    t[:3, :3] = [[c, s, 0.0], [s, -c, 0.0], [0.0, 0.0, -1.0]]
+    t[:3, 3] = position
+    return t
+
+
+@pytest.fixture(scope="module")
+def table_rack():
+    """A Panda on a table beside a four-legged rack, a 5 cm cube on the table whose
+    pre-grasp the straight line from PANDA_HOME cannot reach (the hand hits the rack)."""
+    from tamp.geometry.collision import CollisionWorld
+    from tamp.geometry.robot import RobotModel
+    from tamp.geometry.scene import Body, Box, Compound, Robot, Scene
+    from tamp.geometry.transforms import Pose
+
+    top, leg = 0.30, 0.02
+    legs = tuple((Box((leg, leg, top)), Pose((sx * 0.13, sy * 0.23, top / 2))) for sx in (-1, 1) for sy in (-1, 1))
+    bodies = [
+        Body("table", Box((1.6, 1.6, 0.05)), Pose((0.3, 0.0, -0.025)), movable=False),
+        Body("rack", Compound(((Box((0.3, 0.5, 0.02)), Pose((0.0, 0.0, top + 0.01))), *legs)), Pose((0.55, 0.3, 0.0)), movable=False),
+        Body("cube", Box((0.05, 0.05, 0.05)), Pose((0.35, 0.05, 0.025))),
+    ]
+    scene = Scene(robot=Robot(), bodies={b.name: b for b in bodies})
+    robot = RobotModel.load()
+    return robot, CollisionWorld(robot, scene), scene
+
+
+def contact_text(world):
+    def explain(q):
+        contact = world.check(q)
+        return f"{contact.a} with {contact.b}" if contact is not None else None
+
+    return explain
+
+
+def test_panda_home_to_pregrasp_around_the_rack(table_rack):
+    from tamp.geometry.ik import solve_ik
+    from tamp.geometry.scene import PANDA_HOME
+
+    robot, world, scene = table_rack
+    home = np.array(PANDA_HOME)
+    pregrasp = top_down(np.array(scene.body("cube").pose.position) + [0.0, 0.0, 0.10])
+    goal = solve_ik(robot, pregrasp, seed_q=home, rng=np.random.default_rng(0))
+    assert goal is not None and world.valid(goal)
+    line = interpolate(np.stack([home, goal]), 0.05)
+    assert not world.check_batch(line).all()  # the straight line is blocked: OMPL must plan
+
+    result = plan_motion(
+        world.valid, home, goal, robot.lower, robot.upper, seed=0, valid_batch=world.check_batch, explain=contact_text(world)
+    )
+    assert result.status == "solved", result.reason
+    assert not result.straight_line
+    assert all(world.valid(q) for q in result.path)
+    assert np.abs(np.diff(result.path, axis=0)).max() <= 0.05 + 1e-12
+    np.testing.assert_allclose(robot.tcp(result.path[-1])[:3, 3], pregrasp[:3, 3], atol=1e-3)
+
+    # The same query with a per-state checker only (OMPL's own motion validator).
+    plain = plan_motion(world.valid, home, goal, robot.lower, robot.upper, seed=0)
+    assert plain.status == "solved" and all(world.valid(q) for q in plain.path)
+
+    # A goal inside the rack's top is reported with the contact.
+    inside = solve_ik(robot, top_down([0.55, 0.3, 0.31]), seed_q=home, rng=np.random.default_rng(0))
+    assert inside is not None
+    bad = plan_motion(world.valid, home, inside, robot.lower, robot.upper, explain=contact_text(world))
+    assert bad.status == "goal-invalid"
+    assert bad.reason.startswith("goal configuration in collision: ") and "rack" in bad.reason
+
+
+def test_panda_cartesian_approach_to_the_grasp(table_rack):
+    from tamp.geometry.ik import solve_ik
+    from tamp.geometry.scene import PANDA_HOME
+
+    robot, world, scene = table_rack
+    grasp = top_down(scene.body("cube").pose.position)
+    pregrasp = grasp.copy()
+    pregrasp[2, 3] += 0.10
+    q_pre = solve_ik(robot, pregrasp, seed_q=np.array(PANDA_HOME), rng=np.random.default_rng(0))
+    assert q_pre is not None
+
+    result = cartesian_path(robot, q_pre, grasp, world.valid, explain=contact_text(world))
+    assert result.status == "solved", result.reason
+    assert all(world.valid(q) for q in result.path)
+    assert np.abs(np.diff(result.path, axis=0)).max() <= 0.05
+    start = robot.tcp(q_pre)[:3, 3]
+    for q in result.path:  # on the vertical line through the cube, within 5 mm
+        assert np.linalg.norm(robot.tcp(q)[:2, 3] - start[:2]) < 0.005
+    np.testing.assert_allclose(robot.tcp(result.path[-1])[:3, 3], grasp[:3, 3], atol=1e-3)
+
+    # 5 cm deeper the hand meets the cube's top: blocked, with where and what.
+    deeper = grasp.copy()
+    deeper[2, 3] -= 0.05
+    blocked = cartesian_path(robot, q_pre, deeper, world.valid, explain=contact_text(world))
+    assert blocked.status == "blocked" and blocked.path is None
+    assert blocked.reason.startswith("Cartesian path blocked at ") and blocked.reason.endswith("with cube")

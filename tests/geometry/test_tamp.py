@@ -196,4 +196,4 @@ def test_cli_json_has_everything_needed_to_replay(tmp_path):
 
     image = Image.open(png)
     assert image.size[0] >= 480 and image.size[1] >= 360
-    assert len(set(np.asarray(image).reshape(-1, 3)[::97].tolist())) > 20  # not a blank picture
+    assert len({tuple(px) for px in np.asarray(image).reshape(-1, 3)[::97]}) > 20  # not a blank picture
