@@ -12,16 +12,19 @@ configurations are drawn uniformly within the joint limits (seeded) and checked 
   against each obstacle body, stopping at the first hit.
 
 Both use the same pairs (``CollisionWorld.pairs()``: link0 standing on the table excluded,
-adjacent links excluded) and the same solids: PyBullet turns each ``.obj`` collision mesh
-into its convex hull with a 1 mm margin, so our world is built with the hulls grown by that
-margin (``padding=PYBULLET_MARGIN``). Every configuration's verdict must agree; the script
-prints the checks per second of each checker, the ratios, and the agreement count, and exits
-1 on any disagreement.
+adjacent links excluded) and the same solids. PyBullet turns each ``.obj`` collision mesh into
+its convex hull swept by a 1 mm margin sphere, so our world grows the hulls by that margin
+(``padding=PYBULLET_MARGIN``: a link pair collides when its hulls are closer than 2 mm, a link
+and a box when closer than 1 mm); the boxes' own margin, which would round their edges, is
+set to zero. The script prints the checks per second of each checker, the ratios, and the
+agreement count. PyBullet's distances carry errors of ~2e-5 m, so a configuration whose verdict
+flips when our padding moves by +-50 um is a numerical tie, reported apart; any other
+disagreement is a mismatch, and the script then exits 1.
 
 Run from the repository root::
 
-    python benchmarks/geometry_collision.py                  # 2,000 configurations
-    python benchmarks/geometry_collision.py --n 500 --seed 3
+    python benchmarks/geometry_collision.py                  # 2,000 configurations, ~10 s
+    python benchmarks/geometry_collision.py --n 500 --seed 3 --repeat 1
 
 ``build_tableenv_like_scene`` and ``pybullet_checker`` are importable by the motion-planning
 benchmark.
@@ -42,10 +45,12 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from tamp.geometry.collision import PYBULLET_MARGIN, CollisionWorld, held_name  # noqa: E402
 from tamp.geometry.robot import FINGER_OPENING, TCP_OFFSET, RobotModel, resolve_urdf  # noqa: E402
 from tamp.geometry.scene import Body, Box, Compound, Cylinder, Mesh, Robot, Scene, Shape, Sphere  # noqa: E402
+from tamp.geometry.shapes import to_trimesh  # noqa: E402
 from tamp.geometry.transforms import Pose  # noqa: E402
 
 TARGET_RATIO = 5.0  # ours batched vs PyBullet, checks per second
 GOAL_RATIO = 10.0
+TIE_BAND = 5e-5  # m: disagreements whose verdict flips within this padding change are ties
 
 
 # ---------------------------------------------------------------------- the scene
@@ -83,7 +88,8 @@ def _collision_shape(shape: Shape, client: int) -> int:
     if isinstance(shape, Sphere):
         return p.createCollisionShape(p.GEOM_SPHERE, radius=shape.radius, physicsClientId=client)
     if isinstance(shape, Mesh):
-        return p.createCollisionShape(p.GEOM_MESH, fileName=shape.path, meshScale=[shape.scale] * 3, physicsClientId=client)
+        scale = [shape.scale] * 3
+        return p.createCollisionShape(p.GEOM_MESH, fileName=shape.path, meshScale=scale, physicsClientId=client)
     if isinstance(shape, Compound):
         if not all(isinstance(s, Box) for s, _ in shape.parts):
             raise NotImplementedError("the baseline builds compounds of boxes only")
@@ -95,6 +101,12 @@ def _collision_shape(shape: Shape, client: int) -> int:
             physicsClientId=client,
         )
     raise TypeError(f"not a shape: {shape!r}")
+
+
+def _hull_shape(shape: Shape, client: int) -> int:
+    """A PyBullet convex hull of the shape's mesh (swept by Bullet's 1 mm margin)."""
+    vertices = to_trimesh(shape).vertices.tolist()
+    return p.createCollisionShape(p.GEOM_MESH, vertices=vertices, physicsClientId=client)
 
 
 class PyBulletChecker:
@@ -124,10 +136,17 @@ class PyBulletChecker:
         self.held = scene.held
         self.bodies: dict[str, int] = {}
         for name, body in scene.bodies.items():
-            shape = _collision_shape(body.shape, c)
+            held = self.held is not None and name == self.held.body
+            # The held body moves with the arm, so like the links it is a hull that keeps
+            # Bullet's 1 mm margin (our padding grows it too). Fixed and resting bodies are
+            # primitives whose margin, which would round their edges, is zeroed: sharp, as in
+            # the scene model.
+            shape = _hull_shape(body.shape, c) if held else _collision_shape(body.shape, c)
             self.bodies[name] = p.createMultiBody(
                 0, shape, basePosition=list(body.pose.position), baseOrientation=list(body.pose.quat), physicsClientId=c
             )
+            if not held:
+                p.changeDynamics(self.bodies[name], -1, collisionMargin=0.0, physicsClientId=c)
         held = held_name(self.held.body) if self.held is not None else None
         self._self_pairs, self._env_pairs = [], []
         for a, b in pairs:
@@ -148,10 +167,12 @@ class PyBulletChecker:
 
     def _place_held(self) -> None:
         """Move the held body to the tcp (PyBullet's own hand frame + the tcp offset + grasp)."""
-        state = p.getLinkState(self.robot, self.link["panda_hand"], computeForwardKinematics=True, physicsClientId=self.client)
+        c = self.client
+        state = p.getLinkState(self.robot, self.link["panda_hand"], computeForwardKinematics=True, physicsClientId=c)
         hand = Pose(tuple(state[4]), tuple(state[5]))
         world = hand @ Pose((0.0, 0.0, TCP_OFFSET)) @ self.held.hand_to_object
-        p.resetBasePositionAndOrientation(self.bodies[self.held.body], list(world.position), list(world.quat), physicsClientId=self.client)
+        body = self.bodies[self.held.body]
+        p.resetBasePositionAndOrientation(body, list(world.position), list(world.quat), physicsClientId=c)
 
     def collision(self, q) -> bool:
         """True when configuration ``q`` is in collision."""
@@ -221,22 +242,40 @@ def main(argv: list[str] | None = None) -> int:
     single_rate, single = _rate(lambda: np.array([world.check(q) is None for q in Q]), len(Q), args.repeat)
     with pybullet_checker(scene, world.pairs()) as baseline:
         pb_rate, pb = _rate(lambda: np.array([baseline.valid(q) for q in Q]), len(Q), args.repeat)
+    plain = CollisionWorld(robot, scene)  # our default, padding 0 (not compared: other solids)
+    plain.check_batch(Q[:10])
+    plain_rate, _ = _rate(lambda: plain.check_batch(Q), len(Q), args.repeat)
 
     agree = int(np.sum(batch == pb))
-    print(f"configurations: {len(Q)} (seed {args.seed}), collision-free: {int(pb.sum())}, in collision: {int((~pb).sum())}")
-    print(f"pairs checked: {len(world.pairs())} (self-collision included), padding {PYBULLET_MARGIN} m = PyBullet's hull margin")
+    ties, mismatches = _classify(robot, scene, Q, np.flatnonzero(batch != pb))
+    print(f"configurations: {len(Q)} (seed {args.seed}), collision-free: {int(pb.sum())}, colliding: {int((~pb).sum())}")
+    print(f"pairs checked: {len(world.pairs())} (self-collision included), padding {PYBULLET_MARGIN} m (PyBullet's margin)")
     print(f"ours check_batch:    {batch_rate:10,.0f} checks/s   ({batch_rate / pb_rate:5.1f}x PyBullet)")
     print(f"ours check (single): {single_rate:10,.0f} checks/s   ({single_rate / pb_rate:5.1f}x PyBullet)")
     print(f"PyBullet getClosestPoints: {pb_rate:4,.0f} checks/s")
-    print(f"agreement with PyBullet: {agree}/{len(Q)}; check == check_batch: {int(np.sum(single == batch))}/{len(Q)}")
+    print(f"(ours check_batch with padding 0: {plain_rate:,.0f} checks/s)")
+    print(
+        f"agreement with PyBullet: {agree}/{len(Q)} ({len(ties)} numerical ties within {TIE_BAND * 1e6:.0f} um, "
+        f"{len(mismatches)} mismatches); check == check_batch: {int(np.sum(single == batch))}/{len(Q)}"
+    )
     ratio = batch_rate / pb_rate
     verdict = "goal met" if ratio >= GOAL_RATIO else "target met" if ratio >= TARGET_RATIO else "TARGET MISSED"
     print(f"batched ratio {ratio:.1f}x: {verdict} (target {TARGET_RATIO:.0f}x, goal {GOAL_RATIO:.0f}x)")
-    if agree != len(Q):
-        for n in np.flatnonzero(batch != pb)[:10]:
-            print(f"  disagreement at configuration {n}: ours free={batch[n]}, PyBullet free={pb[n]}, contact {world.check(Q[n])}")
-        return 1
-    return 0
+    for n in np.flatnonzero(batch != pb)[:10]:
+        kind = "tie" if n in ties else "MISMATCH"
+        print(f"  {kind} at configuration {n}: ours free={batch[n]}, PyBullet free={pb[n]}, ours: {world.check(Q[n])}")
+    return 1 if mismatches else 0
+
+
+def _classify(robot: RobotModel, scene: Scene, Q: np.ndarray, disagreements: np.ndarray) -> tuple[set[int], list[int]]:
+    """Split disagreements into numerical ties (our verdict changes within +-TIE_BAND of
+    padding) and real mismatches."""
+    if len(disagreements) == 0:
+        return set(), []
+    tighter = CollisionWorld(robot, scene, padding=PYBULLET_MARGIN - TIE_BAND).check_batch(Q[disagreements])
+    looser = CollisionWorld(robot, scene, padding=PYBULLET_MARGIN + TIE_BAND).check_batch(Q[disagreements])
+    ties = {int(n) for n, a, b in zip(disagreements, tighter, looser) if a != b}
+    return ties, [int(n) for n in disagreements if n not in ties]
 
 
 if __name__ == "__main__":

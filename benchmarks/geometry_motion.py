@@ -28,10 +28,11 @@ waypoint of every returned path is re-checked with our checker.
 
 Run from the repository root::
 
-    python benchmarks/geometry_motion.py                 # 100 queries, a minute or so
+    python benchmarks/geometry_motion.py                 # 100 queries, about 10 s
     python benchmarks/geometry_motion.py --queries 20 --seed 3 --planner KPIECE1
 
-Exit code 0 when the targets hold and every path is valid, 1 otherwise.
+Exit code 0 when the targets hold and every waypoint of ours is valid, 1 otherwise (the
+baseline's waypoints that our checker rejects are reported with their unpadded distance).
 """
 
 from __future__ import annotations
@@ -62,7 +63,7 @@ from tamp.geometry.collision import PYBULLET_MARGIN, CollisionWorld  # noqa: E40
 from tamp.geometry.ik import solve_ik  # noqa: E402
 from tamp.geometry.motion import interpolate, path_length, plan_motion  # noqa: E402
 from tamp.geometry.robot import RobotModel  # noqa: E402
-from tamp.geometry.scene import PANDA_HOME, Scene, half_height  # noqa: E402
+from tamp.geometry.scene import PANDA_HOME, Scene  # noqa: E402
 
 TARGET_BLOCKED_MS = 50.0
 TARGET_ALL_MS = 10.0
@@ -95,7 +96,7 @@ def make_queries(scene: Scene, robot: RobotModel, world: CollisionWorld, n: int,
     """``n`` seeded queries, and how many IK goals were rejected (no solution or colliding)."""
     rng = np.random.default_rng(seed)
     home = np.array(PANDA_HOME)
-    cubes = [name for name in scene.movable()]
+    cubes = scene.movable()
     queries: list[Query] = []
     previous, rejected = home, 0
     while len(queries) < n:
@@ -252,7 +253,7 @@ class Run:
     solved: bool
     seconds: float
     length: float
-    invalid_waypoints: int
+    rejected: list[np.ndarray]  # waypoints our (padded) checker finds in collision
 
 
 def summarize(name: str, runs: list[Run], queries: list[Query]) -> dict[str, float]:
@@ -263,11 +264,11 @@ def summarize(name: str, runs: list[Run], queries: list[Query]) -> dict[str, flo
         "median_all_ms": 1000 * statistics.median(r.seconds for r in runs),
         "median_blocked_ms": 1000 * statistics.median(blocked) if blocked else float("nan"),
         "mean_length": statistics.fmean(solved) if solved else float("nan"),
-        "invalid": sum(r.invalid_waypoints for r in runs),
+        "rejected": sum(len(r.rejected) for r in runs),
     }
     print(
-        f"{name:<44} {100 * stats['success']:6.0f}% {stats['median_all_ms']:13.1f} {stats['median_blocked_ms']:15.1f}"
-        f" {stats['mean_length']:13.2f} {stats['invalid']:9d}"
+        f"{name:<44} {100 * stats['success']:6.0f}% {stats['median_all_ms']:13.1f} {stats['median_blocked_ms']:17.1f}"
+        f" {stats['mean_length']:11.2f} {stats['rejected']:9d}"
     )
     return stats
 
@@ -289,17 +290,19 @@ def main(argv: list[str] | None = None) -> int:
     world = CollisionWorld(robot, scene, padding=PYBULLET_MARGIN)
     queries, rejected = make_queries(scene, robot, world, args.queries, args.seed)
     n_blocked = sum(q.blocked for q in queries)
+    from_home = sum(q.from_home for q in queries)
     print(
-        f"queries: {len(queries)} (seed {args.seed}; {sum(q.from_home for q in queries)} from home, the rest from the previous goal;"
-        f" {rejected} IK goals redrawn); straight line blocked on {n_blocked}; time limit {args.time_limit:g} s; one core"
+        f"queries: {len(queries)} (seed {args.seed}; {from_home} from home, the rest from the previous goal;"
+        f" {rejected} IK goals redrawn); straight line blocked on {n_blocked};"
+        f" time limit {args.time_limit:g} s; one core"
     )
 
     def explain(q: np.ndarray) -> str | None:
         contact = world.check(q)
         return f"{contact.a} with {contact.b}" if contact is not None else None
 
-    def recheck(path: np.ndarray | list[np.ndarray] | None) -> int:
-        return 0 if path is None else int((~world.check_batch(np.asarray(path))).sum())
+    def recheck(path: np.ndarray | None) -> list[np.ndarray]:
+        return [] if path is None else list(path[~world.check_batch(path)])
 
     # Warm-up (first-call costs: OMPL's planner table, FCL objects, numpy paths), not timed.
     plan_motion(world.valid, queries[0].start, queries[0].goal, robot.lower, robot.upper, valid_batch=world.check_batch, seed=0)
@@ -332,7 +335,7 @@ def main(argv: list[str] | None = None) -> int:
             arr = np.asarray(path) if path is not None else None
             baseline.append(Run(path is not None, seconds, path_length(arr), recheck(arr)))
 
-    print(f"{'planner':<44} {'success':>7} {'median ms all':>13} {'median ms blocked':>15} {'mean length':>13} {'invalid':>9}")
+    print(f"{'planner':<44} {'success':>7} {'median ms all':>13} {'median ms blocked':>17} {'mean length':>11} {'rejected':>9}")
     mine = summarize(f"ours: plan_motion {args.planner} + FCL", ours, queries)
     theirs = summarize("pybullet-planning BiRRT + getClosestPoints", baseline, queries)
     print(
@@ -342,12 +345,29 @@ def main(argv: list[str] | None = None) -> int:
     )
     ok_blocked = mine["median_blocked_ms"] <= TARGET_BLOCKED_MS or n_blocked == 0
     ok_all = mine["median_all_ms"] <= TARGET_ALL_MS
-    print(f"target ours median on blocked queries <= {TARGET_BLOCKED_MS:.0f} ms: {'met' if ok_blocked else 'MISSED'} ({mine['median_blocked_ms']:.1f} ms)")
-    print(f"target ours median over all queries <= {TARGET_ALL_MS:.0f} ms: {'met' if ok_all else 'MISSED'} ({mine['median_all_ms']:.1f} ms)")
-    valid_paths = mine["invalid"] == 0 and theirs["invalid"] == 0
-    if not valid_paths:
-        print(f"INVALID WAYPOINTS: ours {mine['invalid']}, baseline {theirs['invalid']}")
-    return 0 if ok_blocked and ok_all and valid_paths else 1
+    for label, target, ok, key in (
+        ("on blocked queries", TARGET_BLOCKED_MS, ok_blocked, "median_blocked_ms"),
+        ("over all queries", TARGET_ALL_MS, ok_all, "median_all_ms"),
+    ):
+        print(f"target ours median {label} <= {target:.0f} ms: {'met' if ok else 'MISSED'} ({mine[key]:.1f} ms)")
+    print("rejected = returned waypoints that our checker (hulls + PyBullet's 1 mm margin) finds in collision")
+    rejected = [q for r in baseline for q in r.rejected]
+    if rejected:
+        # PyBullet accepted these; how far are they from contact without the margin?
+        unpadded = CollisionWorld(robot, scene)
+        gaps = [unpadded.distance(q) for q in rejected]
+        verdict = (
+            "inside the 1 mm margin, a sub-millimetre disagreement of the two checkers"
+            if min(gaps) > 0
+            else "SOME IN CONTACT"
+        )
+        print(
+            f"  baseline: {len(rejected)} waypoints PyBullet accepts are"
+            f" {1000 * min(gaps):.2f}-{1000 * max(gaps):.2f} mm from contact without the margin: {verdict}"
+        )
+    if mine["rejected"]:
+        print(f"OURS RETURNED {mine['rejected']} INVALID WAYPOINTS")
+    return 0 if ok_blocked and ok_all and mine["rejected"] == 0 else 1
 
 
 if __name__ == "__main__":

@@ -7,10 +7,18 @@ Geometry:
   checkers see the same solids; a hull is also a solid, so a body fully inside a link is a
   collision (a triangle-soup BVH would miss it). The hulls are built once per
   :class:`~tamp.geometry.robot.RobotModel` (and padding) and shared by every world.
-- ``padding`` grows the robot's hulls (and the held object's boxes, cylinders and spheres) by
-  that many metres. PyBullet adds a 1 mm margin (:data:`PYBULLET_MARGIN`) to URDF hulls, so
+- ``padding`` (m) grows the robot and the held object: a pair is in contact when its exact
+  solids are closer than the sum of their paddings (a link against a body: ``padding``;
+  two links: ``2 * self_padding``, which defaults to ``padding``; the wrist links are within a
+  few centimetres of each other, so a large safety padding wants ``self_padding=0``), i.e.
+  the solids' Minkowski sums with a ball. Evaluated as:
+  offset hulls that contain the grown solids are tested first (most pairs end there), then
+  the exact solids, then, for a pair that is apart but near, the exact distance.
+  PyBullet sweeps URDF hulls by a 1 mm margin (:data:`PYBULLET_MARGIN`), so
   ``padding=PYBULLET_MARGIN`` reproduces its robot geometry.
-- Scene bodies come from :func:`tamp.geometry.shapes.body_objects`; the held body
+- Distances are measured between the hulls' surfaces as triangle BVHs once the solids are
+  known to be apart (FCL's convex-convex distance is off by up to ~5e-5 m).
+- Scene bodies are :func:`tamp.geometry.shapes.body_objects`'s objects; the held body
   (``scene.held``) is removed from the environment and rides on the tcp at
   ``grasp.hand_to_object``.
 
@@ -21,15 +29,17 @@ Pairs checked:
   touches when the world is built (the table it stands on): that contact is the mounting,
   not a collision, and it is the same at every configuration;
 - with ``self_collision``: link pairs not in ``robot.adjacent``, and the held object against
-  every link except those rigidly carried with it at or below the tcp's link (the hand and
-  fingers, which grip it).
+  every link except the tcp's link and the links rigidly below it (hand and fingers, which
+  grip it).
 
-Speed: the broadphase is numpy, over all configurations of a batch at once: world AABBs of every
-robot part from one ``fk_batch`` call, tested against the static environment's AABBs and each
-other. Only the surviving pairs reach FCL's narrowphase (GJK on the convex hulls), and a
-part's FCL transform is set only when a surviving pair needs it. That measured faster than
-FCL's ``DynamicAABBTreeCollisionManager`` for the robot, whose every candidate pair costs a
-Python callback; the manager does serve the environment-only query :meth:`body_contacts`.
+Speed. The broadphase is numpy, over every configuration of a batch at once: one ``fk_batch``
+call, world AABBs of every robot part tested against the static environment's and each
+other's, then (for batches) a separating-axis test of oriented boxes on the survivors. Only
+the pairs left reach FCL's narrowphase, and a part's FCL transform is set only when a pair
+needs it. On the benchmark scene (``benchmarks/geometry_collision.py``) that runs about 45,000
+checks/s batched; the same pairs through FCL's ``DynamicAABBTreeCollisionManager`` (robot
+manager against environment manager, each candidate a Python callback, self pairs pairwise)
+ran about 15,000/s. The environment's manager serves :meth:`CollisionWorld.body_contacts`.
 """
 
 from __future__ import annotations
@@ -55,7 +65,11 @@ TOUCH_TOLERANCE = 1e-4  # m: body_contacts ignores touching within this depth
 
 @dataclass(frozen=True)
 class Contact:
-    """Two named things in contact: links (``panda_link5``), bodies (``rack``) or ``held:<body>``."""
+    """Two named things in contact: links (``panda_link5``), bodies (``rack``) or ``held:<body>``.
+
+    ``a`` is the robot side (a link or the held object). ``distance`` is optional: the
+    collision queries leave it None.
+    """
 
     a: str
     b: str
@@ -63,6 +77,7 @@ class Contact:
 
 
 def held_name(body: str) -> str:
+    """How contacts name a held body."""
     return f"held:{body}"
 
 
@@ -75,7 +90,9 @@ class _RobotGeometry:
 
     links: list[str]  # owner link of each part
     frames: np.ndarray  # (R,) index into robot.links of each part's link
-    geoms: list  # fcl geometries
+    geoms: list  # fcl geometries: the hulls, or with padding their offsets (which contain the grown hulls)
+    exact: list  # the unpadded hulls (the same objects as ``geoms`` without padding)
+    meshes: list  # the unpadded hulls as triangle BVHs: FCL's distance for them is exact
     local: np.ndarray  # (R, 4, 4) part frame in the link frame
     centre: np.ndarray  # (R, 3) bounding-box centre in the link frame
     half: np.ndarray  # (R, 3) bounding-box half extents, in the part frame
@@ -89,11 +106,26 @@ def _convex(vertices: np.ndarray, faces: np.ndarray) -> fcl.Convex:
     return fcl.Convex(vertices, len(faces), np.hstack([np.full((len(faces), 1), 3), faces]).ravel())
 
 
+def _bvh(vertices: np.ndarray, faces: np.ndarray) -> fcl.BVHModel:
+    """A hull's surface as a triangle BVH, for distances only.
+
+    FCL's convex-convex distance (libccd GJK) is off by up to ~5e-5 m near contact and more
+    far away; triangle distances are exact. A surface has no inside, so it is only asked once
+    the solid (``fcl.Convex``) collision test has said the pair is apart.
+    """
+    model = fcl.BVHModel()
+    model.beginModel(len(vertices), len(faces))
+    model.addSubModel(np.asarray(vertices, dtype=float), np.asarray(faces, dtype=np.int64))
+    model.endModel()
+    return model
+
+
 def robot_geometry(robot: RobotModel, padding: float = 0.0) -> _RobotGeometry:
-    """The robot's FCL link solids (convex hulls, grown by ``padding``), built once per model."""
+    """The robot's FCL link solids (convex hulls; offset by ``padding``), built once per model."""
     per_model = _ROBOT_GEOMETRY.setdefault(robot, {})
     if padding not in per_model:
-        links, frames, geoms, local, centre, half, rot = [], [], [], [], [], [], []
+        exact = robot_geometry(robot, 0.0).geoms if padding > 0 else None
+        links, frames, geoms, meshes, local, centre, half, rot = [], [], [], [], [], [], [], []
         for link in robot.collision_links:
             for k, element in enumerate(robot.geometry[link]):
                 v, f = robot.hull(link, k, padding)
@@ -101,12 +133,14 @@ def robot_geometry(robot: RobotModel, padding: float = 0.0) -> _RobotGeometry:
                 links.append(link)
                 frames.append(robot.link_index[link])
                 geoms.append(_convex(v, f))
+                meshes.append(_bvh(*robot.hull(link, k)))
                 local.append(element.origin)
                 rot.append(element.origin[:3, :3])
                 centre.append(element.origin[:3, :3] @ ((lo + hi) / 2) + element.origin[:3, 3])
                 half.append((hi - lo) / 2)
         per_model[padding] = _RobotGeometry(
-            links, np.array(frames), geoms, np.array(local), np.array(centre), np.array(half), np.array(rot)
+            links, np.array(frames), geoms, exact or geoms, meshes,
+            np.array(local), np.array(centre), np.array(half), np.array(rot),
         )
     return per_model[padding]
 
@@ -128,7 +162,7 @@ def _shape_boxes(shape: Shape) -> list[tuple[np.ndarray, np.ndarray]]:
 
 
 def _padded(geom, padding: float):
-    """A primitive grown by ``padding`` (boxes keep sharp edges: a slight over-approximation)."""
+    """A primitive containing ``geom`` grown by ``padding`` (sharp-edged), or None for meshes."""
     if padding <= 0:
         return geom
     if isinstance(geom, fcl.Box):
@@ -137,7 +171,7 @@ def _padded(geom, padding: float):
         return fcl.Sphere(geom.radius + padding)
     if isinstance(geom, fcl.Cylinder):
         return fcl.Cylinder(geom.radius + padding, geom.length + 2 * padding)
-    return geom  # meshes are used as they are
+    return None  # a mesh: no cheap container; its pairs go straight to the exact test
 
 
 def _world_boxes(centre: np.ndarray, half: np.ndarray, rot: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -227,6 +261,25 @@ def _environment(bodies: list[Body]) -> _Environment:
     return env
 
 
+def _posed(obj: fcl.CollisionObject, t: np.ndarray) -> fcl.CollisionObject:
+    obj.setRotation(t[:3, :3])
+    obj.setTranslation(t[:3, 3])
+    return obj
+
+
+def _gap(solid_a, surface_a, solid_b, request: fcl.CollisionRequest, surface_b=None) -> float:
+    """Distance between two solids, 0.0 when they touch or overlap.
+
+    The solid test first (it sees containment); then the exact distance between the
+    surfaces (``surface_*``: BVHs of hulls, or primitives, which are their own surfaces).
+    """
+    if fcl.collide(solid_a, solid_b, request, fcl.CollisionResult()):
+        return 0.0
+    surface_b = solid_b if surface_b is None else surface_b
+    d = fcl.distance(surface_a, surface_b, fcl.DistanceRequest(), fcl.DistanceResult())
+    return max(d, 0.0)
+
+
 def _same_layout(a: Scene, b: Scene) -> bool:
     """Same body names, shapes and fixed/movable flags (poses may differ)."""
     return a.bodies.keys() == b.bodies.keys() and all(
@@ -239,12 +292,15 @@ class _Moving:
     """The parts that move with q: link solids, then the held object's, with broadphase boxes."""
 
     names: list[str]
-    objects: list[fcl.CollisionObject]
+    objects: list[fcl.CollisionObject]  # the broadphase-level solids (offset when padded)
+    exact: list[fcl.CollisionObject]  # the unpadded solids (the same objects without padding)
+    meshes: list[fcl.CollisionObject]  # what distances are measured on (hull BVHs, held primitives)
     frame: np.ndarray  # (M,) index into robot.links of the frame each part rides on
     local: np.ndarray  # (M, 4, 4) part frame in that frame
     centre: np.ndarray  # (M, 3) box centre in that frame
     rot: np.ndarray  # (M, 3, 3) box axes in that frame
     half: np.ndarray  # (M, 3)
+    exact_only: set[int] = field(default_factory=set)  # parts without a padded container
 
 
 # ---------------------------------------------------------------------- the world
@@ -262,13 +318,30 @@ class CollisionWorld:
     # overhead) than the FCL calls it would save.
     SAT_MIN_PAIRS = 24
 
-    def __init__(self, robot: RobotModel, scene: Scene, self_collision: bool = True, padding: float = 0.0) -> None:
+    def __init__(
+        self,
+        robot: RobotModel,
+        scene: Scene,
+        self_collision: bool = True,
+        padding: float = 0.0,
+        self_padding: float | None = None,
+    ) -> None:
         self.robot = robot
         self.self_collision = self_collision
         self.padding = float(padding)
+        # Links' padding against each other (and the held object); at most ``padding``, so the
+        # offset hulls built for ``padding`` still contain what the self test needs.
+        self.self_padding = self.padding if self_padding is None else float(self_padding)
+        if not 0.0 <= self.self_padding <= self.padding:
+            raise ValueError(f"self_padding must be within [0, padding={self.padding}], got {self.self_padding}")
         self._geometry = robot_geometry(robot, self.padding)
         # One FCL object per link part, made once; only their transforms change afterwards.
-        self._link_objects = [fcl.CollisionObject(geom, fcl.Transform()) for geom in self._geometry.geoms]
+        g = self._geometry
+        self._link_objects = [fcl.CollisionObject(geom, fcl.Transform()) for geom in g.geoms]
+        self._link_exact = (
+            [fcl.CollisionObject(geom, fcl.Transform()) for geom in g.exact] if self.padding > 0 else self._link_objects
+        )
+        self._link_meshes = [fcl.CollisionObject(geom, fcl.Transform()) for geom in g.meshes]
         self._request = fcl.CollisionRequest()
         self._distance_request = fcl.DistanceRequest()
         self.scene: Scene | None = None
@@ -304,25 +377,36 @@ class CollisionWorld:
             )
 
     def _moving_parts(self, scene: Scene) -> _Moving:
-        """Link parts, plus the held body's parts riding on the tcp at ``hand_to_object``."""
+        """Link parts, then the held body's parts riding on the tcp at ``hand_to_object``."""
         g = self._geometry
-        names, objects = list(g.links), list(self._link_objects)
-        frame, local, centre, rot, half = list(g.frames), list(g.local), list(g.centre), list(g.rot), list(g.half)
+        mv = _Moving(
+            list(g.links), list(self._link_objects), list(self._link_exact), list(self._link_meshes),
+            list(g.frames), list(g.local), list(g.centre), list(g.rot), list(g.half),
+        )
         if scene.held is not None:
-            body = scene.bodies[scene.held.body]
-            grasp = scene.held.hand_to_object.matrix()
-            for (geom, pose), (c, h) in zip(fcl_geometries(body.shape), _shape_boxes(body.shape), strict=True):
-                t = grasp @ pose.matrix()
-                names.append(held_name(body.name))
-                objects.append(fcl.CollisionObject(_padded(geom, self.padding), fcl.Transform()))
-                frame.append(self.robot.link_index[TCP])
-                local.append(t)
-                centre.append(t[:3, :3] @ c + t[:3, 3])
-                rot.append(t[:3, :3])
-                half.append(h + self.padding)
-        moving = _Moving(names, objects, np.array(frame), np.array(local), np.array(centre), np.array(rot), np.array(half))
-        self._moving_identity = bool(np.allclose(moving.local, np.eye(4)) and np.allclose(moving.rot, np.eye(3)))
-        return moving
+            self._add_held(mv, scene.bodies[scene.held.body], scene.held.hand_to_object.matrix())
+        for name in ("frame", "local", "centre", "rot", "half"):
+            setattr(mv, name, np.array(getattr(mv, name)))
+        self._moving_identity = bool(np.allclose(mv.local, np.eye(4)) and np.allclose(mv.rot, np.eye(3)))
+        return mv
+
+    def _add_held(self, mv: _Moving, body: Body, grasp: np.ndarray) -> None:
+        """Append the held body's FCL parts (grown by the padding) to the moving parts."""
+        for (geom, pose), (c, h) in zip(fcl_geometries(body.shape), _shape_boxes(body.shape), strict=True):
+            t = grasp @ pose.matrix()
+            exact = fcl.CollisionObject(geom, fcl.Transform())
+            outer = _padded(geom, self.padding)
+            if outer is None:  # a mesh under padding: no cheap container, always the exact test
+                mv.exact_only.add(len(mv.names))
+            mv.names.append(held_name(body.name))
+            mv.objects.append(exact if outer is geom or outer is None else fcl.CollisionObject(outer, fcl.Transform()))
+            mv.exact.append(exact)
+            mv.meshes.append(exact)  # primitives (and meshes) are their own surfaces
+            mv.frame.append(self.robot.link_index[TCP])
+            mv.local.append(t)
+            mv.centre.append(t[:3, :3] @ c + t[:3, 3])
+            mv.rot.append(t[:3, :3])
+            mv.half.append(h + self.padding)
 
     # -------------------------------------------------------------- pair tables
 
@@ -350,7 +434,8 @@ class CollisionWorld:
                 if frozenset((g.links[i], g.links[j])) not in robot.adjacent and g.links[i] != g.links[j]
             ]
             gripping = self._gripping_links()
-            self_pairs += [(i, h) for h in range(n_links, len(mv.names)) for i in range(n_links) if g.links[i] not in gripping]
+            held = range(n_links, len(mv.names))
+            self_pairs += [(i, h) for h in held for i in range(n_links) if g.links[i] not in gripping]
         self._env_a = np.array([a for a, _ in env_pairs], dtype=np.int64)
         self._env_b = np.array([b for _, b in env_pairs], dtype=np.int64)
         # Dense (moving part, environment part) tables: the broadphase tests all of them at once.
@@ -362,6 +447,11 @@ class CollisionWorld:
         self._self_b = np.array([b for _, b in self_pairs], dtype=np.int64)
         # (moving part a, part b, b is an environment part), indexed by pair id.
         self._table = [(a, b, True) for a, b in env_pairs] + [(a, b, False) for a, b in self_pairs]
+        # Pairs with a held mesh part under padding have no conservative first test.
+        only = mv.exact_only
+        self._always_exact = {
+            k for k, (a, b, b_env) in enumerate(self._table) if a in only or (not b_env and b in only)
+        }
         self._pair_names = [(mv.names[a], self._env.names[b]) for a, b in env_pairs]
         self._pair_names += [(mv.names[a], mv.names[b]) for a, b in self_pairs]
 
@@ -385,12 +475,12 @@ class CollisionWorld:
         for i, link in enumerate(g.links):
             if not robot.is_static(link):
                 continue
-            obj = fcl.CollisionObject(g.geoms[i], fcl_transform(frames[g.frames[i]] @ g.local[i]))
+            tf = fcl_transform(frames[g.frames[i]] @ g.local[i])
+            solid, surface = fcl.CollisionObject(g.exact[i], tf), fcl.CollisionObject(g.meshes[i], tf)
             for name, env_obj in zip(self._env.names, self._env.objects):
                 if scene.bodies[name].movable:
                     continue
-                d = fcl.distance(obj, env_obj, self._distance_request, fcl.DistanceResult())
-                if d <= MOUNT_TOLERANCE:  # FCL reports -1 for overlapping pairs
+                if _gap(solid, surface, env_obj, self._request) <= self.padding + MOUNT_TOLERANCE:
                     out.add((link, name))
         return out
 
@@ -443,7 +533,9 @@ class CollisionWorld:
             keep = ~_separated(centre[n_env, a], rot[n_env, a], mv.half[a], env.centre[b], env.rot[b], env.half[b])
             n_env, k_env = n_env[keep], k_env[keep]
             a, b = sa[k_self], sb[k_self]
-            keep = ~_separated(centre[n_self, a], rot[n_self, a], mv.half[a], centre[n_self, b], rot[n_self, b], mv.half[b])
+            keep = ~_separated(
+                centre[n_self, a], rot[n_self, a], mv.half[a], centre[n_self, b], rot[n_self, b], mv.half[b]
+            )
             n_self, k_self = n_self[keep], k_self[keep]
         if len(n_self) == 0:
             return world, n_env, k_env
@@ -463,6 +555,7 @@ class CollisionWorld:
         objects, env_objects, table = self._moving.objects, self._env.objects, self._table
         posed = [False] * len(objects)
         collide, request, result = fcl.collide, self._request, fcl.CollisionResult()
+        always_exact = self._always_exact
         found = []
         for k in ids:
             a, b, b_env = table[k]
@@ -479,12 +572,31 @@ class CollisionWorld:
                     ob.setRotation(rot[b])
                     ob.setTranslation(trans[b])
                     posed[b] = True
-            if collide(oa, ob, request, result):
+            if k in always_exact:
+                hit = self._padded_contact(k, world)
+            elif collide(oa, ob, request, result):
+                result = fcl.CollisionResult()  # the wrapper accumulates contacts into it
+                hit = not self.padding or self._padded_contact(k, world)
+            else:
+                continue
+            if hit:
                 found.append(k)
                 if first_only:
                     break
-                result = fcl.CollisionResult()  # the wrapper accumulates contacts into it
         return found
+
+    def _padded_contact(self, pair: int, world: np.ndarray) -> bool:
+        """With padding, after the offset solids touch: are the exact solids closer than the
+        pads? (Penetration, or an FCL distance below the pads' sum: exact Minkowski semantics.)"""
+        a, b, b_env = self._table[pair]
+        mv = self._moving
+        solid_a = _posed(mv.exact[a], world[a])
+        solid_b = self._env.objects[b] if b_env else _posed(mv.exact[b], world[b])
+        if fcl.collide(solid_a, solid_b, self._request, fcl.CollisionResult()):
+            return True  # penetrating: no need for the surfaces
+        surface_b = solid_b if b_env else _posed(mv.meshes[b], world[b])
+        d = fcl.distance(_posed(mv.meshes[a], world[a]), surface_b, self._distance_request, fcl.DistanceResult())
+        return d < (self.padding if b_env else 2 * self.self_padding)
 
     def _single(self, q) -> tuple[np.ndarray, list[int]]:
         """One configuration's moving-part transforms (M, 4, 4) and candidate pair ids.
@@ -549,7 +661,8 @@ class CollisionWorld:
         return free
 
     def distance(self, q) -> float:
-        """Minimum distance (m) of the robot and held object to the environment; 0.0 in contact.
+        """Minimum distance (m) of the robot and held object to the environment, less the
+        padding; 0.0 in contact.
 
         Pairs are visited in order of their AABB gap (a lower bound on their distance); the
         search stops once that bound reaches the best distance found.
@@ -562,18 +675,18 @@ class CollisionWorld:
             return math.inf
         gap = np.maximum(0.0, np.maximum(env.lo[eb] - hi[ea], lo[ea] - env.hi[eb]))
         bound = np.linalg.norm(gap, axis=1)
-        objects, posed = self._moving.objects, set()
+        mv, posed = self._moving, set()
         best = math.inf
         for k in np.argsort(bound, kind="stable").tolist():
-            if bound[k] >= best:
+            if bound[k] >= best:  # the boxes are the padded solids': a bound on d - padding too
                 break
             a, b = int(ea[k]), int(eb[k])
             if a not in posed:
-                objects[a].setRotation(world[a, :3, :3])
-                objects[a].setTranslation(world[a, :3, 3])
+                _posed(mv.exact[a], world[a])
+                _posed(mv.meshes[a], world[a])
                 posed.add(a)
-            d = fcl.distance(objects[a], env.objects[b], self._distance_request, fcl.DistanceResult())
-            if d <= 0:  # FCL gives -1 for overlapping pairs
+            d = _gap(mv.exact[a], mv.meshes[a], env.objects[b], self._request) - self.padding
+            if d <= 0:
                 return 0.0
             best = min(best, d)
         return best
@@ -611,4 +724,5 @@ class CollisionWorld:
         for obj in objects:
             self._env.manager.collide(obj, fcl.CollisionData(), collect)
         env = self._env
-        return sorted(o for o in candidates if penetration(objects, [env.objects[i] for i in env.parts[o]], TOUCH_TOLERANCE))
+        parts = {other: [env.objects[i] for i in env.parts[other]] for other in candidates}
+        return sorted(other for other in candidates if penetration(objects, parts[other], TOUCH_TOLERANCE))

@@ -70,7 +70,9 @@ def pose_error(current: np.ndarray, target: np.ndarray, free_yaw: bool = False) 
     return pos, ang
 
 
-def _dls_step(robot: RobotModel, Q: np.ndarray, target: np.ndarray, free_yaw: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _dls_step(
+    robot: RobotModel, Q: np.ndarray, target: np.ndarray, free_yaw: bool
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """One damped-least-squares step for every row of ``Q``: (new Q, position error, angle error)."""
     jac, tcp = robot.jacobian_batch(Q)
     err = np.concatenate([target[:3, 3] - tcp[:, :3, 3], orientation_error(tcp, target, free_yaw)], axis=1)

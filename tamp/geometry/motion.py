@@ -10,7 +10,9 @@ array`` and ``explain(q) -> str | None`` for failure messages), so any checker p
 
 * state space -- ``RealVectorStateSpace(dof)`` bounded by the joint limits;
 * validity checker -- the callable, with OMPL's motion-checking resolution set so that
-  edge checks are ``resolution`` rad apart (as a fraction of the space's extent);
+  edge checks are ``resolution`` rad apart (as a fraction of the space's extent); with
+  ``valid_batch`` and a planner that only asks whole-edge questions, a motion validator
+  checks each edge's states in one batch call instead of one callback per state;
 * problem definition -- start and goal states (through ``SimpleSetup``);
 * planner -- any class of ``ompl.geometric`` chosen by name (``RRTConnect`` by default).
 
@@ -35,12 +37,14 @@ OMPL 2 (nanobind bindings) specifics, found out on ompl 2.0.1:
   a misleading "Random number generation already started" error: we mute the log around
   the call. Because every OMPL object here is built afresh after the seed is set, the
   same seed gives the same path, within one process and across processes. There is
-  no per-planner seed in the bindings. The limits: planners that stop at their first
-  solution and run on one thread are deterministic (RRTConnect, RRT, KPIECE1,
-  BKPIECE1, LBKPIECE1, FMT, BFMT, ...); anytime planners (RRTstar, BITstar, AORRTC,
-  ...) refine until the time limit, so how far they get depends on the machine's
-  speed; PRM grows its roadmap while a second thread checks for a solution, so its
-  path depends on thread timing. ``seed=None`` leaves OMPL's seed generator as it is.
+  no per-planner seed in the bindings. The limits (checked on ompl 2.0.1): planners
+  that stop at their first solution and run on one thread are deterministic
+  (RRTConnect, RRT, KPIECE1, BKPIECE1, LBKPIECE1; FMT and BFMT when they finish
+  within the time limit); anytime planners (RRTstar, BITstar, AORRTC, ...) refine
+  until the time limit, so how far they get depends on the machine's speed; PRM grows
+  its roadmap while a second thread checks for a solution, so its path depends on
+  thread timing. ``seed=None`` leaves OMPL's seed generator as it is (after a seeded
+  call, unseeded calls continue that call's deterministic seed sequence).
 * OMPL's console output is set to warnings and errors only when this module is
   imported (``ompl.util.setLogLevel(LOG_WARN)``).
 * Python callables cannot be used as planner termination conditions: PRM evaluates
@@ -110,7 +114,7 @@ class MotionResult:
 # ---------------------------------------------------------------------- helpers
 
 
-def path_length(path: np.ndarray) -> float:
+def path_length(path: np.ndarray | None) -> float:
     """Joint-space length: the sum of the Euclidean lengths of the segments."""
     if path is None or len(path) < 2:
         return 0.0
@@ -236,9 +240,10 @@ def _ompl_solve(
     seed: int | None,
     simplify: bool,
     valid_batch: BatchValidity | None = None,
-) -> tuple[np.ndarray | None, str]:
-    """Plan with OMPL; return the (simplified, not yet interpolated) waypoints and the
-    planner's status string. Every OMPL object lives and dies inside this call."""
+) -> tuple[np.ndarray | None, str, float]:
+    """Plan with OMPL; return the (simplified, not yet interpolated) waypoints, OMPL's
+    status name (``EXACT_SOLUTION``, ``TIMEOUT``, ...) and the seconds ``solve`` took.
+    Every OMPL object lives and dies inside this call."""
     planner_cls = _planner_class(planner)
     if seed is not None:
         _seed_ompl(seed)  # before any OMPL object that owns an RNG is made
@@ -276,10 +281,12 @@ def _ompl_solve(
 
     # Planner, made last: its RNG seeds come from the generator seeded above.
     setup.setPlanner(planner_cls(si))
+    solve_start = time.perf_counter()
     status = setup.solve(float(time_limit))
-    status_text = str(status)
+    solve_seconds = time.perf_counter() - solve_start
+    status_name = status.getStatus().name
     if not setup.haveExactSolutionPath():
-        return None, status_text
+        return None, status_name, solve_seconds
     path = setup.getSolutionPath()
     if simplify:
         # Fixed passes, not a time budget, so a seeded result does not depend on the
@@ -293,7 +300,7 @@ def _ompl_solve(
         simplifier.ropeShortcutPath(path)
         simplifier.reduceVertices(path)
     waypoints = np.array([[st[j] for j in range(dof)] for st in path.getStates()], dtype=float)
-    return waypoints, status_text
+    return waypoints, status_name, solve_seconds
 
 
 # ---------------------------------------------------------------------- planning
@@ -352,13 +359,14 @@ def plan_motion(
     # A sampling planner. The re-check after interpolation only fails if `valid` is not
     # a pure function or rounding moved a state across an obstacle's surface; then try
     # once more at a finer checking resolution within the time left.
+    no_path_in_time = f"no path within {float(time_limit)} s ({planner})"
     check_resolution = resolution
     for _attempt in range(2):
         remaining = time_limit - (time.perf_counter() - t0)
         if remaining <= 0:
-            break
+            return result(None, "timeout", no_path_in_time)
         try:
-            waypoints, status_text = _ompl_solve(
+            waypoints, status_name, solve_seconds = _ompl_solve(
                 valid, start_q, goal_q, lo, hi, planner, remaining, check_resolution, seed, simplify, valid_batch
             )
         except BaseException as exc:
@@ -366,9 +374,13 @@ def plan_motion(
             traceback.clear_frames(exc.__traceback__)
             raise
         if waypoints is None:
-            if "timeout" in status_text.lower() or "approximate" in status_text.lower():
-                return result(None, "timeout", f"no path within {time_limit:g} s ({planner})")
-            return result(None, "no-path", f"{planner} found no path ({status_text.lower()})")
+            # Sampling planners run until the limit unless they succeed (OMPL then says
+            # TIMEOUT, or APPROXIMATE_SOLUTION when it kept the closest approach);
+            # batch planners such as FMT can give up sooner, having used their samples.
+            if status_name in ("TIMEOUT", "APPROXIMATE_SOLUTION") and solve_seconds >= 0.95 * remaining:
+                return result(None, "timeout", no_path_in_time)
+            detail = status_name.lower().replace("_", " ")
+            return result(None, "no-path", f"{planner} found no path after {solve_seconds:.2f} s ({detail})")
         # OMPL's path ends at the goal up to rounding: pin the ends exactly.
         waypoints[0], waypoints[-1] = start_q, goal_q
         path = interpolate(waypoints, resolution)
@@ -376,7 +388,7 @@ def plan_motion(
         if ok.all():
             return result(path, "solved", f"{planner} path with {len(waypoints)} vertices")
         check_resolution /= 2
-    return result(None, "no-path", f"no path within {time_limit:g} s ({planner}): the path found had invalid interpolated waypoints")
+    return result(None, "no-path", f"{planner}'s paths failed the re-check of their waypoints twice (is `valid` deterministic?)")
 
 
 # ---------------------------------------------------------------------- Cartesian
@@ -414,7 +426,14 @@ def _pose_error(target: np.ndarray, current: np.ndarray) -> np.ndarray:
 
 
 def _dls_ik(
-    robot: Any, q: np.ndarray, target: np.ndarray, lower: np.ndarray, upper: np.ndarray, *, iterations: int = 30, damping: float = 0.02
+    robot: Any,
+    q: np.ndarray,
+    target: np.ndarray,
+    lower: np.ndarray,
+    upper: np.ndarray,
+    *,
+    iterations: int = 30,
+    damping: float = 0.02,
 ) -> tuple[np.ndarray, float, float]:
     """Damped least squares from ``q`` towards ``target``; returns (q, position error,
     angle error). Used with a nearby seed, it follows the line without jumping to
@@ -501,19 +520,18 @@ def cartesian_path(
                 ds /= 2
                 continue
             if pos_err > 1e-3 or ang_err > 1e-2:
-                return result(
-                    None, "ik-failed", f"IK diverged at {where(s_next)} of the Cartesian path (tcp error {1000 * pos_err:.1f} mm, {ang_err:.3f} rad)"
-                )
+                error = f"tcp error {1000 * pos_err:.1f} mm, {ang_err:.3f} rad"
+                return result(None, "ik-failed", f"IK diverged at {where(s_next)} of the Cartesian path ({error})")
             return result(
                 None,
                 "joint-jump",
-                f"Cartesian path needs a joint jump of {jump:.3f} rad (> {max_joint_step:g}) at {where(s_next)}, near a singularity or joint limit",
+                f"Cartesian path needs a joint jump of {jump:.3f} rad (> {max_joint_step:g}) at {where(s_next)},"
+                " near a singularity or joint limit",
             )
         off, ang = deviation(q_next, s_next)
         if off > CARTESIAN_POSITION_TOLERANCE or ang > CARTESIAN_ANGLE_TOLERANCE:
-            return result(
-                None, "deviation", f"Cartesian path leaves the line at {where(s_next)}: tcp {1000 * off:.1f} mm, {ang:.3f} rad off"
-            )
+            where_off = f"tcp {1000 * off:.1f} mm, {ang:.3f} rad off"
+            return result(None, "deviation", f"Cartesian path leaves the line at {where(s_next)}: {where_off}")
         if not valid(q_next):
             detail = explain(q_next) if explain is not None else None
             return result(None, "blocked", f"Cartesian path blocked at {where(s_next)}" + (f": {detail}" if detail else ""))

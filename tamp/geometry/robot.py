@@ -54,8 +54,7 @@ __all__ = [
     "LinkGeometry",
     "RobotModel",
     "convex_hull",
-    "inflate_hull",
-    "sphere_directions",
+    "offset_hull",
     "resolve_urdf",
 ]
 
@@ -221,7 +220,10 @@ def parse_urdf(path: str) -> tuple[list[str], dict[str, Joint], dict[str, list[L
 # ---------------------------------------------------------------------- convex hulls
 
 
-def _face_plane(p: list[tuple[float, float, float]], tri: tuple[int, int, int]) -> tuple[tuple[float, float, float], float]:
+Vec3 = tuple[float, float, float]
+
+
+def _face_plane(p: list[Vec3], tri: tuple[int, int, int]) -> tuple[Vec3, float]:
     """Unit normal and offset of a triangle's plane (plain floats: np.cross on 3-vectors is slow)."""
     (ax, ay, az), (bx, by, bz), (cx, cy, cz) = p[tri[0]], p[tri[1]], p[tri[2]]
     ux, uy, uz, vx, vy, vz = bx - ax, by - ay, bz - az, cx - ax, cy - ay, cz - az
@@ -275,7 +277,8 @@ def convex_hull(points: np.ndarray, rel_tol: float = 1e-9) -> tuple[np.ndarray, 
         fid = next(ids)
         next_id[0] = fid + 1
         if fid >= len(offsets):
-            normals, offsets = np.vstack([normals, np.zeros_like(normals)]), np.concatenate([offsets, np.zeros_like(offsets)])
+            normals = np.vstack([normals, np.zeros_like(normals)])
+            offsets = np.concatenate([offsets, np.zeros_like(offsets)])
             alive = np.concatenate([alive, np.zeros_like(alive)])
         normals[fid], offsets[fid], alive[fid] = n, d, True
         faces[fid] = tri
@@ -334,35 +337,42 @@ def _visible_region(
     return region
 
 
-def sphere_directions(n: int) -> np.ndarray:
-    """``n`` unit vectors spread evenly over the sphere (a Fibonacci lattice; deterministic)."""
-    k = np.arange(n) + 0.5
-    z = 1.0 - 2.0 * k / n
-    phi = k * math.pi * (3.0 - math.sqrt(5.0))
-    ring = np.sqrt(1.0 - z * z)
-    return np.column_stack([ring * np.cos(phi), ring * np.sin(phi), z])
+def offset_hull(vertices: np.ndarray, faces: np.ndarray, radius: float) -> tuple[np.ndarray, np.ndarray]:
+    """A hull that contains this hull grown by ``radius`` (its Minkowski sum with a ball).
 
-
-def inflate_hull(
-    vertices: np.ndarray, faces: np.ndarray, radius: float, directions: int = 2048
-) -> tuple[np.ndarray, np.ndarray]:
-    """The hull grown by ``radius``: its Minkowski sum with a ball, approximated from inside.
-
-    The sum's support in a direction d is the hull's plus ``radius``. Its points: every face
-    pushed out along its normal (exact on the faces), and for ``directions`` evenly spread
-    unit vectors d, the hull's extreme vertex in direction d plus ``radius * d`` (the rounded
-    edges and corners). With 2,048 directions (about 2.6 degrees apart at most) the result
-    is within ``radius * (1 - cos 2.6deg)`` (1 um per mm) of the exact sum, and never outside it.
+    Each vertex moves along its normal ``n`` (the centre of its faces' normals ``n_f``) by
+    ``radius / min(n . n_f)``. Every direction ``d`` lies in some vertex's
+    normal cone, where ``n . d >= min(n . n_f)``, so the moved vertex is at least ``radius``
+    further out along ``d``: the result contains the grown hull. It keeps the original's
+    vertex count and shape (a mitred plane offset would add clusters of micrometre faces, on
+    which FCL's convex-convex GJK loses accuracy). The excess is largest at sharp corners
+    (``(sqrt(3) - 1) * radius`` at a box corner, ``0.8 * radius`` at the Panda's fingertips)
+    and zero on flat regions.
     """
     if radius <= 0:
         return vertices, faces
     tri = vertices[faces]
     normals = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
     normals /= np.linalg.norm(normals, axis=1, keepdims=True)
-    pushed = (tri + radius * normals[:, None, :]).reshape(-1, 3)
-    d = sphere_directions(directions)
-    extreme = vertices[np.argmax(vertices @ d.T, axis=0)]
-    return convex_hull(np.vstack([pushed, extreme + radius * d]))
+    incident: list[list[int]] = [[] for _ in vertices]
+    for f, tri_ in enumerate(faces.tolist()):
+        for v in tri_:
+            incident[v].append(f)
+    vertex_normals = np.array([_cone_axis(normals[fs]) for fs in incident])
+    cos = np.array([float((normals[fs] @ n).min()) for fs, n in zip(incident, vertex_normals)])
+    if cos.min() <= 0.05:
+        raise ValueError("hull vertex with a normal cone too wide to offset")
+    return convex_hull(vertices + (radius / cos)[:, None] * vertex_normals)
+
+
+def _cone_axis(normals: np.ndarray, iterations: int = 64) -> np.ndarray:
+    """A unit vector near the centre of the cone of unit ``normals`` (maximising the smallest
+    cosine to them): the centre of their smallest enclosing ball (Badoiu-Clarkson)."""
+    centre = normals.mean(axis=0)
+    for i in range(1, iterations + 1):
+        far = normals[np.argmax(np.linalg.norm(normals - centre, axis=1))]
+        centre = centre + (far - centre) / (i + 1)
+    return centre / np.linalg.norm(centre)
 
 
 # ---------------------------------------------------------------------- kinematics helpers
@@ -542,10 +552,10 @@ class RobotModel:
     def _always_touching_pairs(self) -> set[frozenset[str]]:
         """Link pairs within :data:`ADJACENT_DISTANCE` at every one of a fixed set of samples.
 
-        Such pairs touch by construction (e.g. the two fingers' hulls on the hand), so checking
-        them would only ever report a collision. Sampled with a fixed seed, so the set is a
-        deterministic property of the model; ``ADJACENT_SAMPLES`` random configurations plus
-        the zero and home-like configurations.
+        Such pairs touch by construction across a joint, so checking them would only ever
+        report a collision (none for the Panda: its touching pairs are parent/child or rigid).
+        The samples are the zero configuration and ``ADJACENT_SAMPLES`` random ones from a fixed
+        seed, so the set is a deterministic property of the model.
         """
         import fcl  # local: kinematics alone does not need FCL
 
@@ -569,7 +579,8 @@ class RobotModel:
         touching = set()
         for pair in candidates:
             a, b = sorted(pair)
-            if all(_link_distance(objects, frames[n], self.link_index, a, b, request) <= ADJACENT_DISTANCE for n in range(len(samples))):
+            distances = (_link_distance(objects, f, self.link_index, a, b, request) for f in frames)
+            if all(d <= ADJACENT_DISTANCE for d in distances):  # stops at the first sample apart
                 touching.add(pair)
         return touching
 
@@ -579,13 +590,13 @@ class RobotModel:
         """Convex hull (vertices, triangles) of one collision element in the link frame.
 
         The element's own frame (URDF ``<collision><origin>``) is *not* applied: place the hull
-        with ``fk(q)[link] @ geometry[link][element].origin``. ``padding`` grows the hull.
-        Cached per model.
+        with ``fk(q)[link] @ geometry[link][element].origin``. With ``padding`` > 0 it is the
+        :func:`offset_hull` (which contains the hull grown by ``padding``). Cached per model.
         """
         key = (link, element, float(padding))
         if key not in self._hulls:
             if padding > 0:
-                self._hulls[key] = inflate_hull(*self.hull(link, element), padding)
+                self._hulls[key] = offset_hull(*self.hull(link, element), padding)
             else:
                 self._hulls[key] = convex_hull(self.geometry[link][element].points())
         return self._hulls[key]

@@ -28,6 +28,11 @@ def panda_model():
 
 
 @pytest.fixture(scope="session")
-def table_scene():
+def collision_bench() -> ModuleType:
+    return collision_benchmark()
+
+
+@pytest.fixture(scope="session")
+def table_scene(collision_bench):
     """Panda at the origin on a table (top at z = 0), a rack with legs, four 5 cm cubes."""
-    return collision_benchmark().build_tableenv_like_scene()
+    return collision_bench.build_tableenv_like_scene()

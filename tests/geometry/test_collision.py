@@ -3,8 +3,10 @@
 The agreement test builds its own PyBullet world (not the benchmark's checker): environment
 pairs from ``performCollisionDetection`` + ``getContactPoints``, self pairs from
 ``getClosestPoints(distance=0)``. Both checkers see the same solids: PyBullet's convex hulls of
-the ``.obj`` collision meshes with its 1 mm margin, and ours built with
-``padding=PYBULLET_MARGIN``.
+the ``.obj`` collision meshes swept by its 1 mm margin, and ours built with
+``padding=PYBULLET_MARGIN``; PyBullet's boxes get a zero margin (it would round their edges).
+PyBullet's distances are good to ~2e-5 m, so a pair whose status flips when our padding moves
+by +-50 um is a numerical tie, not a mismatch.
 """
 
 from __future__ import annotations
@@ -17,8 +19,10 @@ from tamp.geometry.collision import PYBULLET_MARGIN, CollisionWorld, Contact
 from tamp.geometry.ik import solve_ik
 from tamp.geometry.robot import FINGER_OPENING, resolve_urdf
 from tamp.geometry.scene import PANDA_HOME, Body, Box, Compound, Grasp, Scene
+from tamp.geometry.shapes import body_objects
 from tamp.geometry.transforms import Pose
 
+TIE_BAND = 5e-5  # m
 FOLDED = (0.0, 0.0, 0.0, -3.07, 0.0, 0.0, 0.0)  # elbow folded shut: the hand lands on the upper arm
 DOWN = np.diag([1.0, -1.0, -1.0, 1.0])  # tcp orientation with the gripper pointing down
 
@@ -41,12 +45,14 @@ class BulletContacts:
                 0, self._shape(body.shape), basePosition=list(body.pose.position),
                 baseOrientation=list(body.pose.quat), physicsClientId=c,
             )
+            p.changeDynamics(self.body[name], -1, collisionMargin=0.0, physicsClientId=c)  # sharp edges
         self.env_pairs = [(self.link[a], self.body[b], (a, b)) for a, b in pairs if b in self.body]
         self.self_pairs = [(self.link[a], self.link[b], (a, b)) for a, b in pairs if b in self.link]
 
     def _shape(self, shape) -> int:
         if isinstance(shape, Box):
-            return p.createCollisionShape(p.GEOM_BOX, halfExtents=[s / 2 for s in shape.size], physicsClientId=self.client)
+            half = [s / 2 for s in shape.size]
+            return p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=self.client)
         assert isinstance(shape, Compound)
         return p.createCollisionShapeArray(
             shapeTypes=[p.GEOM_BOX] * len(shape.parts),
@@ -75,6 +81,10 @@ class BulletContacts:
         p.disconnect(self.client)
 
 
+def pair_set(world: CollisionWorld, q) -> set[tuple[str, str]]:
+    return {(c.a, c.b) for c in world.contacts(q)}
+
+
 @pytest.fixture(scope="module")
 def world(panda_model, table_scene):
     return CollisionWorld(panda_model, table_scene)
@@ -100,13 +110,37 @@ def test_agrees_with_pybullet_contacts(panda_model, table_scene):
         theirs = [bullet.contacts(q) for q in Q]
     finally:
         bullet.close()
-    ours = [{(c.a, c.b) for c in world.contacts(q)} for q in Q]
-    verdicts = world.check_batch(Q)
+    ours = [pair_set(world, q) for q in Q]
     colliding = sum(1 for t in theirs if t)
     assert 50 <= colliding <= len(Q) - 50, colliding  # both kinds occur, plenty of each
-    mismatched = [(n, sorted(o ^ t)) for n, (o, t) in enumerate(zip(ours, theirs)) if o != t]
-    assert not mismatched, f"{len(mismatched)} configurations disagree (pairs in one checker only): {mismatched[:5]}"
-    assert all(v == (not t) for v, t in zip(verdicts, theirs))  # the batch verdicts agree as well
+    tighter = CollisionWorld(panda_model, table_scene, padding=PYBULLET_MARGIN - TIE_BAND)
+    looser = CollisionWorld(panda_model, table_scene, padding=PYBULLET_MARGIN + TIE_BAND)
+    ties, mismatched = [], []
+    for n, (o, t) in enumerate(zip(ours, theirs)):
+        for pair in o ^ t:
+            flips = (pair in pair_set(tighter, Q[n])) != (pair in pair_set(looser, Q[n]))
+            (ties if flips else mismatched).append((n, pair))
+    print(f"PyBullet: {len(Q)} configurations, {colliding} colliding, {len(ties)} ties, {len(mismatched)} mismatches")
+    assert not mismatched, f"pairs in one checker only: {mismatched[:5]}"
+    assert len(ties) <= 2, ties
+    untied = [n for n in range(len(Q)) if not any(n == m for m, _ in ties)]
+    verdicts = world.check_batch(Q)
+    assert all(verdicts[n] == (not theirs[n]) for n in untied)  # the batch verdicts agree as well
+
+
+def test_benchmark_baseline_agrees_with_a_held_object(panda_model, table_scene, collision_bench):
+    """The benchmark's pybullet-planning-style checker, with a 12 cm bar in the hand."""
+    bench = collision_bench
+    scene = held_scene(table_scene, size=(0.05, 0.05, 0.12))
+    world = CollisionWorld(panda_model, scene, padding=PYBULLET_MARGIN)
+    Q = panda_model.sample(np.random.default_rng(3), 300)
+    with bench.pybullet_checker(scene, world.pairs()) as baseline:
+        theirs = np.array([baseline.valid(q) for q in Q])
+    ours = world.check_batch(Q)
+    assert 30 <= ours.sum() <= 270
+    assert sum(any("held:hook" in (c.a, c.b) for c in world.contacts(q)) for q in Q) >= 5  # the bar does hit things
+    ties, mismatches = bench._classify(panda_model, scene, Q, np.flatnonzero(ours != theirs))
+    assert not mismatches and len(ties) <= 1
 
 
 def test_pairs_exclude_the_mounting_and_adjacent_links(world):
@@ -163,9 +197,9 @@ def held_scene(base: Scene, size=(0.05, 0.05, 0.05)) -> Scene:
 def test_held_box_collides_with_the_table_when_lowered(panda_model, table_scene):
     world = CollisionWorld(panda_model, held_scene(table_scene))
     assert "hook" not in set(b for _, b in world.pairs())  # removed from the environment
-    above = tcp_config(panda_model, (0.4, -0.45, 0.15))
+    above = tcp_config(panda_model, (0.25, -0.55, 0.15))
     assert world.valid(above)
-    lowered = tcp_config(panda_model, (0.4, -0.45, 0.02))  # box bottom 5 mm into the table
+    lowered = tcp_config(panda_model, (0.25, -0.55, 0.02))  # box bottom 5 mm into the table
     contacts = world.contacts(lowered)
     assert Contact("held:hook", "table") in contacts
     assert not any(c.a.startswith("panda_") and c.b == "table" for c in contacts)  # only the box
@@ -200,12 +234,13 @@ def test_check_batch_equals_looping_valid(world, panda_model):
 
 
 def test_distance_decreases_towards_the_table(world, panda_model):
-    heights = (0.40, 0.30, 0.20, 0.10, 0.05)
-    distances = [world.distance(tcp_config(panda_model, (0.45, -0.45, z))) for z in heights]
+    # Below ~15 cm the fingertips (~9 mm under the tcp) are nearer the table than the upper
+    # arm, which stays 14 cm above it.
+    heights = (0.13, 0.10, 0.07, 0.04, 0.02)
+    distances = [world.distance(tcp_config(panda_model, (0.25, -0.55, z))) for z in heights]
     assert all(a > b for a, b in zip(distances, distances[1:])), distances
-    # The fingertips are the lowest point, ~9 mm below the tcp.
-    assert distances[-1] == pytest.approx(0.05 - 0.009, abs=0.005)
-    assert world.distance(tcp_config(panda_model, (0.45, -0.45, -0.01))) == 0.0
+    assert distances[-1] == pytest.approx(0.02 - 0.009, abs=0.003)
+    assert world.distance(tcp_config(panda_model, (0.25, -0.55, -0.01))) == 0.0
 
 
 def test_distance_matches_brute_force(world, panda_model):
@@ -214,13 +249,21 @@ def test_distance_matches_brute_force(world, panda_model):
     for q in panda_model.sample(np.random.default_rng(4), 10):
         if not world.valid(q):
             continue
-        frames = panda_model.fk_batch(q[None])
-        world_tf, *_ = world._boxes(frames)
+        frames = panda_model.fk(q)
         best = np.inf
-        for a, b in zip(world._env_a.tolist(), world._env_b.tolist()):
-            obj = world._moving.objects[a]
-            obj.setTransform(fcl.Transform(world_tf[0, a, :3, :3], world_tf[0, a, :3, 3]))
-            best = min(best, fcl.distance(obj, world._env.objects[b], fcl.DistanceRequest(), fcl.DistanceResult()))
+        for link in panda_model.collision_links:  # every link's hull surface against every body part
+            t = frames[link] @ panda_model.geometry[link][0].origin  # the right finger's is turned
+            v, f = panda_model.hull(link)
+            model = fcl.BVHModel()
+            model.beginModel(len(v), len(f))
+            model.addSubModel(v, f)
+            model.endModel()
+            surface = fcl.CollisionObject(model, fcl.Transform(t[:3, :3], t[:3, 3]))
+            for name, body in world.scene.bodies.items():
+                if link == "panda_link0" and name == "table":
+                    continue  # the mounting
+                for obj in body_objects(body):
+                    best = min(best, fcl.distance(surface, obj, fcl.DistanceRequest(), fcl.DistanceResult()))
         assert world.distance(q) == pytest.approx(best, abs=1e-9)
 
 
@@ -228,7 +271,7 @@ def test_set_scene_moves_bodies(panda_model, table_scene):
     world = CollisionWorld(panda_model, table_scene)
     q = tcp_config(panda_model, (0.45, -0.45, 0.10))
     assert world.valid(q)
-    in_the_way = table_scene.with_pose("red", Pose((0.45, -0.45, 0.1)))
+    in_the_way = table_scene.with_pose("red", Pose((0.45, -0.45, 0.2)))  # where the hand is
     world.set_scene(in_the_way)
     assert world.check(q) is not None and world.check(q).b == "red"
     world.set_scene(table_scene)
@@ -243,3 +286,20 @@ def test_body_contacts(panda_model, table_scene):
     world.set_scene(overlapping)
     assert world.body_contacts("green") == ["red", "table"]
     assert world.body_contacts("red") == ["green"]
+
+
+def test_padding_is_a_clearance(panda_model, table_scene):
+    padded = CollisionWorld(panda_model, table_scene, padding=0.02, self_padding=0.0)
+    plain = CollisionWorld(panda_model, table_scene)
+    near = tcp_config(panda_model, (0.25, -0.55, 0.009 + 0.015))  # fingertips 1.5 cm above the table
+    far = tcp_config(panda_model, (0.25, -0.55, 0.009 + 0.025))  # 2.5 cm
+    assert plain.valid(near) and plain.valid(far)
+    assert not padded.valid(near) and padded.check(near).b == "table"
+    assert padded.valid(far)
+    assert padded.distance(far) == pytest.approx(plain.distance(far) - 0.02, abs=1e-9)
+    # Two links get both their paddings: the wrist links are ~1-3 cm apart at home.
+    wrist = CollisionWorld(panda_model, Scene(), padding=0.02)
+    assert wrist.check(PANDA_HOME) is not None and wrist.check(PANDA_HOME).b in panda_model.collision_links
+    assert CollisionWorld(panda_model, Scene(), padding=0.002).valid(PANDA_HOME)
+    with pytest.raises(ValueError):
+        CollisionWorld(panda_model, Scene(), padding=0.01, self_padding=0.02)

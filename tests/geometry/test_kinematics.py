@@ -11,7 +11,7 @@ import pybullet_data
 import pytest
 
 from tamp.geometry.ik import pose_error, solve_ik
-from tamp.geometry.robot import FINGER_OPENING, TCP_OFFSET, RobotModel, convex_hull, inflate_hull
+from tamp.geometry.robot import FINGER_OPENING, TCP_OFFSET, RobotModel, convex_hull, offset_hull
 from tamp.geometry.scene import PANDA_HOME, PANDA_URDF
 from tamp.geometry.transforms import Pose, quat_to_matrix
 
@@ -43,7 +43,8 @@ def test_model_structure(panda_model):
     assert r.arm_joints == [f"panda_joint{i}" for i in range(1, 8)]
     np.testing.assert_allclose(r.lower, [-2.9671, -1.8326, -2.9671, -3.1416, -2.9671, -0.0873, -2.9671], atol=1e-4)
     np.testing.assert_allclose(r.upper, [2.9671, 1.8326, 2.9671, 0.0, 2.9671, 3.8223, 2.9671], atol=1e-4)
-    assert r.collision_links == [f"panda_link{i}" for i in range(8)] + ["panda_hand", "panda_leftfinger", "panda_rightfinger"]
+    fingers = ["panda_leftfinger", "panda_rightfinger"]
+    assert r.collision_links == [f"panda_link{i}" for i in range(8)] + ["panda_hand", *fingers]
     assert r.links[-1] == "tcp" and r.link_index["tcp"] == len(r.links) - 1
     assert RobotModel.load() is r  # cached per (urdf, base)
     assert RobotModel.load(base=Pose((1.0, 0.0, 0.0))) is not r
@@ -62,7 +63,8 @@ def test_adjacent_pairs(panda_model):
 
 def test_fk_matches_pybullet(panda_model, bullet):
     client, body = bullet
-    names = {p.getJointInfo(body, j, physicsClientId=client)[12].decode(): j for j in range(p.getNumJoints(body, physicsClientId=client))}
+    count = p.getNumJoints(body, physicsClientId=client)
+    names = {p.getJointInfo(body, j, physicsClientId=client)[12].decode(): j for j in range(count)}
     for j in (names["panda_leftfinger"], names["panda_rightfinger"]):
         p.resetJointState(body, j, FINGER_OPENING, physicsClientId=client)
     Q = panda_model.sample(np.random.default_rng(7), 50)
@@ -157,12 +159,22 @@ def test_link_hulls_contain_their_meshes(panda_model):
         assert len(vertices) - len(faces) * 3 // 2 + len(faces) == 2, link  # a closed sphere-like surface
 
 
-def test_inflated_hull_grows_by_the_radius():
+def test_offset_hull_contains_the_grown_hull(panda_model):
+    directions = np.random.default_rng(0).normal(size=(20_000, 3))
+    directions /= np.linalg.norm(directions, axis=1, keepdims=True)
+    radius = 0.002
+    for link in panda_model.collision_links:
+        hull = panda_model.hull(link)[0]
+        grown = panda_model.hull(link, 0, radius)[0]
+        # Support functions: the grown hull's is the hull's plus the radius, in every direction.
+        excess = (grown @ directions.T).max(axis=0) - (hull @ directions.T).max(axis=0) - radius
+        assert excess.min() >= -1e-12, link
+        assert excess.max() <= radius, link  # conservative, but not by more than the radius here
     corners = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)], dtype=float)
-    vertices, faces = inflate_hull(*convex_hull(corners), 0.01)
-    np.testing.assert_allclose(vertices.min(axis=0), -0.01, atol=1e-12)  # faces move out exactly
-    np.testing.assert_allclose(vertices.max(axis=0), 1.01, atol=1e-12)
-    assert np.linalg.norm(vertices - 0.5, axis=1).max() <= np.linalg.norm([0.51] * 3) + 1e-12  # inside the rounded sum
+    vertices, _ = offset_hull(*convex_hull(corners), 0.01)
+    assert len(vertices) == 8
+    assert np.abs(vertices - 0.5).min() >= 0.51 - 1e-12  # every face plane moved out by r...
+    assert np.abs(vertices - 0.5).max() <= 0.52  # ...and the corners not much further
 
 
 # ---------------------------------------------------------------------- IK

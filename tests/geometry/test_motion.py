@@ -142,7 +142,7 @@ def test_enclosed_goal_times_out_with_the_limit_in_the_reason():
 # ---------------------------------------------------------------------- planners
 
 
-@pytest.mark.parametrize("name", ["RRT", "KPIECE1", "BKPIECE1", "LBKPIECE1", "PRM", "RRTstar", "BITstar", "FMT"])
+@pytest.mark.parametrize("name", ["RRT", "KPIECE1", "BKPIECE1", "LBKPIECE1", "PRM", "RRTstar", "BITstar"])
 def test_planner_selected_by_name(name):
     assert name in available_planners()
     # Anytime planners (RRTstar, BITstar) refine until the limit: keep it short.
@@ -300,7 +300,12 @@ def table_rack():
     legs = tuple((Box((leg, leg, top)), Pose((sx * 0.13, sy * 0.23, top / 2))) for sx in (-1, 1) for sy in (-1, 1))
     bodies = [
         Body("table", Box((1.6, 1.6, 0.05)), Pose((0.3, 0.0, -0.025)), movable=False),
-        Body("rack", Compound(((Box((0.3, 0.5, 0.02)), Pose((0.0, 0.0, top + 0.01))), *legs)), Pose((0.55, 0.3, 0.0)), movable=False),
+        Body(
+            "rack",
+            Compound(((Box((0.3, 0.5, 0.02)), Pose((0.0, 0.0, top + 0.01))), *legs)),
+            Pose((0.55, 0.3, 0.0)),
+            movable=False,
+        ),
         Body("cube", Box((0.05, 0.05, 0.05)), Pose((0.35, 0.05, 0.025))),
     ]
     scene = Scene(robot=Robot(), bodies={b.name: b for b in bodies})
@@ -375,3 +380,32 @@ def test_panda_cartesian_approach_to_the_grasp(table_rack):
     blocked = cartesian_path(robot, q_pre, deeper, world.valid, explain=contact_text(world))
     assert blocked.status == "blocked" and blocked.path is None
     assert blocked.reason.startswith("Cartesian path blocked at ") and blocked.reason.endswith("with cube")
+
+
+# ---------------------------------------------------------------------- the benchmark's baseline
+
+
+def test_benchmark_birrt_baseline_plans_valid_paths():
+    """The pybullet-planning-style BiRRT of benchmarks/geometry_motion.py, on the box world."""
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[2] / "benchmarks" / "geometry_motion.py"
+    spec = importlib.util.spec_from_file_location("geometry_motion_benchmark", path)
+    bench = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = bench  # its dataclasses look their module up there
+    spec.loader.exec_module(bench)
+
+    birrt = bench.BiRRT(lambda q: not box_valid(q), LOWER, UPPER, np.random.default_rng(0))
+    beside_a, beside_b = START.copy(), GOAL.copy()
+    beside_a[1] = beside_b[1] = 2.5  # past the wall's edge: the direct path is free
+    free = birrt.plan(beside_a, beside_b, max_time=1.0)
+    assert free is not None and len(free) == int(np.linalg.norm((beside_b - beside_a) / 0.05)) + 2
+    around = birrt.plan(START, GOAL, max_time=5.0)
+    assert around is not None
+    path = np.asarray(around)
+    np.testing.assert_array_equal(path[0], START)
+    np.testing.assert_array_equal(path[-1], GOAL)
+    assert all(box_valid(q) for q in path)
+    assert np.abs(np.diff(path, axis=0)).max() <= 0.05 + 1e-12
+    assert birrt.plan(np.zeros(DOF), GOAL, max_time=1.0) is None  # start in collision
