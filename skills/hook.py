@@ -14,8 +14,9 @@ from typing import Any, Iterator
 import numpy as np
 
 from skills import register_skill
-from skills.base import Segment, SkillImplementation, StepOutcome
+from skills.base import SkillImplementation, StepOutcome
 from skills.grasping import bottom_offset, lift, top_of
+from skills.legs import Leg, reach_then
 from skills.manipulation import TABLE, follow_hand
 from tamp.geometry.scene import Box, Compound, Scene
 from tamp.geometry.shapes import aabb
@@ -98,31 +99,18 @@ class _Slide(SkillImplementation):
         slide_end = slide_start.copy()
         slide_end[:2, 3] += delta
         hover = lift(slide_start, HOVER)
-        q0 = np.asarray(scene.robot.q)
-        q_hover = ctx.ik(scene, hover, q0)
-        if q_hover is None:
-            return StepOutcome(False, f"no IK solution to hold {hook} at {box}")
-        lower = ctx.linear(scene, q_hover, slide_start)
-        if lower.path is None:
-            return StepOutcome(False, f"lowering {hook} next to {box}: {lower.reason}")
         # During the slide the box moves with the hook: it is left out of the collision world.
-        sliding = _without(scene, box)
-        slide = ctx.linear(sliding, lower.path[-1], slide_end)
-        if slide.path is None:
-            return StepOutcome(False, f"sliding {box} with {hook}: {slide.reason}")
-        raise_ = ctx.linear(after, slide.path[-1], lift(slide_end, HOVER))
-        if raise_.path is None:
-            return StepOutcome(False, f"lifting {hook} after moving {box}: {raise_.reason}")
-        transfer = ctx.move(scene, q0, q_hover)
-        if transfer.path is None:
-            return StepOutcome(False, f"carrying {hook} to {box}: {transfer.reason}")
-        segments = [
-            Segment("transfer", transfer.path, held=hook),
-            Segment("approach", lower.path, held=hook),
-            Segment(self.name, slide.path, held=hook, pushed=box),
-            Segment("retreat", raise_.path, held=hook),
+        legs = [
+            Leg("approach", scene, slide_start, f"lowering {hook} next to {box}", held=hook),
+            Leg(self.name, _without(scene, box), slide_end, f"sliding {box} with {hook}", held=hook, pushed=box),
+            Leg("retreat", after, lift(slide_end, HOVER), f"lifting {hook} after moving {box}", held=hook),
         ]
-        return StepOutcome(True, scene=follow_hand(ctx, after, raise_.path[-1]), segments=segments, params=params)
+        planned = reach_then(ctx, scene, hover, legs, reach=f"carrying {hook} to {box}", kind="transfer", held=hook,
+                             no_ik=f"no IK solution to hold {hook} at {box}")  # fmt: skip
+        if isinstance(planned, StepOutcome):
+            return planned
+        segments, q = planned
+        return StepOutcome(True, scene=follow_hand(ctx, after, q), segments=segments, params=params)
 
 
 def _without(scene: Scene, name: str) -> Scene:

@@ -12,16 +12,13 @@ from typing import Any, Iterator
 import numpy as np
 
 from skills import register_skill
-from skills.base import Segment, SkillImplementation, StepOutcome
+from skills.base import SkillImplementation, StepOutcome
 from skills.grasping import grasp_candidates, lift, placements
+from skills.legs import Leg, reach_then
 from tamp.geometry.scene import Grasp, Scene
 from tamp.geometry.transforms import Pose
 
 TABLE = "table"
-
-
-def _motion_failure(what: str, result) -> StepOutcome:
-    return StepOutcome(False, f"{what}: {result.reason}")
 
 
 def _held_pose(ctx, q, grasp: Grasp) -> Pose:
@@ -60,26 +57,14 @@ class Pick(SkillImplementation):
             return StepOutcome(False, f"{obj} is fixed")
         grasp_tcp = body.pose.matrix() @ params["grasp"].matrix()
         pre = lift(grasp_tcp, ctx.options.approach)
-        q0 = np.asarray(scene.robot.q)
-        q_pre = ctx.ik(scene, pre, q0)
-        if q_pre is None:
-            return StepOutcome(False, f"no IK solution for the pre-grasp above {obj}")
-        approach = ctx.linear(scene, q_pre, grasp_tcp)
-        if approach.path is None:
-            return _motion_failure(f"approach to {obj}", approach)
-        held = scene.grasping(Grasp(obj, params["grasp"].inverse()))
-        retreat = ctx.linear(held, approach.path[-1], pre)
-        if retreat.path is None:
-            return _motion_failure(f"lifting {obj}", retreat)
-        transit = ctx.move(scene, q0, q_pre)
-        if transit.path is None:
-            return _motion_failure(f"transit to {obj}", transit)
-        after = follow_hand(ctx, held, retreat.path[-1])
-        segments = [
-            Segment("transit", transit.path),
-            Segment("approach", approach.path),
-            Segment("retreat", retreat.path, held=obj),
-        ]
+        held = self.effect(ctx, scene, args, params)
+        legs = [Leg("approach", scene, grasp_tcp, f"approach to {obj}"), Leg("retreat", held, pre, f"lifting {obj}", held=obj)]
+        planned = reach_then(ctx, scene, pre, legs, reach=f"transit to {obj}", kind="transit",
+                             no_ik=f"no IK solution for the pre-grasp above {obj}")  # fmt: skip
+        if isinstance(planned, StepOutcome):
+            return planned
+        segments, q = planned
+        after = follow_hand(ctx, held, q)
         return StepOutcome(True, scene=after, segments=segments, params=params)
 
 
@@ -117,25 +102,13 @@ class Place(SkillImplementation):
             return StepOutcome(False, f"{obj} placed there would be in collision with {blocked[0]}")
         place_tcp = params["pose"].matrix() @ scene.held.hand_to_object.inverse().matrix()
         pre = lift(place_tcp, ctx.options.approach)
-        q0 = np.asarray(scene.robot.q)
-        q_pre = ctx.ik(scene, pre, q0)
-        if q_pre is None:
-            return StepOutcome(False, f"no IK solution above the placement of {obj}")
-        lower = ctx.linear(scene, q_pre, place_tcp)
-        if lower.path is None:
-            return _motion_failure(f"lowering {obj}", lower)
-        retreat = ctx.linear(placed, lower.path[-1], pre)
-        if retreat.path is None:
-            return _motion_failure(f"retreat from {obj}", retreat)
-        transfer = ctx.move(scene, q0, q_pre)
-        if transfer.path is None:
-            return _motion_failure(f"carrying {obj}", transfer)
-        segments = [
-            Segment("transfer", transfer.path, held=obj),
-            Segment("approach", lower.path, held=obj),
-            Segment("retreat", retreat.path),
-        ]
-        return StepOutcome(True, scene=placed.with_q(retreat.path[-1]), segments=segments, params=params)
+        legs = [Leg("approach", scene, place_tcp, f"lowering {obj}", held=obj), Leg("retreat", placed, pre, f"retreat from {obj}")]
+        planned = reach_then(ctx, scene, pre, legs, reach=f"carrying {obj}", kind="transfer", held=obj,
+                             no_ik=f"no IK solution above the placement of {obj}")  # fmt: skip
+        if isinstance(planned, StepOutcome):
+            return planned
+        segments, q = planned
+        return StepOutcome(True, scene=placed.with_q(q), segments=segments, params=params)
 
 
 @register_skill("stack")
