@@ -52,12 +52,21 @@ def _build_parser() -> argparse.ArgumentParser:
     v.add_argument("domain", metavar="DOMAIN")
     v.add_argument("problem", metavar="PROBLEM")
     v.add_argument("plan", metavar="PLANFILE")
+
+    # Learned feasibility and planner comparison load torch / matplotlib only when they run.
+    from tamp.compare.cli import register as register_compare
+    from tamp.learn.cli import register as register_learn
+
+    register_learn(sub)
+    register_compare(sub)
     return parser
 
 
 def main(argv: list[str] | None = None) -> int:
     args = _build_parser().parse_args(argv)
     try:
+        if hasattr(args, "func"):  # subcommands registered by tamp.learn and tamp.compare
+            return args.func(args)
         return {"check": _check, "plan": _plan, "validate": _validate}[args.command](args)
     except TampError as err:
         print(err.render(), file=sys.stderr)

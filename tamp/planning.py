@@ -22,10 +22,14 @@ from tamp.search.result import SearchResult
 PlannerFn = Callable[..., Plan]
 PLANNERS: Registry[PlannerFn] = Registry("planner")
 register_planner = PLANNERS.register
+LLM_PLANNERS = ("saycan", "text2motion", "hierarchical")
 
 
 def plan(problem: Problem, planner: str = "bfs", **options) -> Plan:
     """Plan with the planner registered as ``planner``; options go to that planner."""
+    if planner not in PLANNERS and planner.lower() in LLM_PLANNERS:
+        import tamp.llmplan  # noqa: F401  registers them; loads the language-model stack only when asked
+
     fn = PLANNERS.get(planner)
     try:
         inspect.signature(fn).bind(problem, **options)

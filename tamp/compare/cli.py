@@ -1,0 +1,99 @@
+"""``tamp compare PROBLEM... --planners bfs,saycan,text2motion,hierarchical --seeds N [--workers W]
+[--out DIR] [--time-limit S] [--domain DOMAIN]``.
+
+Runs every planner on every problem with seeds 0..N-1 in W worker processes (a progress bar
+on stderr), prints the table per planner x problem, and writes ``results.csv`` (one row per
+run), ``results.md`` and ``results.png`` into ``--out`` (default ``compare-out/``). A
+planner's failure (unknown planner, crash) is a failed run with its message. Exit 0 when
+the runs completed, whatever their success; 2 on bad input.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+EXIT_OK, EXIT_INPUT = 0, 2
+DEFAULT_PLANNERS = "bfs,saycan,text2motion,hierarchical"
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("problems", nargs="+", metavar="PROBLEM", help="problem files (domain.pddl beside them or one folder up)")
+    p.add_argument("--planners", default=DEFAULT_PLANNERS, help=f"comma-separated planner names (default {DEFAULT_PLANNERS})")
+    p.add_argument("--seeds", type=int, default=3, metavar="N", help="seeds 0..N-1 per problem and planner (default 3)")
+    p.add_argument("--workers", type=int, default=1, metavar="W", help="worker processes (default 1)")
+    p.add_argument("--out", default="compare-out", metavar="DIR", help="output folder (default compare-out/)")
+    p.add_argument("--time-limit", type=float, default=None, metavar="S", help="time limit per run, passed to the planner")
+    p.add_argument("--domain", metavar="DOMAIN", help="domain file for all problems (default: found beside each problem)")
+
+
+def register(subparsers) -> argparse.ArgumentParser:
+    """Add ``compare`` to the ``tamp`` command's subparsers (sets ``func``)."""
+    p = subparsers.add_parser("compare", help="run planners on problems and seeds, tabulate and plot success")
+    add_arguments(p)
+    p.set_defaults(func=command)
+    return p
+
+
+def _error(message: str) -> int:
+    print(f"tamp: error: {message}", file=sys.stderr)
+    return EXIT_INPUT
+
+
+def command(args) -> int:
+    import tamp
+    from tamp.compare.report import table, write_all
+    from tamp.compare.runner import ProgressBar, find_domain, jobs_for, run_all
+
+    planners = [p.strip() for p in args.planners.split(",") if p.strip()]
+    if not planners:
+        return _error("--planners names no planner")
+    if args.seeds < 1:
+        return _error("--seeds must be at least 1")
+    if args.workers < 1:
+        return _error("--workers must be at least 1")
+    if args.time_limit is not None and args.time_limit <= 0:
+        return _error("--time-limit must be positive")
+    if args.domain is not None and not Path(args.domain).is_file():
+        return _error(f"{args.domain}: no such domain file")
+    domains = {}
+    for path in args.problems:
+        if not Path(path).is_file():
+            return _error(f"{path}: no such problem file")
+        domain_path = args.domain or find_domain(path)
+        if domain_path is None:
+            return _error(f"{path}: no domain.pddl beside it or one folder up (use --domain)")
+        try:  # load once here, so a broken file is bad input rather than N failed runs
+            if str(domain_path) not in domains:
+                domains[str(domain_path)] = tamp.load_domain(str(domain_path))
+            tamp.load_problem(path, domains[str(domain_path)], seed=0)
+        except tamp.TampError as err:
+            print(err.render(), file=sys.stderr)
+            return EXIT_INPUT
+    jobs = jobs_for(args.problems, planners, list(range(args.seeds)), args.time_limit, args.domain)
+    bar = ProgressBar(len(jobs))
+    rows = run_all(jobs, args.workers, progress=bar.update)
+    summary, paths = write_all(rows, args.out)
+    print(table(summary))
+    for s in summary:
+        for message in s["messages"]:
+            print(f"{s['planner']} on {s['problem']}: {message}")
+    print(f"wrote {paths['csv']}, {paths['md']}, {paths['png']}")
+    return EXIT_OK
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str):
+        self.print_usage(sys.stderr)
+        self.exit(EXIT_INPUT, f"tamp: error: {message}\n")
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = _Parser(prog="tamp compare", description="Compare planners on problems and seeds.")
+    add_arguments(parser)
+    return command(parser.parse_args(argv))
+
+
+if __name__ == "__main__":
+    sys.exit(main())

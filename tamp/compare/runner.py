@@ -1,0 +1,235 @@
+"""Run planners on problems and seeds in worker processes, and score each run.
+
+A run loads the problem with its seed (a new geometric instance per seed), calls
+``tamp.plan(problem, planner, seed=seed, time_limit=...)`` and scores the result
+independently of the planner's own verdict:
+
+- ``success``: the plan is solved and the goal holds in its final state: for a problem with
+  a scene, the predicate classifiers' state of the verified plan's final scene (rebuilt from
+  ``plan.geometry["final_scene"]``); without a scene, the state ``tamp.validate`` simulates;
+- ``subgoals``: the fraction of the goal's top-level conjuncts that hold there (a ``forall``
+  counts each instance, a disjunctive goal its best disjunct);
+- ``length``, ``seconds`` (wall time of the call), ``llm_calls`` (``stats["llm"]["calls"]``),
+  ``llm_tokens`` (``stats["llm"]``'s ``tokens``, or prompt + completion tokens),
+  ``geo_samples`` / ``geo_motion_plans`` (``stats["geometry"]``).
+
+A planner that raises (an unknown planner, a crash) gives a failed run with ``error`` set.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import time
+import traceback
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import asdict, dataclass
+from itertools import product
+from pathlib import Path
+from typing import Callable
+
+FIELDS = (
+    "problem", "planner", "seed", "success", "solved", "subgoals", "length", "seconds",
+    "llm_calls", "llm_tokens", "geo_samples", "geo_motion_plans", "status", "error",
+)  # fmt: skip
+
+
+@dataclass
+class Run:
+    problem: str
+    planner: str
+    seed: int
+    success: bool = False
+    solved: bool = False
+    subgoals: float = 0.0
+    length: int = 0
+    seconds: float = 0.0
+    llm_calls: int = 0
+    llm_tokens: int = 0
+    geo_samples: int = 0
+    geo_motion_plans: int = 0
+    status: str = ""
+    error: str = ""
+
+    def row(self) -> dict:
+        return asdict(self)
+
+
+@dataclass(frozen=True)
+class Job:
+    problem_path: str
+    domain_path: str
+    planner: str
+    seed: int
+    time_limit: float | None
+
+
+def find_domain(problem_path: str | Path) -> Path | None:
+    """``domain.pddl`` beside the problem, or one folder up (``domains/X/problems/p.pddl``)."""
+    path = Path(problem_path).resolve()
+    for folder in (path.parent, path.parent.parent):
+        candidate = folder / "domain.pddl"
+        if candidate.is_file():
+            return candidate
+    return None
+
+
+def problem_label(path: str | Path) -> str:
+    return Path(path).stem
+
+
+# ---------------------------------------------------------------------- scoring
+
+
+def _completion(ev, node, state, binding) -> float:
+    """Fraction of top-level conjuncts that hold (best disjunct of a disjunction)."""
+    from tamp.model import And, Exists, Forall, Or
+
+    if isinstance(node, And):
+        parts = [(p, binding) for p in node.parts]
+    elif isinstance(node, Forall):
+        parts = [(node.body, b) for b in ev.bindings(node.variables, binding)]
+    elif isinstance(node, Or):
+        return max((_completion(ev, p, state, binding) for p in node.parts), default=0.0)
+    elif isinstance(node, Exists):
+        return max((_completion(ev, node.body, state, b) for b in ev.bindings(node.variables, binding)), default=0.0)
+    else:
+        return float(ev.holds(node, state, binding))
+    if not parts:
+        return 1.0
+    return sum(float(ev.holds(p, state, b)) for p, b in parts) / len(parts)
+
+
+def goal_scores(problem, state) -> tuple[bool, float]:
+    """(goal holds, sub-goal completion) in ``state`` (a set of ground atom tuples)."""
+    from tamp.validate import _Evaluator
+
+    ev = _Evaluator(problem)
+    state = frozenset(state)
+    return bool(ev.holds(problem.goal, state, {})), _completion(ev, problem.goal, state, {})
+
+
+def scene_state(problem, scene) -> frozenset:
+    from tamp.geometry.initial_state import initial_atoms
+
+    return frozenset((a.predicate, *a.args) for a in initial_atoms(problem, scene))
+
+
+def final_state(problem, plan) -> frozenset:
+    """The state the plan leaves: classified from its final scene, or simulated symbolically."""
+    geometry = getattr(plan, "geometry", None)
+    if geometry and geometry.get("final_scene") is not None:
+        from tamp.verify.replay import scene_from_data
+
+        return scene_state(problem, scene_from_data(geometry["final_scene"], geometry["robot"]))
+    if problem.initial_scene is not None and not plan.steps:
+        return scene_state(problem, problem.initial_scene)
+    from tamp.validate import simulate
+
+    states, _ = simulate(problem, plan.steps)
+    return states[-1]  # the last state reached (up to the first inapplicable step)
+
+
+def score(problem, plan) -> tuple[bool, float]:
+    holds, completion = goal_scores(problem, final_state(problem, plan))
+    if problem.initial_scene is not None and not getattr(plan, "geometry", None) and plan.steps:
+        holds = False  # a geometric problem's plan without verified geometry is not a success
+    return bool(plan.solved) and holds, completion
+
+
+# ---------------------------------------------------------------------- one run
+
+
+def run_job(job: Job) -> dict:
+    """One (problem, planner, seed) run in this process; never raises."""
+    run = Run(problem_label(job.problem_path), job.planner, job.seed)
+    start = time.perf_counter()
+    try:
+        import tamp  # tamp.plan registers the LLM planners on first use
+
+        domain = tamp.load_domain(job.domain_path)
+        problem = tamp.load_problem(job.problem_path, domain, seed=job.seed)
+        options = {"seed": job.seed}
+        if job.time_limit is not None:
+            options["time_limit"] = job.time_limit
+        start = time.perf_counter()
+        plan = tamp.plan(problem, job.planner, **options)
+        run.seconds = round(time.perf_counter() - start, 4)
+        run.solved, run.status, run.length = bool(plan.solved), plan.status, len(plan.steps)
+        stats = plan.stats or {}
+        llm = stats.get("llm") or {}
+        run.llm_calls = int(llm.get("calls", 0) or 0)
+        tokens = llm.get("tokens")
+        if tokens is None:
+            tokens = int(llm.get("prompt_tokens", 0) or 0) + int(llm.get("completion_tokens", 0) or 0)
+        run.llm_tokens = int(sum(tokens.values()) if isinstance(tokens, dict) else tokens)
+        geo = stats.get("geometry") or {}
+        run.geo_samples = int(geo.get("samples", 0) or 0)
+        run.geo_motion_plans = int(geo.get("motion_plans", 0) or 0)
+        run.success, run.subgoals = score(problem, plan)
+        run.subgoals = round(run.subgoals, 4)
+    except Exception as exc:  # noqa: BLE001 -- a planner failure is a failed run, never a traceback
+        run.seconds = round(time.perf_counter() - start, 4)
+        message = getattr(exc, "message", None) or str(exc) or type(exc).__name__
+        run.error = f"{type(exc).__name__}: {message}".replace("\n", " ")
+        run.status = "error"
+        if os.environ.get("TAMP_COMPARE_DEBUG"):
+            traceback.print_exc()
+    return run.row()
+
+
+# ---------------------------------------------------------------------- all runs
+
+
+def jobs_for(problems: list[str], planners: list[str], seeds: list[int], time_limit: float | None,
+             domain: str | None = None) -> list[Job]:  # fmt: skip
+    out = []
+    for path, planner, seed in product(problems, planners, seeds):
+        domain_path = domain or str(find_domain(path))
+        out.append(Job(str(path), domain_path, planner, seed, time_limit))
+    return out
+
+
+class ProgressBar:
+    """``[#####.....] 3/8  bfs tower3 seed 1`` on stderr, redrawn in place."""
+
+    def __init__(self, total: int, stream=None, width: int = 30) -> None:
+        self.total, self.done, self.width = total, 0, width
+        self.stream = stream or sys.stderr
+        self.start = time.perf_counter()
+
+    def update(self, label: str = "") -> None:
+        self.done += 1
+        filled = int(self.width * self.done / max(self.total, 1))
+        bar = "#" * filled + "." * (self.width - filled)
+        elapsed = time.perf_counter() - self.start
+        self.stream.write(f"\r[{bar}] {self.done}/{self.total} {elapsed:6.1f} s  {label[:40]:<40}")
+        if self.done >= self.total:
+            self.stream.write("\n")
+        self.stream.flush()
+
+
+def run_all(jobs: list[Job], workers: int = 1, progress: Callable[[str], None] | None = None) -> list[dict]:
+    """Every job in ``workers`` processes; rows in job order."""
+    import multiprocessing
+
+    results: dict[int, dict] = {}
+    context = multiprocessing.get_context("spawn")  # fresh interpreters: no forked OMPL/FCL state
+    with ProcessPoolExecutor(max_workers=max(1, workers), mp_context=context) as pool:
+        futures = {pool.submit(run_job, job): i for i, job in enumerate(jobs)}
+        for future in as_completed(futures):
+            i = futures[future]
+            job = jobs[i]
+            try:
+                results[i] = future.result()
+            except BrokenProcessPool:
+                row = Run(problem_label(job.problem_path), job.planner, job.seed, status="error",
+                          error="worker process died (crash or out of memory)").row()  # fmt: skip
+                results[i] = row
+            except Exception as exc:  # noqa: BLE001
+                results[i] = Run(problem_label(job.problem_path), job.planner, job.seed, status="error",
+                                 error=f"{type(exc).__name__}: {exc}").row()  # fmt: skip
+            if progress:
+                progress(f"{job.planner} {problem_label(job.problem_path)} seed {job.seed}")
+    return [results[i] for i in range(len(jobs))]

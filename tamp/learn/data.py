@@ -1,0 +1,172 @@
+"""Labelled feasibility data from the geometric checks of random symbolically-applicable skills.
+
+For each geometric problem of a domain (a problem file with a scene), scenes are sampled
+with many seeds; from each, random walks apply skills that are applicable in the symbolic
+state (grounded from the scene's classified initial state). Each step samples the skill's
+continuous parameters with its own sampler and runs its ``check`` (IK, collisions, motion
+plans): one labelled example ``(scene, skill, args, params) -> check.ok`` per call. A
+successful check advances the walk to the resulting scene (and the symbolic successor); a
+failed one tries another parameter sample, then another skill.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+import zlib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+
+from tamp.errors import TampError
+from tamp.learn.features import featurize
+
+
+@dataclass
+class Example:
+    skill: str
+    args: tuple[str, ...]
+    features: np.ndarray
+    label: int
+    problem: str
+    seed: int
+    reason: str = ""
+
+
+@dataclass
+class Dataset:
+    examples: list[Example] = field(default_factory=list)
+    params: dict[str, dict[str, Any]] = field(default_factory=dict)  # a parameter sample per skill (feature layout)
+    arity: dict[str, int] = field(default_factory=dict)
+    seconds: float = 0.0
+
+    def skills(self) -> list[str]:
+        return sorted({e.skill for e in self.examples})
+
+    def arrays(self, skill: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Features, labels and scene seeds of one skill's examples."""
+        rows = [e for e in self.examples if e.skill == skill]
+        x = np.stack([e.features for e in rows]).astype(np.float32)
+        y = np.asarray([e.label for e in rows], dtype=np.float32)
+        groups = np.asarray([zlib.crc32(f"{e.problem}/{e.seed}".encode()) for e in rows])
+        return x, y, groups
+
+    def counts(self) -> dict[str, tuple[int, int]]:
+        """(feasible, infeasible) examples per skill."""
+        out: dict[str, tuple[int, int]] = {}
+        for e in self.examples:
+            pos, neg = out.get(e.skill, (0, 0))
+            out[e.skill] = (pos + e.label, neg + 1 - e.label)
+        return out
+
+
+def domain_problems(domain_dir: str | Path):
+    """(domain, [(path, problem file has a scene)]) of a domain folder (``domain.pddl``, ``problems/``)."""
+    import tamp
+
+    root = Path(domain_dir)
+    domain_file = root / "domain.pddl"
+    if not domain_file.is_file():
+        raise TampError(f"{root}: no domain.pddl in this folder")
+    domain = tamp.load_domain(str(domain_file))
+    problems = []
+    for path in sorted((root / "problems").glob("*.pddl")):
+        problem = tamp.load_problem(str(path), domain, seed=0)
+        if problem.scene is not None:
+            problems.append(path)
+    if not problems:
+        raise TampError(f"{root}: no problem with a scene in {root / 'problems'}")
+    return domain, problems
+
+
+class _Stopped(Exception):
+    pass
+
+
+def generate(
+    domain_dir: str | Path,
+    samples: int = 300,
+    seed: int = 0,
+    max_walk: int = 6,
+    params_per_step: int = 2,
+    motion_time_limit: float = 0.3,
+    progress: Callable[[int, int], None] | None = None,
+) -> Dataset:
+    """``samples`` labelled checks, spread round-robin over the domain's geometric problems."""
+    import tamp
+    from skills import SKILLS
+    from tamp.grounding import ground
+    from tamp.verify.context import GeometryContext, VerifyOptions
+
+    start = time.perf_counter()
+    domain, paths = domain_problems(domain_dir)
+    rng = np.random.default_rng(seed)
+    data = Dataset()
+    contexts: dict[Path, GeometryContext] = {}
+    impls = {name: SKILLS.get(name)() for name in domain.skills if name in SKILLS}
+    options = VerifyOptions(samples_per_step=max(params_per_step, 2), motion_time_limit=motion_time_limit, time_limit=1e9)
+
+    def record(problem_name, scene_seed, scene, skill, args, params, ok, reason):
+        data.examples.append(Example(skill, args, featurize(scene, skill, args, params), int(ok), problem_name, scene_seed, reason))
+        data.params.setdefault(skill, params)
+        data.arity.setdefault(skill, len(args))
+        if progress:
+            progress(len(data.examples), samples)
+        if len(data.examples) >= samples:
+            raise _Stopped
+
+    scene_seed = 0
+    stalled = 0
+    try:
+        while len(data.examples) < samples:
+            before = len(data.examples)
+            for path in paths:
+                scene_seed += 1
+                problem = tamp.load_problem(str(path), domain, seed=int(seed * 100003 + scene_seed))
+                scene = problem.initial_scene
+                if path not in contexts:
+                    contexts[path] = GeometryContext(scene, options, seed)
+                ctx = contexts[path]
+                ctx.rng = np.random.default_rng([seed, scene_seed])
+                task = ground(problem)
+                state = task.init
+                for _ in range(max_walk):
+                    ops = [i for i, _ in task.successors(state) if task.ops[i].name in impls]
+                    rng.shuffle(ops)
+                    advanced = False
+                    for i in ops[:3]:  # a few skills per step; each gets a few parameter samples
+                        op = task.ops[i]
+                        impl = impls[op.name]
+                        candidates = list(impl.sample(ctx, scene, op.args))[:params_per_step]
+                        for params in candidates:
+                            outcome = impl.check(ctx, scene, op.args, params)
+                            record(problem.name, scene_seed, scene, op.name, op.args, params, outcome.ok, outcome.reason)
+                            if outcome.ok:
+                                scene, state, advanced = outcome.scene, task.ops[i].apply(state), True
+                                break
+                        if advanced:
+                            break
+                    if not advanced:
+                        break
+            stalled = stalled + 1 if len(data.examples) == before else 0
+            if stalled >= 3:
+                break
+    except _Stopped:
+        pass
+    data.seconds = time.perf_counter() - start
+    return data
+
+
+def stderr_progress(label: str = "data") -> Callable[[int, int], None]:
+    """A progress printer: a line on stderr every 10% of the total."""
+    state = {"last": -1, "start": time.perf_counter()}
+
+    def show(done: int, total: int) -> None:
+        step = max(total // 10, 1)
+        if done // step != state["last"] or done == total:
+            state["last"] = done // step
+            print(f"{label}: {done}/{total} checks ({time.perf_counter() - state['start']:.1f} s)", file=sys.stderr, flush=True)
+
+    return show

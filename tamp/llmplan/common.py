@@ -1,0 +1,289 @@
+"""What the LLM planners share: the backend and its accounting, geometry, and the final check.
+
+Every plan an LLM planner returns as solved has passed full geometric verification (from
+the initial scene, with the run's prefix cache) and ``tamp.validate`` against the
+problem's formal goal. ``plan.stats["llm"]`` reports calls, tokens, seconds and every
+rejected proposal with its reason; ``plan.stats["geometry"]`` and ``plan.geometry`` are
+filled as :mod:`tamp.verify.planner` fills them.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+from tamp.errors import TampError
+from tamp.llm.base import Generation, LanguageModel, ScoreResult
+from tamp.model import Problem
+from tamp.plan import Plan, Step
+from tamp.llmplan.parsing import Rejection, Vocabulary
+from tamp.llmplan.state import Node, Symbolic, objects_of
+
+MAX_REJECTIONS = 200  # kept in stats (the count is exact)
+
+
+def resolve_backend(backend: str | LanguageModel = "local", **options) -> LanguageModel:
+    """A :class:`LanguageModel` instance, or one made by name with ``tamp.llm.factory.make_backend``."""
+    if isinstance(backend, LanguageModel):
+        return backend
+    if not isinstance(backend, str):
+        raise TampError(f"backend must be a name or a LanguageModel, not {type(backend).__name__}")
+    try:
+        from tamp.llm.factory import make_backend
+    except ImportError:  # before the factory exists: the registry, with the local backend loaded
+        import importlib
+
+        from tamp.llm.base import BACKENDS
+
+        if backend not in BACKENDS:
+            importlib.import_module(f"tamp.llm.{backend}")
+        return BACKENDS.get(backend)(**options)
+    return make_backend(backend, **options)
+
+
+@dataclass
+class LLMAccount:
+    """Wraps a backend: counts what this planning run used and keeps the rejections."""
+
+    model: LanguageModel
+    calls: int = 0
+    score_calls: int = 0
+    generate_calls: int = 0
+    prompt_tokens: int = 0
+    completion_tokens: int = 0
+    seconds: float = 0.0
+    errors: list[str] = field(default_factory=list)
+    rejections: list[dict] = field(default_factory=list)
+    rejected: int = 0
+    rejected_by_kind: dict[str, int] = field(default_factory=dict)
+
+    def score(self, prompt: str, options: list[str]) -> ScoreResult | None:
+        start = time.perf_counter()
+        self.calls += 1
+        self.score_calls += 1
+        try:
+            result = self.model.score(prompt, options)
+        except Exception as exc:  # a backend failure ends the planner's LLM use, not the process
+            self.errors.append(f"score: {type(exc).__name__}: {exc}")
+            return None
+        finally:
+            self.seconds += time.perf_counter() - start
+        self.prompt_tokens += int(getattr(result, "prompt_tokens", 0) or 0)
+        return result
+
+    def generate(self, prompt: str, **kwargs) -> Generation | None:
+        start = time.perf_counter()
+        self.calls += 1
+        self.generate_calls += 1
+        try:
+            result = self.model.generate(prompt, **kwargs)
+        except Exception as exc:
+            self.errors.append(f"generate: {type(exc).__name__}: {exc}")
+            return None
+        finally:
+            self.seconds += time.perf_counter() - start
+        self.prompt_tokens += int(getattr(result, "prompt_tokens", 0) or 0)
+        self.completion_tokens += int(getattr(result, "completion_tokens", 0) or 0)
+        return result
+
+    def reject(self, rejection: Rejection, where: str = "") -> None:
+        self.rejected += 1
+        self.rejected_by_kind[rejection.kind] = self.rejected_by_kind.get(rejection.kind, 0) + 1
+        if len(self.rejections) < MAX_REJECTIONS:
+            self.rejections.append({**rejection.to_dict(), **({"where": where} if where else {})})
+
+    def to_dict(self) -> dict:
+        return {
+            "backend": getattr(self.model, "name", "") or type(self.model).__name__,
+            "calls": self.calls,
+            "score_calls": self.score_calls,
+            "generate_calls": self.generate_calls,
+            "prompt_tokens": self.prompt_tokens,
+            "completion_tokens": self.completion_tokens,
+            "seconds": round(self.seconds, 4),
+            "rejected": self.rejected,
+            "rejected_by_kind": dict(self.rejected_by_kind),
+            "rejections": list(self.rejections),
+            "errors": list(self.errors),
+        }
+
+
+def softmax(values: list[float]) -> list[float]:
+    if not values:
+        return []
+    finite = [v if math.isfinite(v) else -1e30 for v in values]
+    top = max(finite)
+    exps = [math.exp(v - top) for v in finite]
+    total = sum(exps) or 1.0
+    return [e / total for e in exps]
+
+
+def option_logprobs(result: ScoreResult | None, options: list[str], normalize: str = "mean") -> list[float]:
+    """The log-likelihood of each option (by position; a missing one is -inf)."""
+    if result is None:
+        return [-math.inf] * len(options)
+    by_text = {}
+    for s in result.scores:
+        by_text.setdefault(s.option, s)
+    out = []
+    for i, opt in enumerate(options):
+        s = by_text.get(opt) or (result.scores[i] if i < len(result.scores) else None)
+        if s is None:
+            out.append(-math.inf)
+        else:
+            v = s.mean_logprob if normalize == "mean" else s.logprob
+            out.append(float(v) if v is not None and math.isfinite(float(v)) else -math.inf)
+    return out
+
+
+class Run:
+    """One LLM planning run: problem, vocabulary, symbolic model, geometry, clock, accounting."""
+
+    def __init__(self, problem: Problem, planner: str, backend, seed: int | None, time_limit: float | None,
+                 examples=None, verify_options=None):  # fmt: skip
+        from tamp.llmplan.prompts import load_fewshot
+
+        self.start = time.perf_counter()
+        self.problem = problem
+        self.planner = planner
+        self.seed = 0 if seed is None else int(seed)
+        self.time_limit = time_limit
+        self.vocab = Vocabulary(problem)
+        self.symbolic = Symbolic(problem)
+        self.fewshot = load_fewshot(problem, examples)
+        self.llm = LLMAccount(resolve_backend(backend))
+        self.objects = objects_of(problem)
+        self.scene = getattr(problem, "initial_scene", None)
+        self.ctx = None
+        self.cache: dict = {}
+        self.verifications = 0
+        self.last_failure = None
+        if self.scene is not None:
+            from tamp.verify.context import GeometryContext, VerifyOptions
+
+            options = verify_options or VerifyOptions()
+            options.time_limit = min(float(time_limit), options.time_limit) if time_limit else options.time_limit
+            self.ctx = GeometryContext(self.scene, options, self.seed)
+
+    # -- clock --------------------------------------------------------------------------
+    def elapsed(self) -> float:
+        return time.perf_counter() - self.start
+
+    def out_of_time(self) -> bool:
+        return self.time_limit is not None and self.elapsed() > self.time_limit
+
+    # -- state ----------------------------------------------------------------------------
+    def root(self) -> Node:
+        return Node([], self.symbolic.init, self.scene, [])
+
+    def relations_text(self, node: Node) -> list[str]:
+        return [self.vocab.atom_surface(a) for a in node.relations(self.problem, self.symbolic)]
+
+    def executed_text(self, node: Node) -> list[str]:
+        return [self.vocab.surface(s.skill, s.args) for s in node.steps]
+
+    # -- geometry -------------------------------------------------------------------------
+    def verify(self, steps: list[Step], scene=None, cache: dict | None = None):
+        """Verification of ``steps`` from ``scene`` (default: the initial scene, with the run's
+        prefix cache); None without a scene."""
+        if self.ctx is None:
+            return None
+        from tamp.verify.verifier import Verification, verify
+
+        now = time.perf_counter()
+        deadline = now + self.ctx.options.time_limit  # each verification gets its own budget
+        if self.time_limit:
+            deadline = max(min(deadline, self.start + float(self.time_limit)), now + 2.0)
+        self.ctx.deadline = deadline
+        self.verifications += 1
+        if scene is None:
+            scene, cache = self.scene, self.cache
+        try:
+            result = verify(self.ctx, scene, list(steps), cache)
+        except Exception as exc:  # a proposal must not crash the planner; the reason is kept
+            reason = str(exc) if isinstance(exc, TampError) else f"verifier error {type(exc).__name__}: {exc}"
+            result = Verification(False, [], max(len(steps) - 1, 0), str(steps[-1]) if steps else None, reason)
+        if not result.ok:
+            self.last_failure = result
+        return result
+
+    def extend(self, node: Node, step: Step, backtrack: bool = False) -> Node | Rejection:
+        """``node`` followed by ``step``: the symbolic successor, then geometric feasibility.
+
+        ``backtrack=False``: the step alone is verified from the node's scene (the effect
+        model of SayCan's greedy execution). ``backtrack=True``: the whole prefix is verified
+        from the initial scene; the prefix cache makes that a continuation of the node's
+        verified chain, and only when that fails is the whole prefix searched again (other
+        grasps and placements earlier on). Either way the verified chain is cached under the
+        new prefix, so the final verification of a plan continues from it.
+        """
+        nxt = self.symbolic.apply(node.symbolic, step)
+        if isinstance(nxt, Rejection):
+            return nxt
+        steps = [*node.steps, step]
+        if self.ctx is None:
+            return Node(steps, nxt, None, [], node.score)
+        if backtrack:
+            v = self.verify(steps)
+            chain = v.steps
+        else:
+            v = self.verify([step], scene=node.scene, cache=None)
+            chain = [*node.chain, *v.steps]
+        if not v.ok:
+            why = v.message() if backtrack else f"{v.reason}"
+            return Rejection(self.vocab.surface(step.skill, step.args), "infeasible", f"geometrically infeasible: {why}")
+        self.cache.setdefault(tuple(steps), list(chain))
+        return Node(steps, nxt, chain[-1].scene_after, chain, node.score)
+
+    # -- the result -------------------------------------------------------------------------
+    def finish(self, steps: list[Step], why_not: str = "", extra: dict | None = None) -> Plan:
+        """The plan: solved only when it verifies geometrically and reaches the formal goal."""
+        from tamp.validate import validate
+
+        steps = [s for s in steps if s.skill != "done"]
+        plan = Plan(list(steps), self.planner, False, "failed", why_not)
+        verification = None
+        if True:
+            valid = validate(self.problem, plan)
+            if self.ctx is not None and steps and valid.valid:
+                verification = self.verify(steps)
+            geo_ok = self.ctx is None or not steps or (verification is not None and verification.ok)
+            if valid.valid and geo_ok:
+                plan.solved, plan.status, plan.reason = True, "solved", ""
+            elif not valid.valid:
+                plan.status = "goal-not-reached"
+                plan.reason = (why_not + "; " if why_not else "") + f"the plan does not reach the goal: {valid.reason}"
+            else:
+                plan.status = "geometry-failed"
+                plan.reason = (why_not + "; " if why_not else "") + f"geometric verification failed at {verification.message()}"
+        if not plan.solved:
+            plan.steps = list(steps)  # the attempted plan, for inspection (not solved)
+        plan.stats["llm"] = self.llm.to_dict()
+        plan.stats["llm"]["seconds_total"] = round(self.elapsed(), 4)
+        if extra:
+            plan.stats["llm"].update(extra)
+        if self.ctx is not None:
+            from tamp.verify.replay import replay_data
+
+            if plan.solved and verification is not None:
+                plan.geometry = replay_data(self.ctx, verification)
+            elif plan.solved:  # the empty plan of a goal that already holds
+                plan.geometry = None
+            stats = self.ctx.stats
+            plan.stats["geometry"] = {
+                "candidates_verified": self.verifications,
+                "seconds": round(self.elapsed() - self.llm.seconds, 4),
+                "samples": stats.samples,
+                "ik_calls": stats.ik_calls,
+                "motion_plans": stats.motion_plans,
+                "cartesian_paths": stats.cartesian_paths,
+            }
+            last = verification if (verification is not None and not verification.ok) else self.last_failure
+            if last is not None and not plan.solved:
+                plan.stats["geometry"]["last_failure"] = {
+                    "step": (last.failed_step or 0) + 1,
+                    "skill": last.skill,
+                    "reason": last.reason,
+                }
+        return plan

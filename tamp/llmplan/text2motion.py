@@ -1,0 +1,189 @@
+"""Text2Motion (Lin et al. 2023): LLM task planning interleaved with geometric feasibility.
+
+1. **Goal prediction.** The LLM generates goal predicate sets from the instruction, the
+   objects and their relationships (``[["on(red, rack)", ...], ...]``); they are parsed
+   into sets of ground atoms (invalid atoms are rejected with reasons). The formal goal
+   (``problem.goal``) is never read here; it is only used at the very end, by
+   ``tamp.validate``, to decide whether the returned plan is solved.
+2. **Search.** Each beam node proposes its top-k next skills. ``proposal="score"`` (the
+   default) scores every symbolically applicable skill in one batched ``score`` call and
+   takes the k most likely (S_llm = softmax probability); ``proposal="generate"`` lets the
+   LLM write a list of k skills, which are parsed and checked (unknown skills, objects,
+   wrong types, unmet preconditions are rejected), S_llm = 1/rank. Each candidate gets
+   S_geo = geometric feasibility of the whole prefix (the prefix plus the skill is verified
+   from the initial scene; the verifier's prefix cache makes that an extension of the
+   node's verified chain). Nodes are ranked by the accumulated log(S_llm x S_geo); the best
+   ``beam`` survive. The successor scene is the verified scene after the step.
+3. **Termination.** A node is a candidate solution when one predicted goal set holds in its
+   scene, by the predicate classifiers (without a scene: in the symbolic state). The
+   candidate is verified in full and checked against the formal goal; a candidate that
+   fails the check is kept as the failure reason and the search goes on.
+"""
+
+from __future__ import annotations
+
+import math
+
+from tamp.errors import TampError
+from tamp.llm.base import LanguageModel
+from tamp.model import Problem
+from tamp.plan import Plan, Step
+from tamp.planning import register_planner
+from tamp.llmplan import prompts
+from tamp.llmplan.common import Run, option_logprobs, softmax
+from tamp.llmplan.parsing import DONE, Rejection
+from tamp.llmplan.state import Node
+
+
+def predict_goals(run: Run, attempts: int = 3, temperature: float = 0.7, max_tokens: int = 96,
+                  texts: list | None = None) -> list[frozenset]:  # fmt: skip
+    """Goal sets predicted from the instruction: greedy first, then up to ``attempts - 1``
+    samples at ``temperature`` (seeds ``seed + i``) while no valid set has been parsed."""
+    node = run.root()
+    prompt = prompts.build(run.fewshot, "goals", run.objects, run.relations_text(node), run.problem.instruction or "")
+    for i in range(max(1, attempts)):
+        gen = run.llm.generate(prompt, max_tokens=max_tokens, stop=["\n"], temperature=0.0 if i == 0 else temperature,
+                               seed=run.seed + i)  # fmt: skip
+        if gen is None:
+            return []
+        if texts is not None:
+            texts.append(gen.text[:300])
+        parsed = run.vocab.parse_goal_sets("[" + gen.text)
+        for r in parsed.rejections:
+            run.llm.reject(r, f"goal prediction {i + 1}")
+        if parsed.items:
+            return parsed.items
+    return []
+
+
+def goal_holds(run: Run, node: Node, goals: list[frozenset]) -> frozenset | None:
+    atoms = set(node.relations(run.problem, run.symbolic))
+    for g in goals:
+        if g <= atoms:
+            return g
+    return None
+
+
+def _propose(run: Run, node: Node, top_k: int, proposal: str, normalize: str, temperature: float, goals_text):
+    """Up to ``top_k`` (step, S_llm) pairs for ``node``; ``done`` is never proposed (goals terminate)."""
+    applicable = run.symbolic.applicable(node.symbolic)
+    if not applicable:
+        return []
+    if proposal == "generate":
+        executed = run.executed_text(node)
+        prompt = prompts.build(run.fewshot, "plan", run.objects, run.relations_text(node), run.problem.instruction or "",
+                               goals=goals_text, executed=executed)  # fmt: skip
+        # the model continues the plan; its next (up to) k actions are the proposals
+        gen = run.llm.generate(prompt, max_tokens=24 * top_k + 16, stop=["\n"], temperature=temperature, seed=run.seed)
+        if gen is None:
+            return []
+        text = gen.text.lstrip(", ")
+        parsed = run.vocab.parse_skill_list("[" + text, allow_done=True)
+        for r in parsed.rejections:
+            run.llm.reject(r, f"step {len(node.steps) + 1}: proposal")
+        out, seen = [], set()
+        for step in parsed.items:
+            if step.skill == DONE or step in seen:
+                continue
+            nxt = run.symbolic.apply(node.symbolic, step)
+            if isinstance(nxt, Rejection):
+                run.llm.reject(nxt, f"step {len(node.steps) + 1}: proposal")
+                continue
+            seen.add(step)
+            out.append(step)
+        return [(s, 1.0 / (rank + 1)) for rank, s in enumerate(out[:top_k])]
+    executed = run.executed_text(node)
+    texts = prompts.next_options(executed, [run.vocab.surface(s.skill, s.args) for s in applicable], done=False)
+    prompt = prompts.build(run.fewshot, "plan", run.objects, run.relations_text(node), run.problem.instruction or "",
+                           goals=goals_text, executed=executed)  # fmt: skip
+    result = run.llm.score(prompt, texts)
+    if result is None:
+        return []
+    p = softmax(option_logprobs(result, texts, normalize))
+    order = sorted(range(len(applicable)), key=lambda i: -p[i])[:top_k]
+    return [(applicable[i], p[i]) for i in order]
+
+
+@register_planner("text2motion")
+def text2motion(
+    problem: Problem,
+    backend: str | LanguageModel = "local",
+    seed: int | None = 0,
+    time_limit: float | None = 120.0,
+    max_steps: int = 10,
+    top_k: int = 3,
+    beam: int = 1,
+    proposal: str = "score",
+    normalize: str = "mean",
+    temperature: float = 0.0,
+    goal_attempts: int = 3,
+    goals: str | list | None = None,
+    examples=None,
+) -> Plan:
+    """Text2Motion's integrated search (see the module docstring).
+
+    ``goals``: goal predicate sets given by the caller instead of predicted (text in the
+    LLM's format, ``"[['on(red, rack)']]"``, or lists of such atom strings); parsed and
+    checked the same way. ``proposal``: ``"score"`` or ``"generate"`` (module docstring).
+    """
+    if proposal not in ("score", "generate"):
+        raise TampError(f"text2motion proposal must be 'score' or 'generate', not {proposal!r}")
+    if normalize not in ("mean", "sum"):
+        raise TampError(f"normalize must be 'mean' or 'sum', not {normalize!r}")
+    run = Run(problem, "text2motion", backend, seed, time_limit, examples)
+    top_k, beam = max(1, int(top_k)), max(1, int(beam))
+    goal_texts: list[str] = []
+    if goals is not None:
+        parsed = run.vocab.parse_goal_sets(goals if isinstance(goals, str) else repr([list(g) for g in goals]))
+        for r in parsed.rejections:
+            run.llm.reject(r, "given goals")
+        goals = parsed.items
+    else:
+        goals = predict_goals(run, goal_attempts, texts=goal_texts)
+    extra = {"goal_texts": goal_texts, "predicted_goals": [sorted(run.vocab.atom_surface(a) for a in g) for g in goals],
+             "proposal": proposal, "top_k": top_k, "beam": beam}  # fmt: skip
+    if not goals:
+        return run.finish([], "no valid goal predicate set was predicted", extra)
+    root = run.root()
+    if goal_holds(run, root, goals) is not None:
+        plan = run.finish([], "", extra)
+        if plan.solved:
+            return plan
+    frontier = [root]
+    why = f"step limit of {max_steps} reached"
+    failed_candidate = None
+    for depth in range(max_steps):
+        if run.out_of_time():
+            why = f"time limit of {time_limit:g} s reached"
+            break
+        children: list[Node] = []
+        for node in frontier:
+            if run.out_of_time():
+                break
+            for step, s_llm in _propose(run, node, top_k, proposal, normalize, temperature, extra["predicted_goals"]):
+                child = run.extend(node, step, backtrack=True)
+                if isinstance(child, Rejection):  # S_geo = 0
+                    run.llm.reject(child, f"step {depth + 1}: geometry")
+                    continue
+                child.score = node.score + math.log(max(s_llm, 1e-12))  # S_geo = 1
+                children.append(child)
+        if not children:
+            why = f"no feasible proposal at step {depth + 1}"
+            break
+        children.sort(key=lambda n: -n.score)
+        for child in children:
+            if goal_holds(run, child, goals) is not None:
+                plan = run.finish(child.steps, "", extra)
+                if plan.solved:
+                    return plan
+                failed_candidate = plan
+        reached = {id(c) for c in children if goal_holds(run, c, goals) is not None}
+        frontier = [c for c in children if id(c) not in reached][:beam]
+        if not frontier:
+            why = "every predicted goal set was reached, but not the instruction's goal"
+            break
+    if failed_candidate is not None:
+        why += "; a predicted goal set was reached, but not the instruction's formal goal"
+        return run.finish(failed_candidate.steps, why, extra)
+    best = frontier[0] if frontier else root
+    return run.finish(best.steps, why, extra)
