@@ -20,18 +20,12 @@ from tamp.planning import PLANNERS, plan
 from tamp.search.heuristics import HEURISTICS
 from tamp.validate import validate
 
-EXIT_OK, EXIT_FAIL, EXIT_INPUT = 0, 1, 2
-
-
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str):  # argparse's own usage errors exit 2 too, without a traceback
-        self.print_usage(sys.stderr)
-        self.exit(EXIT_INPUT, f"tamp: error: {message}\n")
+from tamp.cli_parser import EXIT_FAIL, EXIT_INPUT, EXIT_OK, Parser
 
 
 def _build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="tamp", description="Symbolic-geometric task and motion planning.")
-    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    parser = Parser(prog="tamp", description="Symbolic-geometric task and motion planning.")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=Parser)
 
     check = sub.add_parser("check", help="parse and check domain and problem files")
     check.add_argument("files", nargs="+", metavar="FILE")

@@ -14,7 +14,7 @@ import argparse
 import sys
 from pathlib import Path
 
-EXIT_OK, EXIT_INPUT = 0, 2
+from tamp.cli_parser import EXIT_INPUT, EXIT_OK, Parser
 DEFAULT_PLANNERS = "bfs,saycan,text2motion,hierarchical"
 
 
@@ -83,14 +83,8 @@ def command(args) -> int:
     return EXIT_OK
 
 
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str):
-        self.print_usage(sys.stderr)
-        self.exit(EXIT_INPUT, f"tamp: error: {message}\n")
-
-
 def main(argv: list[str] | None = None) -> int:
-    parser = _Parser(prog="tamp compare", description="Compare planners on problems and seeds.")
+    parser = Parser(prog="tamp compare", description="Compare planners on problems and seeds.")
     add_arguments(parser)
     return command(parser.parse_args(argv))
 

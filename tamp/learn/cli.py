@@ -11,7 +11,7 @@ import argparse
 import sys
 from pathlib import Path
 
-EXIT_OK, EXIT_INPUT = 0, 2
+from tamp.cli_parser import EXIT_INPUT, EXIT_OK, Parser
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -53,14 +53,8 @@ def command(args) -> int:
     return EXIT_OK
 
 
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str):
-        self.print_usage(sys.stderr)
-        self.exit(EXIT_INPUT, f"tamp: error: {message}\n")
-
-
 def main(argv: list[str] | None = None) -> int:
-    parser = _Parser(prog="tamp train-feasibility", description="Learn per-skill geometric feasibility.")
+    parser = Parser(prog="tamp train-feasibility", description="Learn per-skill geometric feasibility.")
     add_arguments(parser)
     return command(parser.parse_args(argv))
 

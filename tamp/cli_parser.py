@@ -1,0 +1,14 @@
+"""The argument parser every ``tamp`` command uses: usage errors exit 2, never a traceback."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+EXIT_OK, EXIT_FAIL, EXIT_INPUT = 0, 1, 2
+
+
+class Parser(argparse.ArgumentParser):
+    def error(self, message: str):
+        self.print_usage(sys.stderr)
+        self.exit(EXIT_INPUT, f"tamp: error: {message}\n")
