@@ -23,6 +23,7 @@
 from __future__ import annotations
 
 import math
+from typing import Callable
 
 from tamp.errors import TampError
 from tamp.llm.base import LanguageModel
@@ -104,6 +105,14 @@ def _propose(run: Run, node: Node, top_k: int, proposal: str, normalize: str, te
     return [(applicable[i], p[i]) for i in order]
 
 
+def _learned_geo(problem: Problem, node, proposals: list, feasibility: Callable, keep: int) -> list:
+    """The ``keep`` proposals with the highest S_llm x S_geo by the learned model (S_geo > 0)."""
+    scored = [(step, s_llm * float(feasibility(problem, node.scene, step))) for step, s_llm in proposals]
+    scored = [item for item in scored if item[1] > 0]
+    scored.sort(key=lambda item: -item[1])
+    return scored[:keep]
+
+
 @register_planner("text2motion")
 def text2motion(
     problem: Problem,
@@ -118,6 +127,7 @@ def text2motion(
     temperature: float = 0.0,
     goal_attempts: int = 3,
     goals: str | list | None = None,
+    feasibility: Callable | None = None,
     examples=None,
 ) -> Plan:
     """Text2Motion's integrated search (see the module docstring).
@@ -125,6 +135,10 @@ def text2motion(
     ``goals``: goal predicate sets given by the caller instead of predicted (text in the
     LLM's format, ``"[['on(red, rack)']]"``, or lists of such atom strings); parsed and
     checked the same way. ``proposal``: ``"score"`` or ``"generate"`` (module docstring).
+    ``feasibility``: a learned S_geo, ``fn(problem, scene, step) -> [0, 1]`` (e.g.
+    :func:`tamp.learn.affordance`): proposals are ranked by S_llm x S_geo from the model and
+    only the best ``beam`` per node are verified exactly (for the successor scene and the
+    returned plan), instead of running the motion planners for every proposal.
     """
     if proposal not in ("score", "generate"):
         raise TampError(f"text2motion proposal must be 'score' or 'generate', not {proposal!r}")
@@ -141,7 +155,8 @@ def text2motion(
     else:
         goals = predict_goals(run, goal_attempts, texts=goal_texts)
     extra = {"goal_texts": goal_texts, "predicted_goals": [sorted(run.vocab.atom_surface(a) for a in g) for g in goals],
-             "proposal": proposal, "top_k": top_k, "beam": beam}  # fmt: skip
+             "proposal": proposal, "top_k": top_k, "beam": beam,
+             "s_geo": "verified" if feasibility is None else "learned"}  # fmt: skip
     if not goals:
         return run.finish([], "no valid goal predicate set was predicted", extra)
     root = run.root()
@@ -160,7 +175,10 @@ def text2motion(
         for node in frontier:
             if run.out_of_time():
                 break
-            for step, s_llm in _propose(run, node, top_k, proposal, normalize, temperature, extra["predicted_goals"]):
+            proposals = _propose(run, node, top_k, proposal, normalize, temperature, extra["predicted_goals"])
+            if feasibility is not None:
+                proposals = _learned_geo(problem, node, proposals, feasibility, beam)
+            for step, s_llm in proposals:
                 child = run.extend(node, step, backtrack=True)
                 if isinstance(child, Rejection):  # S_geo = 0
                     run.llm.reject(child, f"step {depth + 1}: geometry")

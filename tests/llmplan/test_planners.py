@@ -169,3 +169,20 @@ def record() -> None:
 
 if __name__ == "__main__" and sys.argv[1:] == ["record"]:
     record()
+
+
+def test_text2motion_with_a_learned_geometric_score(replay):
+    """A learned S_geo ranks the proposals; a uniform one must not change the outcome."""
+    problem = load()
+    planner, options = CASES["text2motion-given-goals"]
+    reference = tamp.plan(problem, planner, backend=replay, seed=0, **options)
+    calls = []
+
+    def feasibility(problem, scene, step):
+        calls.append(step)
+        return 0.5
+
+    plan = tamp.plan(problem, planner, backend=replay, seed=0, feasibility=feasibility, **options)
+    assert plan.stats["llm"]["errors"] == [], "replay miss: re-record the replay file"
+    assert calls and plan.steps == reference.steps and plan.solved == reference.solved
+    check_honest(problem, plan, planner)
