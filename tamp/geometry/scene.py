@@ -52,19 +52,6 @@ class Compound:
 Shape = Union[Box, Cylinder, Sphere, Mesh, Compound]
 
 
-def half_height(shape: Shape) -> float:
-    """Half the vertical extent of a shape in its own frame (for resting poses)."""
-    if isinstance(shape, Box):
-        return shape.size[2] / 2
-    if isinstance(shape, Cylinder):
-        return shape.height / 2
-    if isinstance(shape, Sphere):
-        return shape.radius
-    if isinstance(shape, Compound):
-        return max(half_height(s) + abs(p.position[2]) for s, p in shape.parts)
-    raise ValueError(f"no closed-form height for {shape!r}; use tamp.geometry.shapes.aabb")
-
-
 # ---------------------------------------------------------------------- bodies
 
 

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from functools import lru_cache
-from pathlib import Path
 
 import fcl
 import numpy as np
@@ -113,9 +112,3 @@ def overlapping_bodies(scene: Scene, tolerance: float = 1e-4) -> list[tuple[str,
         if penetration(objects[a], objects[b], tolerance)
     ]
 
-
-def resolve_mesh_path(path: str, base_dir: Path | None) -> str:
-    p = Path(path)
-    if not p.is_absolute() and base_dir is not None:
-        p = base_dir / p
-    return str(p)

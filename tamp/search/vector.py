@@ -22,10 +22,6 @@ def pack(value: int, words: int) -> np.ndarray:
     return np.array([(value >> (_WORD * k)) & 0xFFFFFFFFFFFFFFFF for k in range(words)], dtype=np.uint64)
 
 
-def unpack(row: np.ndarray) -> int:
-    return sum(int(w) << (_WORD * k) for k, w in enumerate(row))
-
-
 class VectorTask:
     """Operator masks of a :class:`GroundTask` as ``(operators, words)`` uint64 arrays."""
 

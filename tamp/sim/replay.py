@@ -27,7 +27,8 @@ def tcp_pose(world: PyBulletWorld) -> np.ndarray:
 @dataclass
 class Frame:
     step: int  # 0-based step index
-    segment: str
+    segment: int  # index of the segment in the step
+    kind: str
     index: int  # waypoint index in the segment
     last: bool  # last waypoint of the segment
 
@@ -37,7 +38,7 @@ def replay(world: PyBulletWorld, geometry: dict) -> Iterator[Frame]:
     for number, step in enumerate(geometry["steps"]):
         for body in step["scene"]["bodies"]:
             world.set_pose(body["name"], pose_from_list(body["pose"]))
-        for segment in step["segments"]:
+        for index, segment in enumerate(step["segments"]):
             grasp = None
             if segment["held"] is not None:
                 grasp = pose_from_list(_grasp_of(geometry, number, segment["held"]))
@@ -55,7 +56,7 @@ def replay(world: PyBulletWorld, geometry: dict) -> Iterator[Frame]:
                         pushed_quat = start.quat
                     position = tcp[:3, 3] + pushed_offset
                     world.set_pose(segment["pushed"], Pose(tuple(position), pushed_quat))
-                yield Frame(number, segment["kind"], i, i == len(path) - 1)
+                yield Frame(number, index, segment["kind"], i, i == len(path) - 1)
 
 
 def _grasp_of(geometry: dict, step: int, body: str) -> list[float]:

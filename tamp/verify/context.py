@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -55,9 +55,6 @@ class GeometryContext:
         self.rng = np.random.default_rng(self.seed)
         self.stats = GeometryStats()
         self.deadline = time.perf_counter() + self.options.time_limit
-
-    def with_options(self, **changes) -> "GeometryContext":
-        return GeometryContext(self.scene, replace(self.options, **changes), self.seed)
 
     def check_budget(self) -> None:
         if time.perf_counter() > self.deadline:

@@ -10,6 +10,7 @@ so every later candidate with that prefix is skipped without a look.
 from __future__ import annotations
 
 import itertools
+from dataclasses import replace
 import time
 from typing import Iterable
 
@@ -34,8 +35,7 @@ def plan_with_geometry(
     """The shortest (in enumeration order) symbolic plan that passes geometric verification."""
     start = time.perf_counter()
     scene = problem.initial_scene
-    options = options or VerifyOptions()
-    options.time_limit = time_limit
+    options = replace(options or VerifyOptions(), time_limit=time_limit)
     ctx = GeometryContext(scene, options, seed)
     if not symbolic.solved:
         return _with_geometry_stats(symbolic, ctx, 0, start, None)

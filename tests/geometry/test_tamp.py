@@ -45,9 +45,8 @@ def replay_collisions(problem, geometry: dict) -> list[str]:
     with PyBulletWorld(problem.initial_scene) as world:
         mounted = {name for name, body in world.bodies.items() if world.penetrating(world.robot, body, 1e-4, link_a=-1)}
         for frame in replay(world, geometry):
-            segment = geometry["steps"][frame.step]["segments"]
-            kind = [s for s in segment if s["kind"] == frame.segment][0]
-            held, pushed = kind["held"], kind["pushed"]
+            segment = geometry["steps"][frame.step]["segments"][frame.segment]
+            held, pushed = segment["held"], segment["pushed"]
             for name, body in world.bodies.items():
                 for link, index in world.links.items():
                     if name == held and link in GRIPPING:
@@ -55,13 +54,13 @@ def replay_collisions(problem, geometry: dict) -> list[str]:
                     if index == -1 or (name in mounted and link == "panda_link0"):
                         continue
                     if world.penetrating(world.robot, body, TOLERANCE, link_a=index):
-                        found.append(f"step {frame.step + 1} {frame.segment}: {link} with {name}")
-                if held is not None and name != held and not (pushed == name):
+                        found.append(f"step {frame.step + 1} {frame.kind}: {link} with {name}")
+                if held is not None and name not in (held, pushed):
                     if world.penetrating(world.bodies[held], body, TOLERANCE):
-                        found.append(f"step {frame.step + 1} {frame.segment}: held {held} with {name}")
+                        found.append(f"step {frame.step + 1} {frame.kind}: held {held} with {name}")
                 if pushed is not None and name not in (pushed, held, "table"):
                     if world.penetrating(world.bodies[pushed], body, TOLERANCE):
-                        found.append(f"step {frame.step + 1} {frame.segment}: pushed {pushed} with {name}")
+                        found.append(f"step {frame.step + 1} {frame.kind}: pushed {pushed} with {name}")
     return sorted(set(found))
 
 
