@@ -28,7 +28,7 @@ os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from tamp.llm import local as local_module  # noqa: E402
-from tamp.llm.local import LocalModel  # noqa: E402
+from tamp.llm.local import LocalModel, resolve_dtype  # noqa: E402
 
 SCENE = ("The robot stands in front of a table. On the table there are a red box, a blue box, a green box, a "
          "yellow box and an L-shaped hook. A rack stands at the far end of the table, out of the robot's reach. "
@@ -65,6 +65,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--prompt-tokens", type=int, default=300)
     parser.add_argument("--repeat", type=int, default=3, help="median of this many runs")
     parser.add_argument("--threads", type=int, nargs="+", default=[1, 2])
+    parser.add_argument("--dtypes", nargs="+", default=["float32", "bfloat16"], choices=["float32", "bfloat16"],
+                        help="precisions to time (bfloat16 is fast only on CPUs with AMX or AVX512-BF16)")
     parser.add_argument("--no-cold", action="store_true", help="skip the cold GGUF conversion")
     args = parser.parse_args(argv)
 
@@ -93,34 +95,38 @@ def main(argv: list[str] | None = None) -> int:
           f"median of {args.repeat} ==")  # fmt: skip
     print("cold: the prompt's key/value cache is cleared before every call; warm: the same prompt was scored")
     print("before (the kept prefix); one-at-a-time: 20 calls of one option each (cold first call, then warm).")
-    print(f"{'threads':>7} {'batched cold s':>15} {'per option ms':>14} {'batched warm s':>15} "
+    print(f"{'dtype':>9} {'threads':>7} {'batched cold s':>15} {'per option ms':>14} {'batched warm s':>15} "
           f"{'one-at-a-time s':>16} {'speed-up':>9}")  # fmt: skip
     results = {}
+    for dtype in args.dtypes:
+        model = LocalModel(dtype=dtype)
 
-    def cold():
-        model.clear_prefix_cache()
-        model.score(prompt, options)
+        def cold():
+            model.clear_prefix_cache()
+            model.score(prompt, options)
 
-    def singles():
-        model.clear_prefix_cache()
-        for o in options:
-            model.score(prompt, [o])
+        def singles():
+            model.clear_prefix_cache()
+            for o in options:
+                model.score(prompt, [o])
 
-    for threads in args.threads:
-        model.threads = threads
-        model.score(prompt, options[:2])  # warm-up
-        batched = median_time(cold, args.repeat)
-        warm = median_time(lambda: model.score(prompt, options), args.repeat)
-        single = median_time(singles, max(1, args.repeat // 2))
-        results[threads] = batched
-        print(f"{threads:>7} {batched:>15.3f} {1000 * batched / len(options):>14.1f} {warm:>15.3f} {single:>16.3f} "
-              f"{single / batched:>8.1f}x")  # fmt: skip
+        for threads in args.threads:
+            model.threads = threads
+            model.score(prompt, options[:2])  # warm-up
+            batched = median_time(cold, args.repeat)
+            warm = median_time(lambda: model.score(prompt, options), args.repeat)
+            single = median_time(singles, max(1, args.repeat // 2))
+            results[dtype, threads] = batched
+            print(f"{dtype:>9} {threads:>7} {batched:>15.3f} {1000 * batched / len(options):>14.1f} {warm:>15.3f} "
+                  f"{single:>16.3f} {single / batched:>8.1f}x")  # fmt: skip
 
-    target_threads = 2 if 2 in results else max(results)
-    ok = results[target_threads] < 1.0  # cold prompt: the conservative figure
-    print(f"\ntarget: {len(options)} options of a {n_prompt}-token prompt in < 1 s on {target_threads} cores: "
-          f"{'HOLDS' if ok else 'MISSED'} ({results[target_threads]:.3f} s, cold prompt; "
-          f"{', '.join(f'{t} thread(s) {s:.3f} s' for t, s in results.items())})")  # fmt: skip
+    target_threads = 2 if 2 in args.threads else max(args.threads)
+    print(f"\ntarget: {len(options)} options of a {n_prompt}-token prompt in < 1 s on {target_threads} cores "
+          "(batched, cold prompt):")  # fmt: skip
+    for dtype in args.dtypes:
+        seconds = results[dtype, target_threads]
+        print(f"  {dtype:>9}: {'HOLDS' if seconds < 1.0 else 'MISSED'} ({seconds:.3f} s)")
+    print(f"  the default is float32; dtype=auto picks {resolve_dtype('auto')} on this CPU")
     return 0
 
 

@@ -1,12 +1,18 @@
 """Labelled feasibility data from the geometric checks of random symbolically-applicable skills.
 
 For each geometric problem of a domain (a problem file with a scene), scenes are sampled
-with many seeds; from each, random walks apply skills that are applicable in the symbolic
-state (grounded from the scene's classified initial state). Each step samples the skill's
+with many seeds; from each, a walk applies skills that are applicable in the symbolic state
+(grounded from the scene's classified initial state). Each step samples the skill's
 continuous parameters with its own sampler and runs its ``check`` (IK, collisions, motion
 plans): one labelled example ``(scene, skill, args, params) -> check.ok`` per call. A
 successful check advances the walk to the resulting scene (and the symbolic successor); a
 failed one tries another parameter sample, then another skill.
+
+A fraction ``guided`` of the walks follow one of the problem's shortest symbolic plans
+(one of the first few, chosen at random) instead of random skills, trying one random
+alternative skill per step as well: random walks rarely reach the states where skills late
+in a task run (pull or push with the hook in hand, placing on the rack), so without them
+those skills see few feasible examples.
 """
 
 from __future__ import annotations
@@ -81,6 +87,10 @@ def domain_problems(domain_dir: str | Path):
     return domain, problems
 
 
+def _key(op) -> tuple[str, tuple[str, ...]]:
+    return op.name, op.args
+
+
 class _Stopped(Exception):
     pass
 
@@ -93,11 +103,17 @@ def generate(
     params_per_step: int = 2,
     motion_time_limit: float = 0.3,
     progress: Callable[[int, int], None] | None = None,
+    guided: float = 0.5,
+    skeletons: int = 8,
 ) -> Dataset:
-    """``samples`` labelled checks, spread round-robin over the domain's geometric problems."""
+    """``samples`` labelled checks, spread round-robin over the domain's geometric problems.
+
+    ``guided``: the fraction of walks that follow one of the first ``skeletons`` symbolic
+    plans of the problem (see the module doc)."""
     import tamp
     from skills import SKILLS
     from tamp.grounding import ground
+    from tamp.search.enumerate import enumerate_plans
     from tamp.verify.context import GeometryContext, VerifyOptions
 
     start = time.perf_counter()
@@ -105,6 +121,7 @@ def generate(
     rng = np.random.default_rng(seed)
     data = Dataset()
     contexts: dict[Path, GeometryContext] = {}
+    plans: dict[Path, list[list[tuple]]] = {}  # the first symbolic plans of each problem, as op keys
     impls = {name: SKILLS.get(name)() for name in domain.skills if name in SKILLS}
     options = VerifyOptions(samples_per_step=max(params_per_step, 2), motion_time_limit=motion_time_limit, time_limit=1e9)
 
@@ -131,22 +148,38 @@ def generate(
                 ctx = contexts[path]
                 ctx.rng = np.random.default_rng([seed, scene_seed])
                 task = ground(problem)
+                if path not in plans:
+                    plans[path] = [[_key(task.ops[i]) for i in plan] for plan, _ in
+                                   zip(enumerate_plans(task, max_length=max_walk, time_limit=5.0), range(skeletons))]  # fmt: skip
+                skeleton = None
+                if plans[path] and rng.random() < guided:
+                    skeleton = plans[path][int(rng.integers(len(plans[path])))]
                 state = task.init
-                for _ in range(max_walk):
+                for depth in range(max_walk):
                     ops = [i for i, _ in task.successors(state) if task.ops[i].name in impls]
                     rng.shuffle(ops)
+                    if skeleton is not None:
+                        if depth >= len(skeleton):
+                            break
+                        planned = [i for i in ops if _key(task.ops[i]) == skeleton[depth]]
+                        # the alternative is labelled first, so the walk still follows the plan
+                        ops = [i for i in ops if i not in planned][:1] + planned
                     advanced = False
-                    for i in ops[:3]:  # a few skills per step; each gets a few parameter samples
+                    for i in ops[:3] if skeleton is None else ops:
                         op = task.ops[i]
                         impl = impls[op.name]
-                        candidates = list(impl.sample(ctx, scene, op.args))[:params_per_step]
-                        for params in candidates:
+                        on_plan = skeleton is not None and _key(op) == skeleton[depth]
+                        feasible = []
+                        for params in list(impl.sample(ctx, scene, op.args))[:params_per_step]:
                             outcome = impl.check(ctx, scene, op.args, params)
                             record(problem.name, scene_seed, scene, op.name, op.args, params, outcome.ok, outcome.reason)
                             if outcome.ok:
-                                scene, state, advanced = outcome.scene, task.ops[i].apply(state), True
-                                break
-                        if advanced:
+                                feasible.append(outcome)
+                                if not on_plan:  # a planned step labels all samples and goes on with a random feasible one
+                                    break
+                        if feasible and (skeleton is None or on_plan):
+                            outcome = feasible[int(rng.integers(len(feasible)))]
+                            scene, state, advanced = outcome.scene, op.apply(state), True
                             break
                     if not advanced:
                         break

@@ -8,10 +8,14 @@ trained on one base pose transfers to scenes with the robot elsewhere. Per argum
 - ``near`` distance to the nearest other movable body, how many bodies are within 8 cm
   (planar), and how high the tallest other body stacked on its footprint rises above it
 
-then the hand (empty?, holds argument 0?, held object's size), the arm's joint values, and
-the skill's continuous parameters by sorted key: a pose (grasp, placement) as its position
-(placements in the base frame; grasps are already in the object frame) and sin/cos of its
-yaw, a 2-d point (a pull/push goal) relative to the base and to argument 0.
+then the hand (empty?, holds argument 0?, held object's size, and the grasp: the object's
+position and yaw in the hand frame), the arm's joint values, and the skill's continuous
+parameters by sorted key:
+
+- a grasp pose: its position and sin/cos of its yaw (already in the object frame)
+- a placement pose: the same in the base frame, plus its clearance (planar distance to the
+  nearest other movable body)
+- a 2-d point (a pull/push goal): relative to the base and to argument 0, with its clearance
 
 A skill has a fixed arity, and its sampler always yields the same parameter keys, so the
 feature vector of a skill has a fixed length: :func:`feature_names` lists it.
@@ -28,7 +32,8 @@ from tamp.geometry.scene import Body, Scene
 from tamp.geometry.transforms import Pose
 
 OBJECT_FEATURES = ("x", "y", "z", "dist", "sin_yaw", "cos_yaw", "size_x", "size_y", "size_z", "nearest", "crowd", "above")
-HAND_FEATURES = ("hand_empty", "holds_arg0", "held_x", "held_y", "held_z")
+HAND_FEATURES = ("hand_empty", "holds_arg0", "held_x", "held_y", "held_z",
+                 "grasp_x", "grasp_y", "grasp_z", "grasp_sin_yaw", "grasp_cos_yaw")  # fmt: skip
 NEAR_RADIUS = 0.08
 JOINTS = 7
 
@@ -86,36 +91,54 @@ def object_features(scene: Scene, name: str) -> list[float]:
 
 def hand_features(scene: Scene, args: tuple[str, ...]) -> list[float]:
     if scene.held is None:
-        return [1.0, 0.0, 0.0, 0.0, 0.0]
+        return [1.0] + [0.0] * (len(HAND_FEATURES) - 1)
     low, high = _extents(scene.body(scene.held.body))
     holds_arg0 = float(bool(args) and scene.held.body == args[0])
-    return [0.0, holds_arg0, *(high - low).tolist()]
+    grasp = scene.held.hand_to_object  # how the object is held decides what a tool can reach
+    yaw = grasp.yaw
+    return [0.0, holds_arg0, *(high - low).tolist(), *np.asarray(grasp.position, dtype=float).tolist(),
+            float(np.sin(yaw)), float(np.cos(yaw))]  # fmt: skip
+
+
+def _clearance(scene: Scene, point: np.ndarray, moving: str | None) -> float:
+    """Planar distance from a target point to the nearest other movable body (capped at 1 m):
+    a placement or a push next to another box collides where an open one does not."""
+    best = 1.0
+    for name, body in scene.bodies.items():
+        if body.movable and name != moving:
+            low, high = _extents(body)
+            best = min(best, float(np.linalg.norm((low[:2] + high[:2]) / 2 - point[:2])))
+    return best
 
 
 def _param_value_features(value: Any, scene: Scene, args: tuple[str, ...], key: str) -> list[float]:
     base_xyz, base_yaw = _base(scene)
+    moving = args[0] if args else None
     if isinstance(value, Pose):
         pos = np.asarray(value.position, dtype=float)
         yaw = value.yaw
-        if key != "grasp":  # a placement in the world: express it in the base frame
-            pos = _to_base(pos, base_xyz, base_yaw)
-            yaw -= base_yaw
-        return [*pos.tolist(), float(np.sin(yaw)), float(np.cos(yaw))]
+        if key == "grasp":  # already in the object frame
+            return [*pos.tolist(), float(np.sin(yaw)), float(np.cos(yaw))]
+        clear = _clearance(scene, pos, moving)
+        pos = _to_base(pos, base_xyz, base_yaw)  # a placement in the world: in the base frame
+        yaw -= base_yaw
+        return [*pos.tolist(), float(np.sin(yaw)), float(np.cos(yaw)), clear]
     arr = np.asarray(value, dtype=float).ravel()
     if arr.size == 2:  # a planar goal (pull / push)
         rel = _to_base(arr, base_xyz, base_yaw)
         start = np.asarray(scene.body(args[0]).pose.position[:2], dtype=float) if args else base_xyz[:2]
         delta = arr - start
-        return [*rel.tolist(), *delta.tolist(), float(np.linalg.norm(delta))]
+        return [*rel.tolist(), *delta.tolist(), float(np.linalg.norm(delta)), _clearance(scene, arr, moving)]
     return arr.tolist()
 
 
 def _param_value_names(value: Any, key: str) -> list[str]:
     if isinstance(value, Pose):
-        return [f"{key}.{n}" for n in ("x", "y", "z", "sin_yaw", "cos_yaw")]
+        names = ("x", "y", "z", "sin_yaw", "cos_yaw") + (() if key == "grasp" else ("clearance",))
+        return [f"{key}.{n}" for n in names]
     arr = np.asarray(value, dtype=float).ravel()
     if arr.size == 2:
-        return [f"{key}.{n}" for n in ("x", "y", "dx", "dy", "dist")]
+        return [f"{key}.{n}" for n in ("x", "y", "dx", "dy", "dist", "clearance")]
     return [f"{key}.{i}" for i in range(arr.size)]
 
 

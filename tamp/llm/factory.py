@@ -2,7 +2,7 @@
 
 The name defaults to ``TAMP_LLM_BACKEND``, else ``local``. Each backend reads its own
 options from the environment when they are not given: ``local`` (``TAMP_LLM_MODEL``,
-``TAMP_LLM_THREADS``, ``TAMP_LLM_CACHE``), ``openai`` (``OPENAI_BASE_URL``,
+``TAMP_LLM_THREADS``, ``TAMP_LLM_CACHE``, ``TAMP_LLM_DTYPE``), ``openai`` (``OPENAI_BASE_URL``,
 ``OPENAI_API_KEY``, ``TAMP_LLM_MODEL``), ``replay`` (``path`` / ``TAMP_LLM_REPLAY``,
 ``inner``, ``mode``). Importing this module registers the three backends.
 """
@@ -17,7 +17,7 @@ from tamp.llm import replay as _replay  # noqa: F401  (registers "replay")
 from tamp.llm.base import BACKENDS, LanguageModel
 
 _ENV = {"base_url": "OPENAI_BASE_URL", "api_key": "OPENAI_API_KEY", "model": "TAMP_LLM_MODEL",
-        "threads": "TAMP_LLM_THREADS", "cache_dir": "TAMP_LLM_CACHE"}  # fmt: skip
+        "threads": "TAMP_LLM_THREADS", "cache_dir": "TAMP_LLM_CACHE", "dtype": "TAMP_LLM_DTYPE"}  # fmt: skip
 
 
 def backend_options(**options) -> dict:

@@ -244,19 +244,18 @@ class Run:
         steps = [s for s in steps if s.skill != "done"]
         plan = Plan(list(steps), self.planner, False, "failed", why_not)
         verification = None
-        if True:
-            valid = validate(self.problem, plan)
-            if self.ctx is not None and steps and valid.valid:
-                verification = self.verify(steps)
-            geo_ok = self.ctx is None or not steps or (verification is not None and verification.ok)
-            if valid.valid and geo_ok:
-                plan.solved, plan.status, plan.reason = True, "solved", ""
-            elif not valid.valid:
-                plan.status = "goal-not-reached"
-                plan.reason = (why_not + "; " if why_not else "") + f"the plan does not reach the goal: {valid.reason}"
-            else:
-                plan.status = "geometry-failed"
-                plan.reason = (why_not + "; " if why_not else "") + f"geometric verification failed at {verification.message()}"
+        valid = validate(self.problem, plan)
+        if self.ctx is not None and steps and valid.valid:
+            verification = self.verify(steps)
+        geo_ok = self.ctx is None or not steps or (verification is not None and verification.ok)
+        if valid.valid and geo_ok:
+            plan.solved, plan.status, plan.reason = True, "solved", ""
+        elif not valid.valid:
+            plan.status = "goal-not-reached"
+            plan.reason = (why_not + "; " if why_not else "") + f"the plan does not reach the goal: {valid.reason}"
+        else:
+            plan.status = "geometry-failed"
+            plan.reason = (why_not + "; " if why_not else "") + f"geometric verification failed at {verification.message()}"
         if not plan.solved:
             plan.steps = list(steps)  # the attempted plan, for inspection (not solved)
         plan.stats["llm"] = self.llm.to_dict()

@@ -7,7 +7,8 @@ geometric feasibility of the skill from the current scene: the skill is verified
 sampler and check, with the verifier's per-step sample budget) as the continuation of the
 verified plan so far, 1.0 if feasible, else 0.0. A learned model can replace it:
 ``affordance=fn(problem, scene, step) -> float in [0, 1]``; a step it picks is still
-verified before it is executed. Affordances are evaluated lazily, best p_LLM first, and
+verified before it is executed, and one that fails is ruled out (affordance 0) and the next
+best is chosen. Affordances are evaluated lazily, best p_LLM first, and
 the search stops as soon as no later option can beat the best product (exact, since
 p_affordance <= 1).
 
@@ -30,6 +31,7 @@ from tamp.planning import register_planner
 from tamp.llmplan import prompts
 from tamp.llmplan.common import Run, option_logprobs, softmax
 from tamp.llmplan.parsing import DONE, Rejection
+from tamp.llmplan.state import Node
 
 
 @register_planner("saycan")
@@ -70,49 +72,65 @@ def saycan(
             break
         p_llm = softmax(option_logprobs(result, scored, normalize))
         order = sorted(range(len(options)), key=lambda i: -p_llm[i])
-        best, best_score, best_node = None, -1.0, None
-        evaluated = {}
-        for i in order:
-            if p_llm[i] <= best_score:  # affordance <= 1: no later option can win
+        evaluated: dict[str, float] = {}
+        known: dict[int, tuple[float, Node | None]] = {}  # option -> (affordance, verified successor)
+
+        def afford(i: int) -> tuple[float, Node | None]:
+            if i not in known:
+                step = options[i]
+                if step.skill == DONE:
+                    known[i] = (1.0, node)
+                elif affordance is not None:
+                    known[i] = (_learned(run, affordance, problem, node, step), None)
+                else:
+                    nxt = run.extend(node, step)
+                    if isinstance(nxt, Rejection):
+                        run.llm.reject(nxt, f"step {len(node.steps) + 1}: affordance")
+                    known[i] = (0.0, None) if isinstance(nxt, Rejection) else (1.0, nxt)
+                evaluated[texts[i]] = round(known[i][0], 3)
+            return known[i]
+
+        while True:
+            best, best_score, best_node = None, -1.0, None
+            for i in order:
+                if p_llm[i] <= best_score:  # affordance <= 1: no later option can win
+                    break
+                aff, nxt = afford(i)
+                if p_llm[i] * aff > best_score:
+                    best, best_score, best_node = i, p_llm[i] * aff, nxt
+            if best is None or best_score <= 0.0 or best_node is not None:
                 break
-            step = options[i]
-            if step.skill == DONE:
-                aff, nxt = 1.0, node
-            elif affordance is not None:
-                try:
-                    aff = float(affordance(problem, node.scene, step))
-                    aff = min(max(aff, 0.0), 1.0) if math.isfinite(aff) else 0.0
-                except Exception as exc:  # a broken learned model must not end the run
-                    run.llm.errors.append(f"affordance: {type(exc).__name__}: {exc}")
-                    aff = 0.0
-                nxt = None
-            else:
-                nxt = run.extend(node, step)
-                aff = 0.0 if isinstance(nxt, Rejection) else 1.0
-                if isinstance(nxt, Rejection):
-                    run.llm.reject(nxt, f"step {len(node.steps) + 1}: affordance")
-            evaluated[texts[i]] = round(aff, 3)
-            if p_llm[i] * aff > best_score:
-                best, best_score, best_node = i, p_llm[i] * aff, nxt
+            # chosen by a learned affordance: verified before it is executed; a failure
+            # rules the option out (affordance 0) and the next best is chosen
+            best_node = run.extend(node, options[best])
+            if not isinstance(best_node, Rejection):
+                break
+            run.llm.reject(best_node, f"step {len(node.steps) + 1}: execution")
+            known[best] = (0.0, None)
+            evaluated[texts[best]] = 0.0
         trace.append({
             "step": len(node.steps) + 1,
             "options": len(options),
             "p_llm": {texts[i]: round(p_llm[i], 4) for i in order[:5]},
             "affordance": evaluated,
-            "chosen": texts[best] if best is not None else None,
+            "chosen": texts[best] if best is not None and best_score > 0.0 else None,
         })  # fmt: skip
         if best is None or best_score <= 0.0:
             why = "no option is feasible"
             break
         if options[best].skill == DONE:
             break
-        if best_node is None:  # chosen by a learned affordance: verify before executing
-            best_node = run.extend(node, options[best])
-            if isinstance(best_node, Rejection):
-                run.llm.reject(best_node, f"step {len(node.steps) + 1}: execution")
-                why = f"the chosen skill failed verification: {best_node.reason}"
-                break
         node = best_node
     else:
         why = f"step limit of {max_steps} reached without done()"
     return run.finish(node.steps, why, {"trace": trace, "normalize": normalize})
+
+
+def _learned(run, affordance: Callable, problem: Problem, node: Node, step: Step) -> float:
+    """A learned p_affordance in [0, 1]; a model that raises or returns garbage gives 0."""
+    try:
+        aff = float(affordance(problem, node.scene, step))
+    except Exception as exc:  # a broken learned model must not end the run
+        run.llm.errors.append(f"affordance: {type(exc).__name__}: {exc}")
+        return 0.0
+    return min(max(aff, 0.0), 1.0) if math.isfinite(aff) else 0.0

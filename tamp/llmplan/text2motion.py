@@ -105,12 +105,12 @@ def _propose(run: Run, node: Node, top_k: int, proposal: str, normalize: str, te
     return [(applicable[i], p[i]) for i in order]
 
 
-def _learned_geo(problem: Problem, node, proposals: list, feasibility: Callable, keep: int) -> list:
-    """The ``keep`` proposals with the highest S_llm x S_geo by the learned model (S_geo > 0)."""
+def _learned_geo(problem: Problem, node, proposals: list, feasibility: Callable) -> list:
+    """The proposals with S_geo > 0 by the learned model, best S_llm x S_geo first."""
     scored = [(step, s_llm * float(feasibility(problem, node.scene, step))) for step, s_llm in proposals]
     scored = [item for item in scored if item[1] > 0]
     scored.sort(key=lambda item: -item[1])
-    return scored[:keep]
+    return scored
 
 
 @register_planner("text2motion")
@@ -137,8 +137,9 @@ def text2motion(
     checked the same way. ``proposal``: ``"score"`` or ``"generate"`` (module docstring).
     ``feasibility``: a learned S_geo, ``fn(problem, scene, step) -> [0, 1]`` (e.g.
     :func:`tamp.learn.affordance`): proposals are ranked by S_llm x S_geo from the model and
-    only the best ``beam`` per node are verified exactly (for the successor scene and the
-    returned plan), instead of running the motion planners for every proposal.
+    verified exactly in that order until the node has ``beam`` feasible children (for the
+    successor scenes and the returned plan), instead of running the motion planners for
+    every proposal.
     """
     if proposal not in ("score", "generate"):
         raise TampError(f"text2motion proposal must be 'score' or 'generate', not {proposal!r}")
@@ -176,15 +177,19 @@ def text2motion(
             if run.out_of_time():
                 break
             proposals = _propose(run, node, top_k, proposal, normalize, temperature, extra["predicted_goals"])
+            accepted = 0
             if feasibility is not None:
-                proposals = _learned_geo(problem, node, proposals, feasibility, beam)
+                proposals = _learned_geo(problem, node, proposals, feasibility)
             for step, s_llm in proposals:
+                if feasibility is not None and accepted >= beam:
+                    break  # learned S_geo: exact checks only until the node has its best `beam` children
                 child = run.extend(node, step, backtrack=True)
                 if isinstance(child, Rejection):  # S_geo = 0
                     run.llm.reject(child, f"step {depth + 1}: geometry")
                     continue
                 child.score = node.score + math.log(max(s_llm, 1e-12))  # S_geo = 1
                 children.append(child)
+                accepted += 1
         if not children:
             why = f"no feasible proposal at step {depth + 1}"
             break

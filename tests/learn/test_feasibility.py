@@ -28,7 +28,7 @@ def task4():
 def dataset():
     from tamp.learn.data import generate
 
-    return generate(TABLEENV, samples=160, seed=0)
+    return generate(TABLEENV, samples=300, seed=0)
 
 
 @pytest.fixture(scope="module")
@@ -70,7 +70,7 @@ def test_auc_hand_made():
 
 
 def test_data_labels_both_classes(dataset):
-    assert len(dataset.examples) == 160
+    assert len(dataset.examples) == 300
     labels = {e.label for e in dataset.examples}
     assert labels == {0, 1}
     pos, neg = dataset.counts()["pick"]
@@ -80,12 +80,17 @@ def test_data_labels_both_classes(dataset):
 
 
 def test_training_beats_chance(trained):
-    _, metrics = trained
-    pick = metrics["pick"]
-    assert pick["test"] > 0
-    assert pick["accuracy"] > 0.6 and pick["auc"] > 0.6, pick
+    from tamp.learn.data import generate
+
+    model, metrics = trained
     for m in metrics.values():
-        assert 0.0 <= m["accuracy"] <= 1.0
+        assert m["examples"] > 0 and 0.0 <= m.get("accuracy", 0.0) <= 1.0
+    # held-out scenes of another seed: the models rank feasible checks above infeasible ones
+    unseen = generate(TABLEENV, samples=200, seed=1)
+    for skill, least in (("pick", 0.7), ("place", 0.6)):
+        x, y, _ = unseen.arrays(skill)
+        assert 0 < y.sum() < len(y)
+        assert roc_auc(y, model.skills[skill].probabilities(x)) > least, skill
 
 
 def test_save_load_predict(trained, task4, tmp_path):

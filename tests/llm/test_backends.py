@@ -84,14 +84,31 @@ def test_local_batched_scoring_equals_one_at_a_time_and_is_deterministic(local):
         single = local.score(prompt, [option]).scores[0]
         assert single.tokens == score.tokens
         assert single.logprob == pytest.approx(score.logprob, abs=1e-4)
-    again = local.score(prompt, options)
-    assert [s.logprob for s in again.scores] == [s.logprob for s in batched.scores]
-    # the kept prefix (same prompt, then an extended one) changes nothing
+    # a fresh model without the kept prefix repeats the first call exactly; with it, the
+    # second call runs only the options (other kernels: equal to float32 rounding)
     fresh = make_backend("local", threads=1, prefix_cache=False)
+    first, second = fresh.score(prompt, options), fresh.score(prompt, options)
+    assert [s.logprob for s in first.scores] == [s.logprob for s in second.scores]
+    again = local.score(prompt, options)
+    assert [s.logprob for s in again.scores] == pytest.approx([s.logprob for s in batched.scores], abs=1e-4)
+    # the kept prefix (same prompt, then an extended one) changes nothing
     longer = prompt + " the hook. Then it should pick up"
     for p in (prompt, longer):
         kept, plain = local.score(p, options), fresh.score(p, options)
         assert [s.logprob for s in kept.scores] == pytest.approx([s.logprob for s in plain.scores], abs=1e-4)
+
+
+@needs_model
+def test_local_bfloat16_is_close_to_float32_and_named_apart(local):
+    fast = make_backend("local", threads=1, dtype="bfloat16")
+    assert local.model_id == "smollm2-135m-instruct" and fast.model_id == "smollm2-135m-instruct:bfloat16"
+    exact, approx = local.score(PROMPT, OPTIONS), fast.score(PROMPT, OPTIONS)
+    for e, a in zip(exact.scores, approx.scores):
+        assert a.tokens == e.tokens and a.logprob == pytest.approx(e.logprob, abs=0.5)
+    by = {s.option: s.logprob for s in approx.scores}
+    assert by[" Paris"] > by[" London"] > by[" banana"]
+    with pytest.raises(TampError, match="dtype 'float16' is not one of"):
+        make_backend("local", dtype="float16")
 
 
 @needs_model
