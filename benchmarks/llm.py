@@ -3,8 +3,9 @@
 Measures: the cold load (GGUF de-quantised and converted into a fresh cache folder) against
 the cached load (the converted safetensors), then, for threads 1 and 2, scoring N options
 (default 20) after a ~300-token prompt in one batched call against one call per option.
-Ends by saying whether the target holds: 20 options of a 300-token prompt in under 1 s on
-2 cores (batched, 2 threads).
+Then times real SayCan planning steps on TableEnv task 1 (prompt, scoring every grounded
+skill, geometric check of the choice). Ends by saying whether the target holds: 20 options
+of a 300-token prompt in under 1 s on 2 cores (batched, 2 threads).
 
     python benchmarks/llm.py                 # ~1 minute: includes one cold conversion (~20 s)
     python benchmarks/llm.py --no-cold       # skip the cold conversion
@@ -57,6 +58,30 @@ def median_time(fn, repeat: int) -> float:
         fn()
         times.append(time.perf_counter() - started)
     return statistics.median(times)
+
+
+def planning_steps(threads: list[int], dtypes: list[str], steps: int = 4) -> None:
+    """Real SayCan steps on TableEnv task 1: prompt building, scoring every grounded skill,
+    and the geometric check of the chosen one, per step."""
+    import tamp
+    import tamp.llmplan  # noqa: F401  (registers saycan)
+
+    root = Path(__file__).resolve().parents[1] / "domains" / "tableenv"
+    domain = tamp.load_domain(str(root / "domain.pddl"))
+    problem = tamp.load_problem(str(root / "problems" / "task1-all-on-rack.pddl"), domain, seed=0)
+    print(f"\n== SayCan planning steps on TableEnv task1 ({steps} steps, seed 0) ==")
+    print(f"{'dtype':>9} {'threads':>7} {'options/step':>12} {'prompt tokens':>13} {'LLM s/step':>10} {'step s':>7}")
+    for dtype in dtypes:
+        model = LocalModel(dtype=dtype)
+        for t in threads:
+            model.threads = t
+            model.clear_prefix_cache()
+            plan = tamp.plan(problem, "saycan", backend=model, seed=0, max_steps=steps)
+            llm, trace = plan.stats["llm"], plan.stats["llm"]["trace"]
+            n = max(llm["score_calls"], 1)
+            options = sum(step["options"] for step in trace) / max(len(trace), 1)
+            print(f"{dtype:>9} {t:>7} {options:>12.1f} {llm['prompt_tokens'] / n:>13.0f} {llm['seconds'] / n:>10.3f} "
+                  f"{llm['seconds_total'] / n:>7.3f}")  # fmt: skip
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -120,13 +145,15 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{dtype:>9} {threads:>7} {batched:>15.3f} {1000 * batched / len(options):>14.1f} {warm:>15.3f} "
                   f"{single:>16.3f} {single / batched:>8.1f}x")  # fmt: skip
 
+    planning_steps(args.threads, args.dtypes)
+
     target_threads = 2 if 2 in args.threads else max(args.threads)
     print(f"\ntarget: {len(options)} options of a {n_prompt}-token prompt in < 1 s on {target_threads} cores "
           "(batched, cold prompt):")  # fmt: skip
     for dtype in args.dtypes:
         seconds = results[dtype, target_threads]
         print(f"  {dtype:>9}: {'HOLDS' if seconds < 1.0 else 'MISSED'} ({seconds:.3f} s)")
-    print(f"  the default is float32; dtype=auto picks {resolve_dtype('auto')} on this CPU")
+    print(f"  the default (dtype=auto) is {resolve_dtype('auto')} on this CPU")
     return 0
 
 

@@ -28,7 +28,8 @@ OPTIONS = [" Paris", " banana", " London", " the city of Lyon", ""]
 
 @pytest.fixture(scope="module")
 def local():
-    return make_backend("local", threads=1)  # 1 thread: steady timings on a shared machine
+    # 1 thread: steady timings on a shared machine; float32: the exactness tests need it
+    return make_backend("local", threads=1, dtype="float32")
 
 
 @pytest.fixture
@@ -86,7 +87,7 @@ def test_local_batched_scoring_equals_one_at_a_time_and_is_deterministic(local):
         assert single.logprob == pytest.approx(score.logprob, abs=1e-4)
     # a fresh model without the kept prefix repeats the first call exactly; with it, the
     # second call runs only the options (other kernels: equal to float32 rounding)
-    fresh = make_backend("local", threads=1, prefix_cache=False)
+    fresh = make_backend("local", threads=1, prefix_cache=False, dtype="float32")
     first, second = fresh.score(prompt, options), fresh.score(prompt, options)
     assert [s.logprob for s in first.scores] == [s.logprob for s in second.scores]
     again = local.score(prompt, options)
@@ -107,8 +108,19 @@ def test_local_bfloat16_is_close_to_float32_and_named_apart(local):
         assert a.tokens == e.tokens and a.logprob == pytest.approx(e.logprob, abs=0.5)
     by = {s.option: s.logprob for s in approx.scores}
     assert by[" Paris"] > by[" London"] > by[" banana"]
+    for option, score in zip(OPTIONS, approx.scores):  # batch composition moves bfloat16 a little
+        assert fast.score(PROMPT, [option]).scores[0].logprob == pytest.approx(score.logprob, abs=0.1)
     with pytest.raises(TampError, match="dtype 'float16' is not one of"):
         make_backend("local", dtype="float16")
+
+
+def test_dtype_resolution(monkeypatch):
+    from tamp.llm.local import resolve_dtype
+
+    monkeypatch.setenv("TAMP_LLM_DTYPE", "float32")
+    assert resolve_dtype() == "float32" and resolve_dtype("bfloat16") == "bfloat16"
+    monkeypatch.delenv("TAMP_LLM_DTYPE")
+    assert resolve_dtype() == resolve_dtype("auto") in ("float32", "bfloat16")
 
 
 @needs_model

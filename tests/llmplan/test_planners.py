@@ -1,7 +1,7 @@
 """The LLM planners end to end on TableEnv with SmolLM2-135M (tamp's ``local`` backend).
 
 The replay tests answer from ``data/task5_seed0.json``, recorded once from the real local
-model (``python tests/llmplan/test_planners.py record``; re-record after a prompt change,
+model in float32 (``python tests/llmplan/test_planners.py record``; re-record after a prompt change,
 a replay miss fails the test). One live test runs the real model, skipped only when the
 model package is missing. A 135M model mostly fails these tasks: the tests assert honest
 properties (a solved plan validates and verifies, rejections are recorded, stats are
@@ -173,7 +173,7 @@ def test_saycan_rules_out_a_learned_choice_that_fails_verification():
 def record() -> None:
     from tamp.llm.factory import make_backend
 
-    model = ReplayModel(make_backend("local"), REPLAY, mode="record")
+    model = ReplayModel(make_backend("local", dtype="float32"), REPLAY, mode="record")
     for case, (planner, options) in CASES.items():
         problem = load()
         plan = tamp.plan(problem, planner, backend=model, seed=0, **options)
