@@ -137,6 +137,17 @@ def option_logprobs(result: ScoreResult | None, options: list[str], normalize: s
     return out
 
 
+def learned_score(run: "Run", fn, node: Node, step: Step) -> float:
+    """A learned feasibility ``fn(problem, scene, step)`` clipped to [0, 1]; a model that
+    raises or returns a non-number scores 0 and the error is recorded, so it cannot end a run."""
+    try:
+        value = float(fn(run.problem, node.scene, step))
+    except Exception as exc:
+        run.llm.errors.append(f"learned feasibility: {type(exc).__name__}: {exc}")
+        return 0.0
+    return min(max(value, 0.0), 1.0) if math.isfinite(value) else 0.0
+
+
 class Run:
     """One LLM planning run: problem, vocabulary, symbolic model, geometry, clock, accounting."""
 

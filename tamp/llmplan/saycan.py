@@ -20,7 +20,6 @@ the problem's goal.
 
 from __future__ import annotations
 
-import math
 from typing import Callable
 
 from tamp.errors import TampError
@@ -29,7 +28,7 @@ from tamp.model import Problem
 from tamp.plan import Plan, Step
 from tamp.planning import register_planner
 from tamp.llmplan import prompts
-from tamp.llmplan.common import Run, option_logprobs, softmax
+from tamp.llmplan.common import Run, learned_score, option_logprobs, softmax
 from tamp.llmplan.parsing import DONE, Rejection
 from tamp.llmplan.state import Node
 
@@ -81,7 +80,7 @@ def saycan(
                 if step.skill == DONE:
                     known[i] = (1.0, node)
                 elif affordance is not None:
-                    known[i] = (_learned(run, affordance, problem, node, step), None)
+                    known[i] = (learned_score(run, affordance, node, step), None)
                 else:
                     nxt = run.extend(node, step)
                     if isinstance(nxt, Rejection):
@@ -125,12 +124,3 @@ def saycan(
         why = f"step limit of {max_steps} reached without done()"
     return run.finish(node.steps, why, {"trace": trace, "normalize": normalize})
 
-
-def _learned(run, affordance: Callable, problem: Problem, node: Node, step: Step) -> float:
-    """A learned p_affordance in [0, 1]; a model that raises or returns garbage gives 0."""
-    try:
-        aff = float(affordance(problem, node.scene, step))
-    except Exception as exc:  # a broken learned model must not end the run
-        run.llm.errors.append(f"affordance: {type(exc).__name__}: {exc}")
-        return 0.0
-    return min(max(aff, 0.0), 1.0) if math.isfinite(aff) else 0.0

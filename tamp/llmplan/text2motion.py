@@ -31,7 +31,7 @@ from tamp.model import Problem
 from tamp.plan import Plan, Step
 from tamp.planning import register_planner
 from tamp.llmplan import prompts
-from tamp.llmplan.common import Run, option_logprobs, softmax
+from tamp.llmplan.common import Run, learned_score, option_logprobs, softmax
 from tamp.llmplan.parsing import DONE, Rejection
 from tamp.llmplan.state import Node
 
@@ -105,9 +105,9 @@ def _propose(run: Run, node: Node, top_k: int, proposal: str, normalize: str, te
     return [(applicable[i], p[i]) for i in order]
 
 
-def _learned_geo(problem: Problem, node, proposals: list, feasibility: Callable) -> list:
+def _learned_geo(run: Run, node: Node, proposals: list, feasibility: Callable) -> list:
     """The proposals with S_geo > 0 by the learned model, best S_llm x S_geo first."""
-    scored = [(step, s_llm * float(feasibility(problem, node.scene, step))) for step, s_llm in proposals]
+    scored = [(step, s_llm * learned_score(run, feasibility, node, step)) for step, s_llm in proposals]
     scored = [item for item in scored if item[1] > 0]
     scored.sort(key=lambda item: -item[1])
     return scored
@@ -179,7 +179,7 @@ def text2motion(
             proposals = _propose(run, node, top_k, proposal, normalize, temperature, extra["predicted_goals"])
             accepted = 0
             if feasibility is not None:
-                proposals = _learned_geo(problem, node, proposals, feasibility)
+                proposals = _learned_geo(run, node, proposals, feasibility)
             for step, s_llm in proposals:
                 if feasibility is not None and accepted >= beam:
                     break  # learned S_geo: exact checks only until the node has its best `beam` children

@@ -202,3 +202,16 @@ def test_text2motion_with_a_learned_geometric_score(replay):
     assert plan.stats["llm"]["errors"] == [], "replay miss: re-record the replay file"
     assert calls and plan.steps == reference.steps and plan.solved == reference.solved
     check_honest(problem, plan, planner)
+
+
+def test_a_broken_learned_model_cannot_crash_a_planner(replay):
+    def broken(problem, scene, step):
+        raise RuntimeError("checkpoint corrupt")
+
+    problem = load()
+    planner, options = CASES["text2motion-given-goals"]
+    for name, extra in ((planner, dict(options, feasibility=broken)), ("saycan", dict(max_steps=1, affordance=broken))):
+        plan = tamp.plan(problem, name, backend=replay, seed=0, **extra)
+        errors = plan.stats["llm"]["errors"]
+        assert not plan.solved and errors and all("learned feasibility: RuntimeError" in e for e in errors), errors
+        assert plan.steps == [] and plan.reason  # every option scored 0: nothing was executed
