@@ -131,10 +131,14 @@ def _plan(args) -> int:
     if args.json:
         Path(args.json).write_text(json.dumps(result.to_dict(), indent=2) + "\n")
     stats = result.stats
-    summary = (
-        f"; planner {result.planner}: {result.status}, expanded {stats.get('expanded', 0)}, "
-        f"{stats.get('seconds', 0.0):.3f} s"
-    )
+    llm = stats.get("llm")
+    if llm:  # an LLM planner: its calls, tokens and rejections instead of search nodes
+        summary = (f"; planner {result.planner}: {result.status}, {llm['calls']} LLM calls, "
+                   f"{llm['prompt_tokens'] + llm['completion_tokens']} tokens, {llm['rejected']} rejected proposals, "
+                   f"{llm.get('seconds_total', llm['seconds']):.3f} s")  # fmt: skip
+    else:
+        summary = (f"; planner {result.planner}: {result.status}, expanded {stats.get('expanded', 0)}, "
+                   f"{stats.get('seconds', 0.0):.3f} s")  # fmt: skip
     if not result.solved:
         print(f"tamp: no plan: {result.reason}", file=sys.stderr)
         print(summary, file=sys.stderr)
