@@ -40,9 +40,9 @@ TABLEENV = ROOT / "domains" / "tableenv"
 
 
 def oracle_goals(problem) -> list[list[str]]:
-    """The formal goal as goal sets of atom strings (``on(red, rack)``), one per disjunct."""
+    """The formal goal as goal sets of atoms (``(on red rack)``), one per disjunct."""
     task = ground(problem)
-    return [[f"{a[0]}({', '.join(a[1:])})" for a in (task.facts[i] for i in g.pos)] for g in task.goals]
+    return [[task.fact_str(i) for i in g.pos] for g in task.goals]
 
 
 def run(problem, planner: str, backend, seed: int, learned) -> dict:

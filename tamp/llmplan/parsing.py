@@ -237,39 +237,31 @@ class Vocabulary:
     def parse_skill(self, text, allow_done: bool = True) -> Step | Rejection:
         """A :class:`Step` (``Step("done")`` for the stop skill) or a :class:`Rejection`."""
         raw = _clean(text)
-        t = _norm(raw)
-        if not t:
-            return Rejection(raw, "malformed", "empty proposal")
-        if allow_done and re.fullmatch(r"(done|stop)\s*(\(\s*\))?\.?", t):
+        if allow_done and re.fullmatch(r"(done|stop)\s*(\(\s*\))?\.?", _norm(raw)):
             return Step(DONE)
-        split = self._split(t, self._skill_templates, self.skills)
-        if split is None:
-            return Rejection(raw, "malformed", "not a skill call such as pick(red)")
-        name, args = split
-        skill = self.skills.get(name.lower())
-        if skill is None:
-            return Rejection(raw, "unknown-skill", f"unknown skill {name!r} (skills: {', '.join(self.skills)})")
-        checked = self._check_args(raw, skill.name, skill.parameters, args, "skill")
-        if isinstance(checked, Rejection):
-            return checked
-        return Step(skill.name, checked)
+        parsed = self._parse_call(raw, self._skill_templates, self.skills, "skill", "empty proposal",
+                                  "a skill call such as pick(red)")  # fmt: skip
+        return parsed if isinstance(parsed, Rejection) else Step(*parsed)
 
     def parse_atom(self, text) -> GroundAtom | Rejection:
-        raw = _clean(text)
+        parsed = self._parse_call(_clean(text), self._pred_templates, self.predicates, "predicate", "empty atom",
+                                  "an atom such as on(red, rack)")  # fmt: skip
+        return parsed if isinstance(parsed, Rejection) else (parsed[0], *parsed[1])
+
+    def _parse_call(self, raw: str, templates, decls: dict, what: str, empty: str, example: str):
+        """(declared name, checked args) of a skill call or atom, or a :class:`Rejection`."""
         t = _norm(raw)
         if not t:
-            return Rejection(raw, "malformed", "empty atom")
-        split = self._split(t, self._pred_templates, self.predicates)
+            return Rejection(raw, "malformed", empty)
+        split = self._split(t, templates, decls)
         if split is None:
-            return Rejection(raw, "malformed", "not an atom such as on(red, rack)")
+            return Rejection(raw, "malformed", f"not {example}")
         name, args = split
-        pred = self.predicates.get(name.lower())
-        if pred is None:
-            return Rejection(raw, "unknown-predicate", f"unknown predicate {name!r} (predicates: {', '.join(self.predicates)})")
-        checked = self._check_args(raw, pred.name, pred.parameters, args, "predicate")
-        if isinstance(checked, Rejection):
-            return checked
-        return (pred.name, *checked)
+        decl = decls.get(name.lower())
+        if decl is None:
+            return Rejection(raw, f"unknown-{what}", f"unknown {what} {name!r} ({what}s: {', '.join(decls)})")
+        checked = self._check_args(raw, decl.name, decl.parameters, args, what)
+        return checked if isinstance(checked, Rejection) else (decl.name, checked)
 
     # -- lists --------------------------------------------------------------------------
     def parse_skill_list(self, text, allow_done: bool = True) -> Parsed:
