@@ -5,7 +5,29 @@ processes and scores each run from the plan's final scene; :mod:`tamp.compare.re
 aggregates them into a table, ``results.csv``, ``results.md`` and ``results.png``.
 """
 
-from tamp.compare.report import summarize, table, write_all
-from tamp.compare.runner import Job, jobs_for, run_all, run_job
 
-__all__ = ["Job", "jobs_for", "run_all", "run_job", "summarize", "table", "write_all"]
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+# Loaded on first use: the ``tamp`` command imports tamp.compare.cli on every run, and the
+# runner's multiprocessing imports would slow down a plain ``tamp plan``.
+_LAZY = {
+    "Job": "tamp.compare.runner",
+    "jobs_for": "tamp.compare.runner",
+    "run_all": "tamp.compare.runner",
+    "run_job": "tamp.compare.runner",
+    "summarize": "tamp.compare.report",
+    "table": "tamp.compare.report",
+    "write_all": "tamp.compare.report",
+}
+__all__ = sorted(_LAZY)
+
+
+def __getattr__(name: str) -> Any:
+    if name not in _LAZY:
+        raise AttributeError(f"module 'tamp.compare' has no attribute {name!r}")
+    value = getattr(importlib.import_module(_LAZY[name]), name)
+    globals()[name] = value  # later look-ups skip this hook
+    return value

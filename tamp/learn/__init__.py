@@ -10,10 +10,28 @@ skills with :func:`affordance` instead of running a motion planner per candidate
     score = affordance("domains/tableenv/feasibility")     # or affordance(FeasibilityModel.load(...))
     score(problem.initial_scene, "pick", ("red",))          # -> 0.93
 
-torch is imported when this package is.
+torch is imported when one of these names is first used, not when the package is: the
+``tamp`` command imports :mod:`tamp.learn.cli` for its argument definitions on every run.
 """
 
-from tamp.learn.model import FeasibilityModel, affordance
-from tamp.learn.train import roc_auc, train, train_domain
+from __future__ import annotations
 
-__all__ = ["FeasibilityModel", "affordance", "roc_auc", "train", "train_domain"]
+import importlib
+from typing import Any
+
+_LAZY = {
+    "FeasibilityModel": "tamp.learn.model",
+    "affordance": "tamp.learn.model",
+    "roc_auc": "tamp.learn.train",
+    "train": "tamp.learn.train",
+    "train_domain": "tamp.learn.train",
+}
+__all__ = sorted(_LAZY)
+
+
+def __getattr__(name: str) -> Any:
+    if name not in _LAZY:
+        raise AttributeError(f"module 'tamp.learn' has no attribute {name!r}")
+    value = getattr(importlib.import_module(_LAZY[name]), name)
+    globals()[name] = value  # later look-ups skip this hook
+    return value
