@@ -2,7 +2,17 @@
 
 from __future__ import annotations
 
+import difflib
 from dataclasses import dataclass
+from typing import Iterable
+
+
+def did_you_mean(name: str, candidates: Iterable[str]) -> str:
+    """`` (did you mean 'x'?)`` for names close to ``name``, else an empty string."""
+    close = difflib.get_close_matches(name, sorted(set(candidates)), n=3, cutoff=0.6)
+    if not close:
+        return ""
+    return " (did you mean " + " or ".join(repr(c) for c in close) + "?)"
 
 
 @dataclass(frozen=True)
@@ -37,6 +47,9 @@ class TampError(Exception):
         super().__init__(self.headline())
 
     def headline(self) -> str:
+        if self.file is None and self.line is None:
+            # Not about any input text (an unknown planner name, say): the command's own error.
+            return f"tamp: error: {self.message}"
         where = self.file or "<input>"
         if self.line is not None:
             where += f":{self.line}:{self.column}"

@@ -22,14 +22,16 @@ from tamp.search.result import SearchResult
 PlannerFn = Callable[..., Plan]
 PLANNERS: Registry[PlannerFn] = Registry("planner")
 register_planner = PLANNERS.register
-LLM_PLANNERS = ("saycan", "text2motion", "hierarchical")
+# The one list of planners tamp.llmplan registers when imported: known by name here (for
+# --help, errors and did-you-mean) without loading the language-model stack. A new LLM
+# planner is added by appending its name.
+LLM_PLANNERS: tuple[str, ...] = ("saycan", "text2motion", "hierarchical")
+for _name in LLM_PLANNERS:
+    PLANNERS.register_lazy(_name, "tamp.llmplan")
 
 
 def plan(problem: Problem, planner: str = "bfs", **options) -> Plan:
     """Plan with the planner registered as ``planner``; options go to that planner."""
-    if planner not in PLANNERS and planner.lower() in LLM_PLANNERS:
-        import tamp.llmplan  # noqa: F401  registers them; loads the language-model stack only when asked
-
     fn = PLANNERS.get(planner)
     try:
         inspect.signature(fn).bind(problem, **options)

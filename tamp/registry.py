@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
+import importlib
 from typing import Callable, Generic, Iterator, TypeVar
 
-from tamp.errors import TampError
+from tamp.errors import TampError, did_you_mean
 
 T = TypeVar("T")
 
@@ -15,6 +16,12 @@ class Registry(Generic[T]):
     def __init__(self, kind: str) -> None:
         self.kind = kind
         self._items: dict[str, T] = {}
+        self._lazy: dict[str, str] = {}  # name -> module whose import registers it
+
+    def register_lazy(self, name: str, module: str) -> None:
+        """Know ``name`` now, register it by importing ``module`` on first :meth:`get`
+        (so listing names in ``--help`` does not load a heavy stack such as torch)."""
+        self._lazy[name.lower()] = module
 
     def register(self, name: str) -> Callable[[T], T]:
         def decorator(item: T) -> T:
@@ -27,17 +34,25 @@ class Registry(Generic[T]):
         return decorator
 
     def get(self, name: str) -> T:
+        key = name.lower()
+        if key not in self._items and key in self._lazy:
+            importlib.import_module(self._lazy[key])
         try:
-            return self._items[name.lower()]
+            return self._items[key]
         except KeyError:
-            known = ", ".join(sorted(self._items)) or "none"
-            raise TampError(f"unknown {self.kind} {name!r} (known: {known})") from None
+            raise self.unknown(name) from None
+
+    def unknown(self, name: str) -> TampError:
+        """The error for a name that is not registered, listing the names and close ones."""
+        known = ", ".join(self.names()) or "none"
+        return TampError(f"unknown {self.kind} {name!r}{did_you_mean(name.lower(), self.names())}; {self.kind}s: {known}")
 
     def __contains__(self, name: str) -> bool:
-        return name.lower() in self._items
+        return name.lower() in self._items or name.lower() in self._lazy
 
     def __iter__(self) -> Iterator[str]:
-        return iter(sorted(self._items))
+        return iter(self.names())
 
     def names(self) -> list[str]:
-        return sorted(self._items)
+        """Registered and lazily registered names, sorted."""
+        return sorted({*self._items, *self._lazy})
