@@ -1,9 +1,9 @@
 """``tamp compare PROBLEM... --planners bfs,saycan,text2motion,hierarchical --seeds N [--workers W]
 [--out DIR] [--time-limit S] [--domain DOMAIN]``.
 
-Runs every planner on every problem with seeds 0..N-1 in W worker processes (a progress bar
-on stderr), prints the table per planner x problem, and writes ``results.csv`` (one row per
-run), ``results.md`` and ``results.png`` into ``--out`` (default ``compare-out/``). A
+Runs every planner on every problem with seeds 0..N-1 in W worker processes (a progress line
+on stderr when it is a terminal), prints the table per planner x problem, and writes
+``results.csv`` (one row per run), ``results.md`` and ``results.png`` into ``--out`` (default ``compare-out/``). A
 planner's failure (unknown planner, crash) is a failed run with its message. Exit 0 when
 the runs completed, whatever their success; 2 on bad input.
 """
@@ -44,7 +44,8 @@ def _error(message: str) -> int:
 def command(args) -> int:
     import tamp
     from tamp.compare.report import table, write_all
-    from tamp.compare.runner import ProgressBar, find_domain, jobs_for, run_all
+    from tamp.compare.runner import find_domain, jobs_for, run_all
+    from tamp.progress import shown
 
     planners = [p.strip() for p in args.planners.split(",") if p.strip()]
     if not planners:
@@ -72,8 +73,8 @@ def command(args) -> int:
             print(err.render(), file=sys.stderr)
             return EXIT_INPUT
     jobs = jobs_for(args.problems, planners, list(range(args.seeds)), args.time_limit, args.domain)
-    bar = ProgressBar(len(jobs))
-    rows = run_all(jobs, args.workers, progress=bar.update)
+    with shown("compare runs", total=len(jobs), delay=0.0):
+        rows = run_all(jobs, args.workers)
     summary, paths = write_all(rows, args.out)
     print(table(summary))
     for s in summary:

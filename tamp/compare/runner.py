@@ -191,29 +191,14 @@ def jobs_for(problems: list[str], planners: list[str], seeds: list[int], time_li
     return out
 
 
-class ProgressBar:
-    """``[#####.....] 3/8  bfs tower3 seed 1`` on stderr, redrawn in place."""
-
-    def __init__(self, total: int, stream=None, width: int = 30) -> None:
-        self.total, self.done, self.width = total, 0, width
-        self.stream = stream or sys.stderr
-        self.start = time.perf_counter()
-
-    def update(self, label: str = "") -> None:
-        self.done += 1
-        filled = int(self.width * self.done / max(self.total, 1))
-        bar = "#" * filled + "." * (self.width - filled)
-        elapsed = time.perf_counter() - self.start
-        self.stream.write(f"\r[{bar}] {self.done}/{self.total} {elapsed:6.1f} s  {label[:40]:<40}")
-        if self.done >= self.total:
-            self.stream.write("\n")
-        self.stream.flush()
-
-
 def run_all(jobs: list[Job], workers: int = 1, progress: Callable[[str], None] | None = None) -> list[dict]:
-    """Every job in ``workers`` processes; rows in job order."""
+    """Every job in ``workers`` processes; rows in job order. Each finished job calls
+    ``progress`` (default :func:`tamp.progress.tick`: a line on stderr under ``tamp compare``)."""
     import multiprocessing
 
+    from tamp.progress import tick
+
+    progress = progress or tick
     results: dict[int, dict] = {}
     context = multiprocessing.get_context("spawn")  # fresh interpreters: no forked OMPL/FCL state
     with ProcessPoolExecutor(max_workers=max(1, workers), mp_context=context) as pool:
@@ -230,6 +215,5 @@ def run_all(jobs: list[Job], workers: int = 1, progress: Callable[[str], None] |
             except Exception as exc:  # noqa: BLE001
                 results[i] = Run(problem_label(job.problem_path), job.planner, job.seed, status="error",
                                  error=f"{type(exc).__name__}: {exc}").row()  # fmt: skip
-            if progress:
-                progress(f"{job.planner} {problem_label(job.problem_path)} seed {job.seed}")
+            progress(f"{job.planner} {problem_label(job.problem_path)} seed {job.seed}")
     return [results[i] for i in range(len(jobs))]

@@ -17,6 +17,7 @@ from typing import Iterable
 from tamp.model import Problem
 from tamp.plan import Plan, Step
 from tamp.planning import enumerate_plans
+from tamp.progress import tick
 from tamp.verify.context import GeometryContext, VerifyOptions
 from tamp.verify.replay import replay_data
 from tamp.verify.verifier import PrefixCache, Verification, verify
@@ -56,6 +57,7 @@ def plan_with_geometry(
         if time.perf_counter() - start > time_limit or (max_candidates is not None and tried >= max_candidates):
             break
         tried += 1
+        tick(f"verifying candidate {tried} ({len(steps)} steps)")
         last = verify(ctx, scene, steps, cache)
         if last.ok:
             plan = Plan(list(steps), symbolic.planner, True, "solved", "", dict(symbolic.stats))
