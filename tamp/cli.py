@@ -21,6 +21,7 @@ from tamp.search.heuristics import HEURISTICS
 from tamp.validate import validate
 
 from tamp.cli_parser import EXIT_FAIL, EXIT_INPUT, EXIT_OK, Parser
+from tamp.progress import shown
 
 
 def _build_parser() -> argparse.ArgumentParser:
@@ -33,7 +34,7 @@ def _build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("plan", help="plan for a problem")
     p.add_argument("domain", metavar="DOMAIN")
     p.add_argument("problem", metavar="PROBLEM")
-    p.add_argument("--planner", default="bfs", help=f"planner name ({', '.join(PLANNERS.names())})")
+    p.add_argument("--planner", default="bfs", help=f"planner name: {', '.join(PLANNERS.names())} (default bfs)")
     p.add_argument("--heuristic", choices=HEURISTICS.names(), help="heuristic for gbfs/astar")
     p.add_argument("--time-limit", type=float, metavar="SECONDS")
     p.add_argument("--node-limit", type=int, metavar="N")
@@ -122,23 +123,18 @@ def _domain_for(name: str, text: str, domains: dict[str, Domain]) -> Domain:
 
 
 def _plan(args) -> int:
+    if args.planner not in PLANNERS:  # before loading files: a typo is the first thing to report
+        raise PLANNERS.unknown(args.planner)
     domain = load_domain(Path(args.domain))
     problem = load_problem(Path(args.problem), domain, seed=args.seed)
     options = {"time_limit": args.time_limit, "node_limit": args.node_limit, "seed": args.seed}
     if args.heuristic:
         options["heuristic"] = args.heuristic
-    result = plan(problem, args.planner, **{k: v for k, v in options.items() if v is not None})
+    with shown(f"planning ({args.planner})"):  # a line on a terminal's stderr only for long runs
+        result = plan(problem, args.planner, **{k: v for k, v in options.items() if v is not None})
     if args.json:
         Path(args.json).write_text(json.dumps(result.to_dict(), indent=2) + "\n")
-    stats = result.stats
-    llm = stats.get("llm")
-    if llm:  # an LLM planner: its calls, tokens and rejections instead of search nodes
-        summary = (f"; planner {result.planner}: {result.status}, {llm['calls']} LLM calls, "
-                   f"{llm['prompt_tokens'] + llm['completion_tokens']} tokens, {llm['rejected']} rejected proposals, "
-                   f"{llm.get('seconds_total', llm['seconds']):.3f} s")  # fmt: skip
-    else:
-        summary = (f"; planner {result.planner}: {result.status}, expanded {stats.get('expanded', 0)}, "
-                   f"{stats.get('seconds', 0.0):.3f} s")  # fmt: skip
+    summary = _summary(result)
     if not result.solved:
         print(f"tamp: no plan: {result.reason}", file=sys.stderr)
         print(summary, file=sys.stderr)
@@ -154,6 +150,27 @@ def _plan(args) -> int:
 
         print(f"; rendered {render(problem.initial_scene, result.geometry, args.render)}", file=sys.stderr)
     return EXIT_OK
+
+
+def _summary(result) -> str:
+    """``; planner P: STATUS, <work>, search S s, geometry G s, LLM L s`` (the parts that ran)."""
+    stats = result.stats
+    llm = stats.get("llm")
+    if llm:  # an LLM planner: its calls, tokens and rejections instead of search nodes
+        work = (f"{llm['calls']} LLM calls, {llm['prompt_tokens'] + llm['completion_tokens']} tokens, "
+                f"{llm['rejected']} rejected proposals")  # fmt: skip
+        times = [("LLM", llm["seconds"])]
+    else:
+        work = f"expanded {stats.get('expanded', 0)}"
+        times = [("search", stats.get("seconds", 0.0))]
+    geometry = stats.get("geometry")
+    if geometry:
+        times.append(("geometry", geometry.get("seconds", 0.0)))
+        work += f", {geometry.get('candidates_verified', 0)} verified"
+    if llm and "seconds_total" in llm:
+        times.append(("total", llm["seconds_total"]))
+    shown_times = ", ".join(f"{name} {seconds:.3f} s" for name, seconds in times)
+    return f"; planner {result.planner}: {result.status}, {work}, {shown_times}"
 
 
 def _validate(args) -> int:

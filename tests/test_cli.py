@@ -3,14 +3,17 @@
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 import sys
 
 import pytest
 
-from conftest import ROOT
+import tamp
+from conftest import ROOT, val_binary
 
 BLOCKS = ROOT / "domains" / "blocks"
+VAL = val_binary()
 
 
 def tamp_cli(*args, cwd=None):
@@ -53,9 +56,81 @@ def test_plan_prints_ipc_and_writes_json_and_plan(tmp_path):
 
 
 @pytest.mark.parametrize("planner,heuristic", [("gbfs", "hff"), ("gbfs", "hadd"), ("astar", "hff"), ("astar", "hmax")])
-def test_plan_planners_and_heuristics(planner, heuristic):
-    out = tamp_cli("plan", BLOCKS / "domain.pddl", BLOCKS / "problems" / "stack4.pddl", "--planner", planner, "--heuristic", heuristic)
-    assert out.returncode == 0 and out.stdout.count("\n") >= 10
+@pytest.mark.parametrize("ipc", [False, True], ids=["tamp-blocks", "ipc-blocks"])
+def test_plan_planners_and_heuristics(shared, tmp_path, planner, heuristic, ipc):
+    if ipc:  # plain IPC PDDL, which VAL reads (it rejects tamp's :skill and :text extensions)
+        domain, problem = shared / "blocks" / "domain.pddl", shared / "blocks" / "probBLOCKS-5-1.pddl"
+    else:
+        domain, problem = BLOCKS / "domain.pddl", BLOCKS / "problems" / "stack4.pddl"
+    out = tamp_cli("plan", domain, problem, "--planner", planner, "--heuristic", heuristic)
+    assert out.returncode == 0, out.stderr
+    # The printed plan itself must be right: tamp's validator, then VAL (independent of tamp).
+    loaded = tamp.load_problem(problem, tamp.load_domain(domain))
+    steps = tamp.parse_plan(out.stdout)
+    assert steps and tamp.validate(loaded, steps).valid, out.stdout
+    assert f"; planner {planner}: solved" in out.stderr and f"length {len(steps)}" in out.stderr
+    if heuristic == "hmax":  # A* with an admissible heuristic: as short as breadth-first search
+        assert len(steps) == len(tamp.plan(loaded, "bfs"))
+    if ipc and VAL is not None:
+        plan_file = tmp_path / "plan.txt"
+        plan_file.write_text(out.stdout)
+        val = subprocess.run([VAL, str(domain), str(problem), str(plan_file)], capture_output=True, text=True)
+        assert val.returncode == 0 and "Plan valid" in val.stdout, val.stdout[-2000:]
+
+
+HEAVY = ("torch", "transformers", "pybullet", "fcl", "trimesh", "matplotlib", "ompl", "tqdm")
+
+
+def test_plan_without_scene_imports_no_heavy_module():
+    """Cold start: a symbolic ``tamp plan`` (and ``import tamp``) loads none of the heavy stacks."""
+    code = (
+        "import sys\n"
+        "from tamp.cli import main\n"
+        f"rc = main(['plan', {str(BLOCKS / 'domain.pddl')!r}, {str(BLOCKS / 'problems' / 'stack3.pddl')!r}])\n"
+        f"heavy = sorted(m for m in sys.modules if m.split('.')[0] in {HEAVY!r})\n"
+        "print('RC', rc, 'HEAVY', heavy)\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert "RC 0 HEAVY []" in out.stdout, out.stdout
+    code = f"import sys, tamp; print(sorted(m for m in sys.modules if m.split('.')[0] in {HEAVY!r}))"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert out.stdout.strip() == "[]", out.stdout + out.stderr
+
+
+def test_help_and_errors_list_every_registered_planner():
+    names = tamp.PLANNERS.names()
+    assert {"bfs", "gbfs", "astar", "saycan", "text2motion", "hierarchical"} <= set(names)
+    help_text = " ".join(tamp_cli("plan", "--help").stdout.split())  # argparse wraps lines
+    assert ", ".join(names) in help_text
+    out = tamp_cli("plan", BLOCKS / "domain.pddl", BLOCKS / "problems" / "stack3.pddl", "--planner", "saycam")
+    assert out.returncode == 2 and out.stdout == ""
+    assert out.stderr.splitlines() == [
+        f"tamp: error: unknown planner 'saycam' (did you mean 'saycan'?); planners: {', '.join(names)}"
+    ]
+
+
+def test_lazily_registered_planners_are_the_ones_their_module_registers():
+    """Every name known without importing tamp.llmplan is registered by importing it."""
+    code = (
+        "import tamp\n"
+        "from tamp.planning import PLANNERS, LLM_PLANNERS\n"
+        "before = set(PLANNERS._items)\n"
+        "import tamp.llmplan\n"
+        "print(sorted(set(PLANNERS._items) - before) == sorted(LLM_PLANNERS), set(LLM_PLANNERS) <= set(PLANNERS._items))\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert out.stdout.split() == ["True", "True"], out.stdout + out.stderr
+
+
+def test_summary_reports_search_and_geometry_time_separately():
+    tableenv = ROOT / "domains" / "tableenv"
+    out = tamp_cli("plan", tableenv / "domain.pddl", tableenv / "problems" / "task1-all-on-rack.pddl")
+    assert out.returncode == 0, out.stderr
+    summary = out.stderr.splitlines()[-1]
+    assert re.fullmatch(
+        r"; planner bfs: solved, expanded \d+, \d+ verified, search \d+\.\d{3} s, geometry \d+\.\d{3} s, length \d+", summary
+    ), summary
 
 
 def test_validate_invalid_plan_exits_1(tmp_path):
