@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from itertools import product
 
-from tamp.errors import TampError
+from tamp.errors import TampError, did_you_mean
 from tamp.model import (
     And,
     AndEffect,
@@ -129,12 +129,12 @@ def simulate(problem: Problem, steps: list[Step] | Plan | str) -> tuple[list[Sta
         fail = lambda reason, unmet=(): ValidationResult(False, number, str(step), reason, list(unmet))  # noqa: E731
         skill = domain.skills.get(step.skill)
         if skill is None:
-            return states, fail(f"unknown skill {step.skill}")
+            return states, fail(f"unknown skill {step.skill}{did_you_mean(step.skill, domain.skills)}")
         if len(step.args) != skill.arity:
             return states, fail(f"{skill.name} takes {skill.arity} arguments, got {len(step.args)}")
         for arg, param in zip(step.args, skill.parameters):
             if arg not in objects:
-                return states, fail(f"unknown object {arg}")
+                return states, fail(f"unknown object {arg}{did_you_mean(arg, objects)}")
             if not domain.is_subtype(objects[arg], param.type):
                 return states, fail(f"{arg} is a {objects[arg]}, but {param.name} of {skill.name} needs {param.type}")
         binding = {p.name: a for p, a in zip(skill.parameters, step.args)}

@@ -141,6 +141,30 @@ def test_validate_invalid_plan_exits_1(tmp_path):
     assert "step 1 (pick red): precondition not satisfied: (clear red)" in out.stdout
 
 
+@pytest.mark.parametrize(
+    "step,reason",
+    [("(pikc red)", "unknown skill pikc (did you mean 'pick'?)"), ("(pick rde)", "unknown object rde (did you mean 'red'?)")],
+)
+def test_validate_suggests_close_names(tmp_path, step, reason):
+    plan_file = tmp_path / "p.plan"
+    plan_file.write_text(step + "\n")
+    out = tamp_cli("validate", BLOCKS / "domain.pddl", BLOCKS / "problems" / "stack3.pddl", plan_file)
+    assert out.returncode == 1 and out.stdout == f"plan invalid: step 1 {step}: {reason}\n"
+
+
+def test_check_points_at_the_undefined_name_and_suggests(tmp_path):
+    problem = tmp_path / "p.pddl"
+    goal = "  (:goal (and (on red gren)))"
+    problem.write_text("(define (problem p) (:domain blocks)\n  (:objects red green - block)\n"
+                       f"  (:init (ontable red) (ontable green) (clear red) (clear green) (handempty))\n{goal})\n")
+    out = tamp_cli("check", BLOCKS / "domain.pddl", problem)
+    assert out.returncode == 2
+    lines = out.stderr.splitlines()
+    column = goal.index("gren") + 1
+    assert lines[0] == f"{problem}:4:{column}: error: undefined object or constant gren in goal (did you mean 'green'?)"
+    assert lines[2].index("^") == lines[1].index("gren")
+
+
 def test_no_plan_exits_1_and_says_why(tmp_path):
     problem = tmp_path / "p.pddl"
     problem.write_text("(define (problem p) (:domain blocks) (:objects a b - block) (:init (ontable a) (clear a) (handempty)) (:goal (on a b)))")

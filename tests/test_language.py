@@ -49,7 +49,7 @@ def test_crlf_error_positions():
     text = "(define (domain d)\r\n  (:predicates (p ?x))\r\n  (:action a :parameters (?x) :precondition (q ?x)))\r\n"
     with pytest.raises(tamp.TampError) as info:
         tamp.load_domain(text)
-    assert (info.value.line, info.value.column) == (3, 45)
+    assert (info.value.line, info.value.column) == (3, 46)  # the undefined predicate's name, after '('
 
 
 def test_repeated_variable_names_in_predicate_declarations():

@@ -9,7 +9,7 @@ from __future__ import annotations
 import re
 from typing import TYPE_CHECKING
 
-from tamp.errors import SourcePos, TampError
+from tamp.errors import SourcePos, TampError, did_you_mean
 from tamp.model import (
     And,
     AndEffect,
@@ -70,7 +70,10 @@ def _check_domain(domain: Domain) -> None:
     for name, parent in types.items():
         pos = domain.positions.get(f"type {name}")
         if parent is not None and parent not in types:
-            raise TampError(f"type {name} has undefined parent type {parent}", pos)
+            raise TampError(
+                f"type {name} has undefined parent type {parent}{did_you_mean(parent, types)}",
+                domain.positions.get(f"parent {name}") or pos,
+            )
         chain = [name]
         current = parent
         while current is not None:
@@ -83,16 +86,16 @@ def _check_domain(domain: Domain) -> None:
             chain.append(current)
             current = types.get(current)
     for const, type_name in domain.constants.items():
-        _check_type(domain, type_name, domain.positions.get(f"object {const}"), f"constant {const}")
+        _check_type(domain, type_name, _object_type_pos(domain.positions, const), f"constant {const}")
     for pred in domain.predicates.values():
         for param in pred.parameters:
-            _check_type(domain, param.type, param.pos or pred.pos, f"predicate {pred.name}")
+            _check_type(domain, param.type, param.type_pos or param.pos or pred.pos, f"predicate {pred.name}")
         where = f"predicate {pred.name}"
         _check_template(pred.text, {p.name for p in pred.parameters}, domain.positions.get(f"text {where}") or pred.pos, where)
     for skill in domain.skills.values():
         scope: dict[str, str] = {}
         for param in skill.parameters:
-            _check_type(domain, param.type, param.pos or skill.pos, f"skill {skill.name}")
+            _check_type(domain, param.type, param.type_pos or param.pos or skill.pos, f"skill {skill.name}")
             if param.name in scope:
                 raise TampError(f"duplicate parameter {param.name} in skill {skill.name}", param.pos or skill.pos)
             scope[param.name] = param.type
@@ -105,7 +108,17 @@ def _check_domain(domain: Domain) -> None:
 
 def _check_type(domain: Domain, type_name: str, pos: SourcePos | None, where: str) -> None:
     if type_name not in domain.types:
-        raise TampError(f"undefined type {type_name} in {where}", pos)
+        raise TampError(f"undefined type {type_name} in {where}{did_you_mean(type_name, domain.types)}", pos)
+
+
+def _object_type_pos(positions: dict, name: str) -> SourcePos | None:
+    """Where the type of object or constant ``name`` is written, else where the name is."""
+    return positions.get(f"object type {name}") or positions.get(f"object {name}")
+
+
+def _arg_pos(node: Atom | Equals, i: int, pos: SourcePos | None) -> SourcePos | None:
+    """The position of argument ``i`` of ``node`` when parsed, else ``pos``."""
+    return node.arg_pos[i] if i < len(node.arg_pos) and node.arg_pos[i] is not None else pos
 
 
 def _check_template(text: str | None, names: set[str], pos: SourcePos | None, where: str) -> None:
@@ -130,26 +143,29 @@ class _Context:
     def _term_type(self, term: str, scope: dict[str, str], pos: SourcePos | None) -> str:
         if is_variable(term):
             if term not in scope:
-                raise TampError(f"unbound variable {term} in {self.where}", pos)
+                raise TampError(f"unbound variable {term} in {self.where}{did_you_mean(term, scope)}", pos)
             return scope[term]
         if term not in self.objects:
             kind = "object or constant" if self.where == "goal" else "constant"
-            raise TampError(f"undefined {kind} {term} in {self.where}", pos)
+            raise TampError(f"undefined {kind} {term} in {self.where}{did_you_mean(term, self.objects)}", pos)
         return self.objects[term]
 
     def atom(self, atom: Atom, scope: dict[str, str], pos: SourcePos | None) -> None:
         pos = atom.pos or pos
         pred = self.domain.predicates.get(atom.predicate)
         if pred is None:
-            raise TampError(f"undefined predicate {atom.predicate} in {self.where}", pos)
+            raise TampError(
+                f"undefined predicate {atom.predicate} in {self.where}{did_you_mean(atom.predicate, self.domain.predicates)}",
+                atom.name_pos or pos,
+            )
         if len(atom.args) != pred.arity:
             raise TampError(
                 f"predicate {pred.name} takes {pred.arity} argument{'s' * (pred.arity != 1)}, "
                 f"got {len(atom.args)} in {self.where}",
                 pos,
             )
-        for term, param in zip(atom.args, pred.parameters):
-            actual = self._term_type(term, scope, pos)
+        for i, (term, param) in enumerate(zip(atom.args, pred.parameters)):
+            actual = self._term_type(term, scope, _arg_pos(atom, i, pos))
             # A variable of a supertype may still be bound to a fitting object, so only
             # disjoint types are an error; a constant must fit exactly.
             ok = self.domain.is_subtype(actual, param.type) or (
@@ -159,13 +175,13 @@ class _Context:
                 raise TampError(
                     f"{term} has type {actual}, but argument {param.name} of {pred.name} needs {param.type} "
                     f"(in {self.where})",
-                    pos,
+                    _arg_pos(atom, i, pos),
                 )
 
     def _bind(self, variables: tuple[Parameter, ...], scope: dict[str, str], pos: SourcePos | None) -> dict[str, str]:
         inner = dict(scope)
         for var in variables:
-            _check_type(self.domain, var.type, var.pos or pos, self.where)
+            _check_type(self.domain, var.type, var.type_pos or var.pos or pos, self.where)
             inner[var.name] = var.type
         return inner
 
@@ -174,8 +190,8 @@ class _Context:
         if isinstance(node, Atom):
             self.atom(node, scope, pos)
         elif isinstance(node, Equals):
-            self._term_type(node.left, scope, pos)
-            self._term_type(node.right, scope, pos)
+            self._term_type(node.left, scope, _arg_pos(node, 0, pos))
+            self._term_type(node.right, scope, _arg_pos(node, 1, pos))
         elif isinstance(node, Not):
             self.formula(node.arg, scope, pos)
         elif isinstance(node, (And, Or)):
@@ -218,7 +234,7 @@ def _check_problem(problem: Problem) -> None:
         )
     for obj, type_name in problem.objects.items():
         pos = problem.positions.get(f"object {obj}")
-        _check_type(domain, type_name, pos, f"object {obj}")
+        _check_type(domain, type_name, _object_type_pos(problem.positions, obj), f"object {obj}")
         if obj in domain.constants:
             raise TampError(f"object {obj} is already a constant of domain {domain.name}", pos)
     objects = problem.all_objects()
@@ -226,21 +242,25 @@ def _check_problem(problem: Problem) -> None:
         pos = atom.pos or problem.positions.get("init")
         pred = domain.predicates.get(atom.predicate)
         if pred is None:
-            raise TampError(f"undefined predicate {atom.predicate} in :init", pos)
+            raise TampError(
+                f"undefined predicate {atom.predicate} in :init{did_you_mean(atom.predicate, domain.predicates)}",
+                atom.name_pos or pos,
+            )
         if len(atom.args) != pred.arity:
             raise TampError(
                 f"predicate {pred.name} takes {pred.arity} argument{'s' * (pred.arity != 1)}, got {len(atom.args)} in :init",
                 pos,
             )
-        for arg, param in zip(atom.args, pred.parameters):
+        for i, (arg, param) in enumerate(zip(atom.args, pred.parameters)):
+            at = _arg_pos(atom, i, pos)
             if is_variable(arg):
-                raise TampError(f"variable {arg} in :init; initial facts must be ground", pos)
+                raise TampError(f"variable {arg} in :init; initial facts must be ground", at)
             if arg not in objects:
-                raise TampError(f"undefined object {arg} in :init", pos)
+                raise TampError(f"undefined object {arg} in :init{did_you_mean(arg, objects)}", at)
             if not domain.is_subtype(objects[arg], param.type):
                 raise TampError(
                     f"object {arg} has type {objects[arg]}, but argument {param.name} of {pred.name} needs {param.type}",
-                    pos,
+                    at,
                 )
     _Context(domain, problem, problem.positions.get("goal"), "goal").formula(problem.goal, {})
     if problem.scene is not None:

@@ -291,40 +291,45 @@ class _Builder(Transformer):
     def either(self, meta: Any, children: list) -> _TypeMarker:
         raise TampError("'either' types are not supported; declare a common supertype instead", self._p(meta))
 
-    def typed_list(self, meta: Any, children: list) -> list[tuple[Token, str, bool]]:
-        """Group names into ``(token, type, typed?)`` triples."""
-        out: list[tuple[Token, str, bool]] = []
+    def typed_list(self, meta: Any, children: list) -> list[tuple[Token, str, SourcePos | None]]:
+        """Group names into ``(token, type, position of the type name)`` triples (None: untyped)."""
+        out: list[tuple[Token, str, SourcePos | None]] = []
         pending: list[Token] = []
         for item in children:
             if isinstance(item, _TypeMarker):
                 if not pending:
                     raise TampError(f"'- {item.name}' has no names before it", item.pos)
-                out.extend((tok, item.name, True) for tok in pending)
+                out.extend((tok, item.name, item.pos) for tok in pending)
                 pending = []
             else:
                 pending.append(item)
-        out.extend((tok, "object", False) for tok in pending)
+        out.extend((tok, "object", None) for tok in pending)
         return out
 
-    def _params(self, items: list[tuple[Token, str, bool]], what: str, allow_repeats: bool = False) -> tuple[Parameter, ...]:
+    def _params(
+        self, items: list[tuple[Token, str, SourcePos | None]], what: str, allow_repeats: bool = False
+    ) -> tuple[Parameter, ...]:
         params: list[Parameter] = []
         seen: set[str] = set()
-        for tok, type_name, _ in items:
+        for tok, type_name, type_pos in items:
             if tok.type != "VARIABLE":
                 raise TampError(f"expected a variable (?name) in {what}, found {tok.value!r}", self._tp(tok))
             name = tok.value.lower()
             if name in seen and not allow_repeats:
                 raise TampError(f"duplicate parameter {name} in {what}", self._tp(tok))
             seen.add(name)
-            params.append(Parameter(name, type_name, self._tp(tok)))
+            params.append(Parameter(name, type_name, self._tp(tok), type_pos))
         return tuple(params)
 
-    def _names(self, items: list[tuple[Token, str, bool]], what: str) -> list[tuple[str, str, SourcePos]]:
+    def _names(
+        self, items: list[tuple[Token, str, SourcePos | None]], what: str
+    ) -> list[tuple[str, str, SourcePos, SourcePos | None]]:
+        """``(name, type, position of the name, position of the type name)`` per item."""
         out = []
-        for tok, type_name, _ in items:
+        for tok, type_name, type_pos in items:
             if tok.type != "NAME":
                 raise TampError(f"expected a name in {what}, found variable {tok.value!r}", self._tp(tok))
-            out.append((tok.value.lower(), type_name, self._tp(tok)))
+            out.append((tok.value.lower(), type_name, self._tp(tok), type_pos))
         return out
 
     # -- formulas ------------------------------------------------------------
@@ -333,7 +338,9 @@ class _Builder(Transformer):
 
     def atom(self, meta: Any, children: list) -> Atom:
         name, *args = children
-        return Atom(name.value.lower(), tuple(self._term(a) for a in args), self._p(meta))
+        return Atom(
+            name.value.lower(), tuple(self._term(a) for a in args), self._p(meta), self._tp(name), tuple(map(self._tp, args))
+        )
 
     def and_gd(self, meta: Any, children: list) -> And:
         return And(tuple(children), self._p(meta))
@@ -354,7 +361,8 @@ class _Builder(Transformer):
         return Forall(self._params(children[0], "forall"), children[1], self._p(meta))
 
     def equals(self, meta: Any, children: list) -> Equals:
-        return Equals(self._term(children[0]), self._term(children[1]), self._p(meta))
+        left, right = children
+        return Equals(self._term(left), self._term(right), self._p(meta), (self._tp(left), self._tp(right)))
 
     def empty(self, meta: Any, children: list) -> None:
         return None
@@ -464,13 +472,14 @@ class _Builder(Transformer):
             if item.key == "requirements":
                 domain.requirements = item.value
             elif item.key == "types":
-                for type_name, parent, pos in item.value:
+                for type_name, parent, pos, parent_pos in item.value:
                     if type_name in domain.types:
                         if type_name == "object" and parent == "object":
                             continue
                         raise TampError(f"duplicate type {type_name}", pos)
                     domain.types[type_name] = parent
                     domain.positions[f"type {type_name}"] = pos
+                    domain.positions[f"parent {type_name}"] = parent_pos
             elif item.key == "constants":
                 _add_objects(domain.constants, domain.positions, item.value, "constant")
             elif item.key == "predicates":
@@ -489,7 +498,9 @@ class _Builder(Transformer):
 
     def ground_atom(self, meta: Any, children: list) -> Atom:
         name, *args = children
-        return Atom(name.value.lower(), tuple(a.value.lower() for a in args), self._p(meta))
+        return Atom(
+            name.value.lower(), tuple(a.value.lower() for a in args), self._p(meta), self._tp(name), tuple(map(self._tp, args))
+        )
 
     def negative_init(self, meta: Any, children: list) -> Literal:
         return Literal(children[0], True, self._p(meta))
@@ -566,12 +577,13 @@ class _Builder(Transformer):
 
 
 def _add_objects(target: dict[str, str], positions: dict, items, kind: str) -> None:
-    """Add typed ``(name, type, pos)`` items to ``target``; a repeated name is an error."""
-    for name, type_name, pos in items:
+    """Add typed ``(name, type, pos, type_pos)`` items to ``target``; a repeated name is an error."""
+    for name, type_name, pos, type_pos in items:
         if name in target:
             raise TampError(f"duplicate {kind} {name}", pos)
         target[name] = type_name
         positions[f"object {name}"] = pos
+        positions[f"object type {name}"] = type_pos
 
 
 def _unquote(raw: str) -> str:

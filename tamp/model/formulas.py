@@ -25,6 +25,7 @@ class Parameter:
     name: str
     type: str = "object"
     pos: SourcePos | None = field(default=None, compare=False, repr=False)
+    type_pos: SourcePos | None = field(default=None, compare=False, repr=False)  # of the type name
 
     def __str__(self) -> str:
         return f"{self.name} - {self.type}"
@@ -38,6 +39,9 @@ class Atom:
     predicate: str
     args: tuple[str, ...] = ()
     pos: SourcePos | None = field(default=None, compare=False, repr=False)
+    # Of the predicate name and of each argument, so errors point at the offending token.
+    name_pos: SourcePos | None = field(default=None, compare=False, repr=False)
+    arg_pos: tuple[SourcePos | None, ...] = field(default=(), compare=False, repr=False)
 
     def __str__(self) -> str:
         return "(" + " ".join((self.predicate, *self.args)) + ")"
@@ -48,6 +52,7 @@ class Equals:
     left: str
     right: str
     pos: SourcePos | None = field(default=None, compare=False, repr=False)
+    arg_pos: tuple[SourcePos | None, ...] = field(default=(), compare=False, repr=False)  # left, right
 
     def __str__(self) -> str:
         return f"(= {self.left} {self.right})"

@@ -1,3 +1,3 @@
-; expect: 3:71: unbound variable ?q
+; expect: 3:78: unbound variable ?q
 (define (domain crlf)
   (:predicates (on ?x ?y)) (:action stack :parameters (?x ?y) :effect (on ?x ?q)))

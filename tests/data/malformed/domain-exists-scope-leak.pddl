@@ -1,4 +1,4 @@
-; expect: 8:34: unbound variable ?y
+; expect: 8:41: unbound variable ?y
 (define (domain scope)
   (:requirements :existential-preconditions)
   (:predicates (on ?x ?y) (clear ?x))

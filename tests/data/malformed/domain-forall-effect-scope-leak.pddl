@@ -1,4 +1,4 @@
-; expect: 8:18: unbound variable ?y
+; expect: 8:25: unbound variable ?y
 (define (domain scope)
   (:requirements :conditional-effects)
   (:predicates (on ?x ?y) (clear ?x))

@@ -1,4 +1,4 @@
-; expect: 8:24: unbound variable ?y
+; expect: 8:31: unbound variable ?y
 (define (domain scope)
   (:requirements :universal-preconditions)
   (:predicates (on ?x ?y) (clear ?x))

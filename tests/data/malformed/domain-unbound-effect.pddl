@@ -1,4 +1,4 @@
-; expect: 7:34: unbound variable ?w
+; expect: 7:41: unbound variable ?w
 (define (domain unbound)
   (:predicates (on ?x ?y) (clear ?x))
   (:action stack

@@ -1,4 +1,4 @@
-; expect: 6:35: unbound variable ?z
+; expect: 6:42: unbound variable ?z
 (define (domain unbound)
   (:predicates (on ?x ?y) (clear ?x))
   (:action stack

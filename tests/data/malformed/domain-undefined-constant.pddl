@@ -1,4 +1,4 @@
-; expect: 8:13: undefined constant table
+; expect: 8:20: undefined constant table
 (define (domain consts)
   (:constants floor)
   (:predicates (on ?x ?y) (clear ?x))

@@ -1,4 +1,4 @@
-; expect: 4:11: undefined parent type vehicle
+; expect: 4:23: undefined parent type vehicle
 (define (domain types)
   (:requirements :typing)
   (:types truck car - vehicle

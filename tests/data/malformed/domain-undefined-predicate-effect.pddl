@@ -1,4 +1,4 @@
-; expect: 7:34: undefined predicate holding
+; expect: 7:35: undefined predicate holding
 (define (domain undef)
   (:predicates (on ?x ?y) (clear ?x))
   (:action stack

@@ -1,4 +1,4 @@
-; expect: 6:35: undefined predicate holding
+; expect: 6:36: undefined predicate holding
 (define (domain undef)
   (:predicates (on ?x ?y) (clear ?x))
   (:action stack

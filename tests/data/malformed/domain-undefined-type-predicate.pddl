@@ -1,4 +1,4 @@
-; expect: 6:25: undefined type robot
+; expect: 6:30: undefined type robot
 (define (domain types)
   (:requirements :typing)
   (:types block)

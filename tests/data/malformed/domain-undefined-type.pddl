@@ -1,4 +1,4 @@
-; expect: 7:18: undefined type blok
+; expect: 7:23: undefined type blok in skill noop (did you mean 'block'?)
 (define (domain types)
   (:requirements :typing)
   (:types block)

@@ -1,4 +1,4 @@
-; expect: 10:13: arm has type robot, but argument ?y of on needs block
+; expect: 10:20: arm has type robot, but argument ?y of on needs block
 (define (domain consts)
   (:requirements :typing)
   (:types block robot)

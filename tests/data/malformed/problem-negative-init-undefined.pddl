@@ -1,4 +1,4 @@
-; expect: 5:15: undefined predicate ghost in :init
+; expect: 5:16: undefined predicate ghost in :init
 (define (problem p1)
   (:domain corpus)
   (:objects a b)

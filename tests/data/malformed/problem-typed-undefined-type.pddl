@@ -1,4 +1,4 @@
-; expect: 5:27: undefined type robt
+; expect: 5:32: undefined type robt in object r1 (did you mean 'robot' or 'object'?)
 ; domain: _typed_domain.pddl
 (define (problem p1)
   (:domain typed-corpus)

@@ -1,4 +1,4 @@
-; expect: 7:31: r1 has type robot, but argument ?s of on needs surface
+; expect: 7:38: r1 has type robot, but argument ?s of on needs surface
 ; domain: _typed_domain.pddl
 (define (problem p1)
   (:domain typed-corpus)

@@ -1,4 +1,4 @@
-; expect: 9:10: object b1 has type block, but argument ?r of free needs robot
+; expect: 9:16: object b1 has type block, but argument ?r of free needs robot
 ; domain: _typed_domain.pddl
 (define (problem p1)
   (:domain typed-corpus)

@@ -1,4 +1,4 @@
-; expect: 6:10: unbound variable ?x in goal
+; expect: 6:14: unbound variable ?x in goal
 (define (problem p1)
   (:domain corpus)
   (:objects a b)

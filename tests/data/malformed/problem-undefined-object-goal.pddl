@@ -1,4 +1,4 @@
-; expect: 6:10: undefined object or constant c in goal
+; expect: 6:16: undefined object or constant c in goal
 (define (problem p1)
   (:domain corpus)
   (:objects a b)

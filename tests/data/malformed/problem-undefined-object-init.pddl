@@ -1,4 +1,4 @@
-; expect: 5:20: undefined object c in :init
+; expect: 5:26: undefined object c in :init
 (define (problem p1)
   (:domain corpus)
   (:objects a b)

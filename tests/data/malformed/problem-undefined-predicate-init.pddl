@@ -1,4 +1,4 @@
-; expect: 5:20: undefined predicate ontable in :init
+; expect: 5:21: undefined predicate ontable in :init
 (define (problem p1)
   (:domain corpus)
   (:objects a b)

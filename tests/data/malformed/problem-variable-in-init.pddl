@@ -1,4 +1,4 @@
-; expect: 5:20: variable ?x in :init; initial facts must be ground
+; expect: 5:24: variable ?x in :init; initial facts must be ground
 (define (problem p1)
   (:domain corpus)
   (:objects a b)

@@ -1,0 +1,5 @@
+; expect: 4:23: type truck has undefined parent type vehicel (did you mean 'vehicle'?)
+(define (domain types)
+  (:requirements :typing)
+  (:types truck car - vehicel vehicle)
+  (:predicates (at ?v - vehicle)))

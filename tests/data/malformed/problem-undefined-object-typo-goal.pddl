@@ -1,0 +1,6 @@
+; expect: 6:23: undefined object or constant gren in goal (did you mean 'green'?)
+(define (problem p1)
+  (:domain corpus)
+  (:objects red green blue)
+  (:init (clear red) (on red blue) (handempty))
+  (:goal (and (on red gren) (clear blue))))

@@ -1,0 +1,6 @@
+; expect: 5:21: undefined predicate hadnempty in :init (did you mean 'handempty'?)
+(define (problem p1)
+  (:domain corpus)
+  (:objects a b)
+  (:init (clear a) (hadnempty))
+  (:goal (holding a)))
