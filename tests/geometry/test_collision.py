@@ -11,6 +11,8 @@ by +-50 um is a numerical tie, not a mismatch.
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pybullet as p
 import pytest
@@ -141,6 +143,73 @@ def test_benchmark_baseline_agrees_with_a_held_object(panda_model, table_scene, 
     assert sum(any("held:hook" in (c.a, c.b) for c in world.contacts(q)) for q in Q) >= 5  # the bar does hit things
     ties, mismatches = bench._classify(panda_model, scene, Q, np.flatnonzero(ours != theirs))
     assert not mismatches and len(ties) <= 1
+
+
+# ---------------------------------------------------------------------- the pair set, from the URDF
+
+
+def _urdf_oracle() -> tuple[list[str], set[frozenset[str]]]:
+    """Collision links and their parent/child pairs, read from the Panda URDF with xml.etree
+    (independent of tamp's RobotModel). A link without geometry (``panda_link8``) is looked
+    through: its collision-bearing ancestor and descendants are adjacent across it."""
+    import xml.etree.ElementTree as ET
+
+    import pybullet_data
+
+    root = ET.parse(Path(pybullet_data.getDataPath()) / "franka_panda" / "panda.urdf").getroot()
+    links = [link.get("name") for link in root.findall("link") if link.find("collision") is not None]
+    parent = {j.find("child").get("link"): j.find("parent").get("link") for j in root.findall("joint")}
+    adjacent = set()
+    for link in links:
+        up = parent.get(link)
+        while up is not None and up not in links:
+            up = parent.get(up)
+        if up is not None:
+            adjacent.add(frozenset((link, up)))
+    return links, adjacent
+
+
+# Self pairs never checked although no joint joins them directly. tamp plans with the gripper
+# held open (FINGER_OPENING) and panda_link7 -> panda_link8 -> panda_hand are fixed joints, so
+# panda_link7, the hand and both fingers are one rigid body: each pair's contact state is the
+# same at every configuration (checking would report always or never). Nothing else is allowed:
+# in particular every finger against every arm link (panda_link0..6) must be checked.
+ALLOWED_SELF = {
+    frozenset(("panda_link7", "panda_leftfinger")),
+    frozenset(("panda_link7", "panda_rightfinger")),
+    frozenset(("panda_leftfinger", "panda_rightfinger")),
+}
+# The base link stands on the table it is mounted on: that contact is the mounting.
+MOUNTED = {("panda_link0", "table")}
+# A held object is gripped by the hand and fingers: touching them is the grasp.
+GRIPPING = {"panda_hand", "panda_leftfinger", "panda_rightfinger"}
+
+
+def _expected_pairs(scene: Scene) -> set[frozenset[str]]:
+    links, adjacent = _urdf_oracle()
+    held = [f"held:{scene.held.body}"] if scene.held is not None else []
+    environment = [name for name in scene.bodies if scene.held is None or name != scene.held.body]
+    pairs = {frozenset((a, b)) for i, a in enumerate(links) for b in links[i + 1 :]} - adjacent - ALLOWED_SELF
+    pairs |= {frozenset((m, e)) for m in links + held for e in environment if (m, e) not in MOUNTED}
+    pairs |= {frozenset((link, h)) for h in held for link in links if link not in GRIPPING}
+    return pairs
+
+
+def test_urdf_oracle_reads_the_panda():
+    links, adjacent = _urdf_oracle()
+    assert len(links) == 11 and "panda_link8" not in links  # 55 link pairs, 10 across a joint
+    assert len(adjacent) == 10 and frozenset(("panda_link7", "panda_hand")) in adjacent
+
+
+@pytest.mark.parametrize("held", [False, True], ids=["empty-hand", "holding"])
+def test_pairs_are_exactly_the_urdf_pairs(panda_model, table_scene, held):
+    scene = held_scene(table_scene) if held else table_scene
+    pairs = CollisionWorld(panda_model, scene).pairs()
+    assert len(pairs) == len({frozenset(p) for p in pairs})  # no pair twice, in either order
+    ours, expected = {frozenset(p) for p in pairs}, _expected_pairs(scene)
+    assert ours == expected, f"missing {sorted(map(sorted, expected - ours))}, extra {sorted(map(sorted, ours - expected))}"
+    self_pairs = [p for p in pairs if all(name.startswith("panda_") for name in p)]
+    assert len(self_pairs) == 42  # 55 - 10 parent/child - 3 rigid
 
 
 def test_pairs_exclude_the_mounting_and_adjacent_links(world):
