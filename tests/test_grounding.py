@@ -85,14 +85,20 @@ def test_grounding_is_deterministic_across_processes(shared):
     import subprocess
     import sys
 
+    # The whole grounded task: every fact in order, the initial state, every operator with its
+    # preconditions, effects and conditional effects (fact indices and masks), and the goals.
     code = (
-        "import tamp;from tamp.grounding import ground;"
+        "import hashlib, tamp;from tamp.grounding import ground;"
         f"d=tamp.load_domain(r'{shared}/depot/domain.pddl');"
         f"t=ground(tamp.load_problem(r'{shared}/depot/instance-2.pddl',d));"
-        "print(hash(tuple(map(str,t.ops))) ^ 0, [str(o) for o in t.ops][:3], t.facts[:3])"
+        "dump=repr((t.name, t.facts, t.init, t.ops, t.goals, t.unreachable));"
+        "print(len(t.facts), len(t.ops), len(dump), hashlib.sha256(dump.encode()).hexdigest())"
     )
-    outs = {
-        subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env={"PYTHONHASHSEED": s}).stdout.split(" ", 1)[1]
-        for s in ("1", "2", "3")
-    }
-    assert len(outs) == 1
+    outs = []
+    for seed in ("1", "2", "3"):
+        run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env={"PYTHONHASHSEED": seed})
+        assert run.returncode == 0, run.stderr
+        outs.append(run.stdout)
+    facts, ops, _, _ = outs[0].split()
+    assert int(facts) > 50 and int(ops) > 50  # a real task, not an empty one
+    assert len(set(outs)) == 1, outs
