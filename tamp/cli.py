@@ -7,7 +7,6 @@ Exit codes: 0 success; 1 no plan / invalid plan; 2 bad input. Errors are one
 from __future__ import annotations
 
 import argparse
-import json
 import re
 import sys
 from pathlib import Path
@@ -133,7 +132,10 @@ def _plan(args) -> int:
     with shown(f"planning ({args.planner})"):  # a line on a terminal's stderr only for long runs
         result = plan(problem, args.planner, **{k: v for k, v in options.items() if v is not None})
     if args.json:
-        Path(args.json).write_text(json.dumps(result.to_dict(), indent=2) + "\n")
+        from tamp.plan_json import write_plan_json
+
+        write_plan_json(args.json, result, problem, seed=args.seed, domain_file=args.domain, problem_file=args.problem,
+                        planner_options={k: v for k, v in options.items() if v is not None})  # fmt: skip
     summary = _summary(result)
     if not result.solved:
         print(f"tamp: no plan: {result.reason}", file=sys.stderr)

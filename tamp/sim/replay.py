@@ -10,18 +10,22 @@ from dataclasses import dataclass
 from typing import Iterator
 
 import numpy as np
+import pybullet as p
 
 from tamp.geometry.transforms import Pose
 from tamp.sim.world import PyBulletWorld
 from tamp.verify.replay import pose_from_list
 
-TCP_OFFSET = 0.1034  # panda_hand to the tool-centre point, along the hand's z axis
+
+def tcp_pose(world: PyBulletWorld, tcp: dict) -> np.ndarray:
+    """The world transform of the plan's tcp frame (``geometry["tcp"]``: a parent link and an offset)."""
+    return world.link_pose(tcp["parent_link"]) @ pose_from_list(tcp["parent_to_tcp"]).matrix()
 
 
-def tcp_pose(world: PyBulletWorld) -> np.ndarray:
-    offset = np.eye(4)
-    offset[2, 3] = TCP_OFFSET
-    return world.link_pose("panda_hand") @ offset
+def set_fingers(world: PyBulletWorld, names: list[str], values: list[float]) -> None:
+    index = {p.getJointInfo(world.robot, j, physicsClientId=world.client)[1].decode(): j for j in world.fingers}
+    for name, value in zip(names, values):
+        p.resetJointState(world.robot, index[name], float(value), physicsClientId=world.client)
 
 
 @dataclass
@@ -34,35 +38,23 @@ class Frame:
 
 
 def replay(world: PyBulletWorld, geometry: dict) -> Iterator[Frame]:
-    """Move ``world`` through every waypoint of ``geometry`` (``Plan.geometry``)."""
+    """Move ``world`` through every waypoint of ``geometry`` (``Plan.geometry``).
+
+    A held body follows the tcp by the segment's grasp; a pushed body takes the pose
+    recorded for each waypoint (``contact.poses``).
+    """
     for number, step in enumerate(geometry["steps"]):
         for body in step["scene"]["bodies"]:
             world.set_pose(body["name"], pose_from_list(body["pose"]))
         for index, segment in enumerate(step["segments"]):
-            grasp = None
-            if segment["held"] is not None:
-                grasp = pose_from_list(_grasp_of(geometry, number, segment["held"]))
-            pushed_offset = None
+            set_fingers(world, geometry["finger_joint_names"], segment["fingers"])
+            grasp = None if segment["grasp"] is None else pose_from_list(segment["grasp"]).matrix()
+            contact = segment["contact"]
             path = segment["waypoints"]
             for i, q in enumerate(path):
                 world.set_q(q)
-                tcp = tcp_pose(world)
                 if grasp is not None:
-                    world.set_pose(segment["held"], Pose.from_matrix(tcp @ grasp.matrix()))
-                if segment["pushed"] is not None:
-                    if pushed_offset is None:
-                        start = pose_from_list(next(b["pose"] for b in step["scene"]["bodies"] if b["name"] == segment["pushed"]))
-                        pushed_offset = start.matrix()[:3, 3] - tcp[:3, 3]
-                        pushed_quat = start.quat
-                    position = tcp[:3, 3] + pushed_offset
-                    world.set_pose(segment["pushed"], Pose(tuple(position), pushed_quat))
+                    world.set_pose(segment["held"], Pose.from_matrix(tcp_pose(world, geometry["tcp"]) @ grasp))
+                if contact is not None:
+                    world.set_pose(contact["body"], pose_from_list(contact["poses"][i]))
                 yield Frame(number, index, segment["kind"], i, i == len(path) - 1)
-
-
-def _grasp_of(geometry: dict, step: int, body: str) -> list[float]:
-    """The grasp transform of ``body``: from the first scene, from this step on, where it is held."""
-    for later in [*geometry["steps"][step:], {"scene": geometry["final_scene"]}]:
-        held = later["scene"]["held"]
-        if held is not None and held["body"] == body:
-            return held["hand_to_object"]
-    raise KeyError(f"no grasp recorded for {body}")
