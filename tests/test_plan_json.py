@@ -24,7 +24,8 @@ import pytest
 import tamp
 from tamp.geometry.robot import TCP_LINK, TCP_OFFSET, RobotModel
 from tamp.geometry.transforms import Pose
-from tamp.plan_json import SCHEMA_VERSION, load_schema, to_json
+from tamp.plan import Plan
+from tamp.plan_json import SCHEMA_VERSION, load_schema, plan_document, to_json
 
 ROOT = Path(__file__).resolve().parents[1]
 TABLEENV = ROOT / "domains" / "tableenv"
@@ -286,3 +287,13 @@ def test_to_json_converts_anything_to_strict_json():
         "opaque": "opaque",
     }
     assert type(out["scalars"][0]) is int and type(out["scalars"][2]) is bool
+
+
+def test_an_unsolved_plan_of_a_problem_read_from_text_is_valid_too(validator):
+    domain = tamp.load_domain(BLOCKS / "domain.pddl")
+    problem = tamp.load_problem((BLOCKS / "problems" / "stack3.pddl").read_text(), domain)
+    plan = Plan([], "bfs", False, "exhausted", "search space exhausted", {"h_init": math.inf, "expanded": np.int64(3)})
+    data = json.loads(json.dumps(plan_document(plan, problem, seed=None), allow_nan=False))
+    assert list(validator.iter_errors(data)) == []
+    assert data["problem"]["file"] is None and data["problem"]["sha256"] is None and data["geometry"] is None
+    assert data["stats"] == {"h_init": "Infinity", "expanded": 3} and data["scene_seed"] is None
