@@ -10,16 +10,30 @@ array`` and ``explain(q) -> str | None`` for failure messages), so any checker p
 
 * state space -- ``RealVectorStateSpace(dof)`` bounded by the joint limits;
 * validity checker -- the callable, with OMPL's motion-checking resolution set so that
-  edge checks are ``resolution`` rad apart (as a fraction of the space's extent); with
-  ``valid_batch`` and a planner that only asks whole-edge questions, a motion validator
-  checks each edge's states in one batch call instead of one callback per state;
+  edge checks are at most ``edge_step`` rad apart in every joint (see :func:`_ompl_solve`
+  for the conversion); with ``valid_batch`` and a planner that only asks whole-edge
+  questions, a motion validator checks each edge's states in batch calls instead of one
+  callback per state, coarse states first so that a blocked edge is rejected cheaply;
+  edges are checked at ``search_step`` while searching and simplifying, the returned
+  path at ``edge_step`` afterwards (see below);
 * problem definition -- start and goal states (through ``SimpleSetup``);
 * planner -- any class of ``ompl.geometric`` chosen by name (``RRTConnect`` by default).
 
 Before OMPL is asked, the start and goal are checked (so a failure names what collides)
-and the joint-space straight line is tried, in one ``valid_batch`` call when given: in a
+and the joint-space straight line is tried, in ``valid_batch`` calls when given: in a
 tabletop scene most queries between nearby poses are free, and a straight line is both
 the fastest answer and the shortest path.
+
+Edge resolution. Two waypoints that are both free do not make the edge between them free:
+with edges checked every 0.05 rad a finger was once returned 0.3 mm inside the rack
+between two valid waypoints. Every edge (OMPL's, the simplifier's shortcuts, the straight
+line, Cartesian legs) of a returned path is checked with at most :data:`EDGE_STEP` rad
+per joint between checked states (:func:`densify` of the returned waypoints) before it is
+returned; a sampling planner's path that fails that check is planned again with every
+edge check at that step, and a Cartesian path that fails it is rejected. Discrete checks
+certify nothing between their states: a fingertip moves up to ~2 cm per 0.005 rad of
+every joint, and a 0.3 mm graze was seen between states 0.01 rad apart; the step is as
+fine as the planning budget allows.
 
 OMPL 2 (nanobind bindings) specifics, found out on ompl 2.0.1:
 
@@ -76,6 +90,15 @@ Explain = Callable[[np.ndarray], "str | None"]
 # warnings and errors only.
 ou.setLogLevel(ou.LOG_WARN)
 
+#: Largest per-joint step (rad) between the checked states of a returned path's edges.
+EDGE_STEP = 0.005
+#: The step of a sampling planner's own edge checks, search and simplification: most
+#: edges they accept never reach the returned path, which is checked at EDGE_STEP.
+SEARCH_STEP = 0.05
+#: Edge checks look at every COARSE-th state first: a blocked edge is usually rejected
+#: there, at a tenth of the cost; a free edge costs the same checks either way.
+COARSE = 10
+
 #: Cartesian segments: largest allowed distance of a waypoint's tcp from the line (m),
 #: and of its orientation from the interpolated one (rad).
 CARTESIAN_POSITION_TOLERANCE = 0.005
@@ -87,7 +110,8 @@ class MotionResult:
     """The outcome of a motion query.
 
     ``path`` is K x dof with the start and goal included and consecutive waypoints at
-    most ``resolution`` rad apart in every joint; every waypoint was checked valid.
+    most ``resolution`` rad apart in every joint; every edge between waypoints was
+    checked valid at most ``edge_step`` rad apart in every joint.
     ``status`` is one of "solved", "start-invalid", "goal-invalid", "no-path", "timeout"
     (Cartesian segments: "solved", "start-invalid", "blocked", "ik-failed",
     "deviation", "joint-jump"), and ``reason`` says why in words. ``straight_line`` is
@@ -124,10 +148,9 @@ def path_length(path: np.ndarray | None) -> float:
 def interpolate(waypoints: np.ndarray, resolution: float) -> np.ndarray:
     """Subdivide each segment into ``ceil(euclidean length / resolution)`` equal steps.
 
-    This is the count OMPL's discrete motion validator uses to check an edge at the
-    same resolution, so the interpolated waypoints are the very states OMPL checked;
-    and since no joint moves more than the Euclidean step, no joint moves more than
-    ``resolution`` between consecutive waypoints.
+    Since no joint moves more than the Euclidean step, no joint moves more than
+    ``resolution`` between consecutive waypoints; the result lies on the input's edges,
+    so an edge check of the input covers it.
     """
     waypoints = np.asarray(waypoints, dtype=float)
     pieces = [waypoints[:1]]
@@ -136,6 +159,58 @@ def interpolate(waypoints: np.ndarray, resolution: float) -> np.ndarray:
         t = np.arange(1, n + 1, dtype=float)[:, None] / n
         pieces.append(a + t * (b - a))
     return np.concatenate(pieces)
+
+
+def densify(waypoints: np.ndarray, max_step: float = EDGE_STEP) -> np.ndarray:
+    """Subdivide each segment into ``ceil(max joint change / max_step)`` equal steps.
+
+    Unlike :func:`interpolate` (Euclidean steps, OMPL's count), the step bound is per
+    joint, the measure edge checking promises; the waypoints are kept.
+    """
+    waypoints = np.asarray(waypoints, dtype=float)
+    if len(waypoints) < 2:
+        return waypoints.copy()
+    deltas = np.diff(waypoints, axis=0)
+    counts = np.maximum(1, np.ceil(np.abs(deltas).max(axis=1) / max_step - 1e-9).astype(int))
+    # One vectorised pass: for every output state, its segment and its fraction along it.
+    seg = np.repeat(np.arange(len(deltas)), counts)
+    first = np.cumsum(counts) - counts
+    t = (np.arange(len(seg)) - first[seg] + 1) / counts[seg]
+    return np.concatenate([waypoints[:1], waypoints[seg] + t[:, None] * deltas[seg]])
+
+
+def _states_valid(states: np.ndarray, valid: Validity, valid_batch: BatchValidity | None) -> bool:
+    """True when every row is valid; every COARSE-th row is asked first (cheap rejection)."""
+    if len(states) == 0:
+        return True
+    coarse = np.zeros(len(states), dtype=bool)
+    coarse[COARSE - 1 :: COARSE] = True
+    coarse[-1] = True
+    for part in (states[coarse], states[~coarse]):
+        if len(part) == 0:
+            continue
+        if valid_batch is not None:
+            if not np.asarray(valid_batch(part), dtype=bool).all():
+                return False
+        elif not all(bool(valid(q)) for q in part):
+            return False
+    return True
+
+
+def first_invalid_edge(
+    path: np.ndarray, valid: Validity, valid_batch: BatchValidity | None = None, max_step: float = EDGE_STEP
+) -> int | None:
+    """Index ``i`` of the first edge ``path[i] -> path[i + 1]`` with an invalid state when
+    checked every ``max_step`` rad per joint (both ends included), or None if all are free."""
+    path = np.asarray(path, dtype=float)
+    states = densify(path, max_step)
+    ok = _all_valid(states, valid, valid_batch)
+    if ok.all():
+        return None
+    deltas = np.diff(path, axis=0)
+    counts = np.maximum(1, np.ceil(np.abs(deltas).max(axis=1) / max_step - 1e-9).astype(int))
+    bad = int(np.flatnonzero(~ok)[0])  # state k > 0 lies on the edge that ends at cumsum >= k
+    return 0 if bad == 0 else int(np.searchsorted(np.cumsum(counts), bad))
 
 
 def _all_valid(path: np.ndarray, valid: Validity, valid_batch: BatchValidity | None) -> np.ndarray:
@@ -205,27 +280,28 @@ _TWO_STATE_MOTION_PLANNERS = frozenset({"RRTConnect", "RRT", "RRTstar", "PRM", "
 
 
 class _BatchMotionValidator(ob.MotionValidator):
-    """Checks an edge's states in one ``valid_batch`` call.
+    """Checks an edge's states in (at most two) ``valid_batch`` calls.
 
-    The states are those OMPL's DiscreteMotionValidator would check (and
-    :func:`interpolate` returns): ``ceil(length / resolution)`` equal steps, the first
-    state excluded (it is in the tree already, so valid). One batched call per edge
-    costs far less than one Python callback per state.
+    The states are :func:`densify`'s: ``ceil(max joint change / step)`` equal steps, the
+    first state excluded (it is in the tree already, so valid), the coarse ones asked
+    first. Batched calls per edge cost far less than one Python callback per state.
     """
 
-    def __init__(self, si: Any, dof: int, resolution: float, valid_batch: BatchValidity) -> None:
+    def __init__(self, si: Any, dof: int, step: float, valid_batch: BatchValidity) -> None:
         super().__init__(si)  # OMPL keeps a raw pointer to si: no reference cycle
         self._dof = dof
-        self._resolution = resolution
+        self._step = step
         self._valid_batch = valid_batch
 
     def checkMotion(self, s1: Any, s2: Any) -> bool:  # noqa: N802 (OMPL's name)
         a = np.fromiter((s1[j] for j in range(self._dof)), dtype=float, count=self._dof)
         b = np.fromiter((s2[j] for j in range(self._dof)), dtype=float, count=self._dof)
         del s1, s2
-        n = max(1, math.ceil(float(np.linalg.norm(b - a)) / self._resolution - 1e-9))
-        states = a + (np.arange(1, n + 1, dtype=float)[:, None] / n) * (b - a)
-        return bool(np.all(self._valid_batch(states)))
+        return _states_valid(densify(np.stack([a, b]), self._step)[1:], _no_single, self._valid_batch)
+
+
+def _no_single(q: np.ndarray) -> bool:
+    raise AssertionError("the batch motion validator checks in batches only")
 
 
 def _ompl_solve(
@@ -236,14 +312,15 @@ def _ompl_solve(
     upper: np.ndarray,
     planner: str,
     time_limit: float,
-    resolution: float,
+    step: float,
     seed: int | None,
     simplify: bool,
     valid_batch: BatchValidity | None = None,
 ) -> tuple[np.ndarray | None, str, float]:
-    """Plan with OMPL; return the (simplified, not yet interpolated) waypoints, OMPL's
-    status name (``EXACT_SOLUTION``, ``TIMEOUT``, ...) and the seconds ``solve`` took.
-    Every OMPL object lives and dies inside this call."""
+    """Plan with OMPL, checking edges every ``step`` rad per joint; return the
+    (simplified, not yet interpolated) waypoints, OMPL's status name
+    (``EXACT_SOLUTION``, ``TIMEOUT``, ...) and the seconds ``solve`` took. Every OMPL
+    object lives and dies inside this call."""
     planner_cls = _planner_class(planner)
     if seed is not None:
         _seed_ompl(seed)  # before any OMPL object that owns an RNG is made
@@ -266,11 +343,14 @@ def _ompl_solve(
     setup = og.SimpleSetup(space)
     setup.setStateValidityChecker(check)
     si = setup.getSpaceInformation()
-    # Edges are checked every `resolution` rad (Euclidean), OMPL's resolution being a
-    # fraction of the space's maximum extent.
-    si.setStateValidityCheckingResolution(resolution / space.getMaximumExtent())
+    # OMPL's own validator (kept by the KPIECE family) checks an edge of Euclidean length
+    # L at ceil(L / (r * extent)) steps, r being the resolution as a fraction of the
+    # space's maximum extent: r = step / extent makes every step at most `step` long in
+    # L2, hence in every joint. The batch validator bounds the step per joint directly
+    # (fewer states for the same promise).
+    si.setStateValidityCheckingResolution(step / space.getMaximumExtent())
     if valid_batch is not None and planner in _TWO_STATE_MOTION_PLANNERS:
-        si.setMotionValidator(_BatchMotionValidator(si, dof, resolution, valid_batch))
+        si.setMotionValidator(_BatchMotionValidator(si, dof, step, valid_batch))
 
     # Problem definition: start and goal.
     s, g = space.allocState(), space.allocState()
@@ -316,6 +396,8 @@ def plan_motion(
     planner: str = "RRTConnect",
     time_limit: float = 1.0,
     resolution: float = 0.05,
+    edge_step: float = EDGE_STEP,
+    search_step: float = SEARCH_STEP,
     seed: int | None = None,
     simplify: bool = True,
     explain: Explain | None = None,
@@ -324,13 +406,14 @@ def plan_motion(
     """Plan a collision-free joint-space path from ``start`` to ``goal``.
 
     ``valid(q)`` decides a single configuration; ``valid_batch(Q)`` (optional) decides
-    the rows of a K x dof array in one call and is used for the straight line and the
-    final re-check; ``explain(q)`` (optional) names what a rejected start or goal
-    touches. ``planner`` is the name of an ``ompl.geometric`` planner (see
-    :func:`available_planners`; an unknown name raises :class:`tamp.TampError`).
-    ``resolution`` (rad) is both the edge-checking resolution and the largest joint
-    step between returned waypoints. ``seed`` makes the sampling reproducible (see the
-    module docstring for which planners honour it fully).
+    the rows of a K x dof array in one call and is used for every edge check when given;
+    ``explain(q)`` (optional) names what a rejected start or goal touches. ``planner``
+    is the name of an ``ompl.geometric`` planner (see :func:`available_planners`; an
+    unknown name raises :class:`tamp.TampError`). ``resolution`` (rad) is the largest
+    joint step between returned waypoints; ``edge_step`` (rad) the largest joint step
+    between the checked states of the returned path's edges; ``search_step`` (rad) that
+    of the sampling planner's own checks (see :data:`SEARCH_STEP`). ``seed`` makes the sampling reproducible (see the module
+    docstring for which planners honour it fully).
     """
     t0 = time.perf_counter()
     start_q = np.asarray(start, dtype=float).reshape(-1)
@@ -340,8 +423,8 @@ def plan_motion(
     dof = len(start_q)
     if not (len(goal_q) == len(lo) == len(hi) == dof):
         raise ValueError(f"start, goal, lower and upper must have one length, got {dof}, {len(goal_q)}, {len(lo)}, {len(hi)}")
-    if resolution <= 0:
-        raise ValueError(f"resolution must be positive, got {resolution}")
+    if min(resolution, edge_step, search_step) <= 0:
+        raise ValueError(f"resolution, edge_step and search_step must be positive, got {resolution}, {edge_step}, {search_step}")
     _planner_class(planner)  # an unknown name is an error even when no planner runs
 
     def result(path: np.ndarray | None, status: str, reason: str, straight: bool = False) -> MotionResult:
@@ -352,22 +435,23 @@ def plan_motion(
     if not (_in_limits(goal_q, lo, hi) and valid(goal_q)):
         return result(None, "goal-invalid", _describe("goal", goal_q, lo, hi, explain))
 
+    # The returned waypoints are what a consumer interpolates, so the final check is of
+    # their edges, ``densify(path, edge_step)``, whatever the planner checked before.
     line = interpolate(np.stack([start_q, goal_q]), resolution)
-    if _all_valid(line, valid, valid_batch).all():
+    if _states_valid(densify(line, edge_step)[1:-1], valid, valid_batch):
         return result(line, "solved", "straight line is free", straight=True)
 
-    # A sampling planner. The re-check after interpolation only fails if `valid` is not
-    # a pure function or rounding moved a state across an obstacle's surface; then try
-    # once more at a finer checking resolution within the time left.
+    # A sampling planner, searching and simplifying with edges checked at search_step. If
+    # its path fails the final check, plan again with every check at edge_step; failing
+    # then means `valid` is not a pure function (or a state rounded across a surface).
     no_path_in_time = f"no path within {float(time_limit)} s ({planner})"
-    check_resolution = resolution
-    for _attempt in range(2):
+    for step in (max(search_step, edge_step), edge_step):
         remaining = time_limit - (time.perf_counter() - t0)
         if remaining <= 0:
             return result(None, "timeout", no_path_in_time)
         try:
             waypoints, status_name, solve_seconds = _ompl_solve(
-                valid, start_q, goal_q, lo, hi, planner, remaining, check_resolution, seed, simplify, valid_batch
+                valid, start_q, goal_q, lo, hi, planner, remaining, step, seed, simplify, valid_batch
             )
         except BaseException as exc:
             # The traceback's frames hold the OMPL objects; free them now, not at exit.
@@ -384,11 +468,9 @@ def plan_motion(
         # OMPL's path ends at the goal up to rounding: pin the ends exactly.
         waypoints[0], waypoints[-1] = start_q, goal_q
         path = interpolate(waypoints, resolution)
-        ok = _all_valid(path, valid, valid_batch)
-        if ok.all():
+        if _states_valid(densify(path, edge_step)[1:-1], valid, valid_batch):
             return result(path, "solved", f"{planner} path with {len(waypoints)} vertices")
-        check_resolution /= 2
-    return result(None, "no-path", f"{planner}'s paths failed the re-check of their waypoints twice (is `valid` deterministic?)")
+    return result(None, "no-path", f"{planner}'s path failed the final check of its edges (is `valid` deterministic?)")
 
 
 # ---------------------------------------------------------------------- Cartesian
@@ -459,6 +541,8 @@ def cartesian_path(
     step: float = 0.01,
     max_joint_step: float = 0.05,
     explain: Explain | None = None,
+    valid_batch: BatchValidity | None = None,
+    edge_step: float = EDGE_STEP,
 ) -> MotionResult:
     """Move the tcp along the straight line from its pose at ``start_q`` to ``target_tcp``.
 
@@ -468,8 +552,10 @@ def cartesian_path(
     velocity, world frame) and ``robot.tcp``. A step whose joints would move more than
     ``max_joint_step`` is halved (down to 1/16), so the returned waypoints honour it.
     Every waypoint is checked for validity, for its tcp staying within 5 mm (and 0.05
-    rad) of the line, and for joint limits. ``robot`` needs ``lower``, ``upper``,
-    ``tcp(q) -> 4x4`` and ``jacobian(q)``.
+    rad) of the line, and for joint limits; then every edge between waypoints at most
+    ``edge_step`` rad apart per joint (with ``valid_batch`` when given), so the joint
+    motion a controller follows between waypoints is free too. ``robot`` needs
+    ``lower``, ``upper``, ``tcp(q) -> 4x4`` and ``jacobian(q)``.
     """
     t0 = time.perf_counter()
     name = "cartesian"
@@ -538,4 +624,13 @@ def cartesian_path(
         path.append(q_next)
         q, s = q_next, s_next
         ds = min(1.0 / n, ds * 2)  # grow back after a hard stretch
-    return result(np.array(path), "solved", f"Cartesian path of {distance * 100:.1f} cm in {len(path) - 1} steps")
+    waypoints = np.array(path)
+    bad = first_invalid_edge(waypoints, valid, valid_batch, edge_step)
+    if bad is not None:
+        # A corner clipped between two free waypoints (they are up to max_joint_step apart).
+        states = densify(waypoints[bad : bad + 2], edge_step)
+        q_bad = states[~_all_valid(states, valid, valid_batch)][0]
+        detail = explain(q_bad) if explain is not None else None
+        at = where((bad + 1) / (len(waypoints) - 1))
+        return result(None, "blocked", f"Cartesian path blocked between waypoints near {at}" + (f": {detail}" if detail else ""))
+    return result(waypoints, "solved", f"Cartesian path of {distance * 100:.1f} cm in {len(path) - 1} steps")

@@ -109,4 +109,5 @@ class GeometryContext:
         self.check_budget()
         self.stats.cartesian_paths += 1
         world = self.use(scene)
-        return cartesian_path(self.robot, np.asarray(start, dtype=float), target, world.valid)
+        return cartesian_path(self.robot, np.asarray(start, dtype=float), target, world.valid,
+                              explain=self.explain, valid_batch=world.check_batch)  # fmt: skip

@@ -15,7 +15,16 @@ import numpy as np
 import pytest
 
 from tamp import TampError
-from tamp.geometry.motion import MotionResult, available_planners, cartesian_path, interpolate, plan_motion
+from tamp.geometry.motion import (
+    EDGE_STEP,
+    MotionResult,
+    available_planners,
+    cartesian_path,
+    densify,
+    first_invalid_edge,
+    interpolate,
+    plan_motion,
+)
 
 DOF = 7
 LOWER = np.full(DOF, -math.pi)
@@ -74,7 +83,7 @@ def test_resolution_is_respected(resolution):
     assert_good_path(result, START, GOAL, box_valid, resolution)
 
 
-def test_straight_line_when_free_is_checked_in_one_batch_call():
+def test_straight_line_when_free_is_checked_in_two_batch_calls():
     calls = {"valid": 0, "batch": 0, "rows": 0}
 
     def valid(q):
@@ -88,7 +97,9 @@ def test_straight_line_when_free_is_checked_in_one_batch_call():
 
     start, goal = np.zeros(DOF), np.full(DOF, 0.3)
     result = plan_motion(valid, start, goal, LOWER, UPPER, valid_batch=valid_batch)
-    assert calls["batch"] == 1 and calls["rows"] == len(result.path)
+    # Coarse states, then the rest: every state of the returned waypoints' edges
+    # EDGE_STEP apart, ends excluded (checked first), once.
+    assert calls["batch"] == 2 and calls["rows"] == len(densify(result.path, EDGE_STEP)) - 2
     assert calls["valid"] == 2  # start and goal only
     assert_good_path(result, start, goal, valid)
     assert result.straight_line
@@ -104,6 +115,49 @@ def test_interpolate_keeps_vertices_and_step():
         assert np.any(np.all(np.isclose(path, w), axis=1))
     assert np.linalg.norm(np.diff(path, axis=0), axis=1).max() <= 0.1 + 1e-12
     assert len(path) == 1 + 10 + 4
+
+
+def test_densify_bounds_the_per_joint_step_and_keeps_vertices():
+    waypoints = np.array([[0.0, 0.0], [0.1, 0.0], [0.1, 0.033], [0.1, 0.033]])
+    dense = densify(waypoints, 0.01)
+    assert len(dense) == 1 + 10 + 4 + 1  # a zero-length edge still counts one step
+    assert np.abs(np.diff(dense, axis=0)).max() <= 0.01 + 1e-12
+    for w in waypoints:
+        assert np.any(np.all(np.isclose(dense, w), axis=1))
+
+
+def thin_wall_valid(q: np.ndarray) -> bool:
+    """A wall 0.03 rad thick at 0.01 < q0 < 0.04: between two states 0.05 apart on the line
+    from START to GOAL (q0 = 0.0 and 0.05), so only a check finer than 0.03 rad sees it."""
+    q = np.asarray(q)
+    return not (0.01 < q[0] < 0.04 and bool(np.all(np.abs(q[1:]) < 2.0)))
+
+
+def thin_wall_batch(Q: np.ndarray) -> np.ndarray:
+    return np.fromiter((thin_wall_valid(q) for q in Q), dtype=bool, count=len(Q))
+
+
+def test_first_invalid_edge_finds_a_wall_between_free_waypoints():
+    path = interpolate(np.stack([START, GOAL]), 0.05)  # the waypoints skip the wall
+    assert all(thin_wall_valid(q) for q in path)
+    bad = first_invalid_edge(path, thin_wall_valid, thin_wall_batch)
+    assert bad is not None and path[bad][0] <= 0.01 and path[bad + 1][0] >= 0.04
+    assert first_invalid_edge(path, thin_wall_valid, thin_wall_batch, max_step=0.05) is None
+    assert first_invalid_edge(path[:10], thin_wall_valid) is None
+
+
+@pytest.mark.parametrize(
+    "planner,batch",
+    [("RRTConnect", thin_wall_batch), ("RRTConnect", None), ("KPIECE1", thin_wall_batch)],
+    ids=["batch-validator", "ompl-validator", "kpiece-ompl-validator"],
+)
+def test_no_returned_edge_crosses_a_wall_thinner_than_the_waypoint_step(planner, batch):
+    for seed in range(3):
+        result = plan_motion(thin_wall_valid, START, GOAL, LOWER, UPPER, planner=planner, seed=seed, valid_batch=batch)
+        assert_good_path(result, START, GOAL, thin_wall_valid)
+        assert not result.straight_line
+        dense = densify(result.path, 0.001)
+        assert all(thin_wall_valid(q) for q in dense), f"seed {seed}: an edge crosses the wall"
 
 
 # ---------------------------------------------------------------------- failures
@@ -273,6 +327,30 @@ def test_cartesian_unreachable_target_fails_cleanly(panda):
     assert result.status in ("ik-failed", "joint-jump", "deviation")
     assert result.path is None
     assert "%" in result.reason
+
+
+def test_cartesian_edge_between_free_waypoints_is_checked(panda):
+    from tamp.geometry.scene import PANDA_HOME
+
+    q0 = np.array(PANDA_HOME)
+    target = panda.tcp(q0)
+    target[2, 3] -= 0.10
+    free = cartesian_path(panda, q0, target, lambda q: True).path
+    steps = np.abs(np.diff(free, axis=0))
+    k, j = np.unravel_index(int(np.argmax(steps)), steps.shape)  # the largest joint move
+    lo_j, hi_j = sorted((free[k, j], free[k + 1, j]))
+    band = (lo_j + 0.4 * (hi_j - lo_j), hi_j - 0.4 * (hi_j - lo_j))  # strictly between them
+
+    def valid(q):
+        return not band[0] < q[j] < band[1]
+
+    assert all(valid(q) for q in free)  # every waypoint is free: only the edge is not
+    batch = lambda Q: np.array([valid(q) for q in Q])  # noqa: E731
+    step = (hi_j - lo_j) / 20
+    result = cartesian_path(panda, q0, target, valid, valid_batch=batch, edge_step=step)
+    assert result.status == "blocked" and result.path is None
+    assert "between waypoints" in result.reason
+    assert cartesian_path(panda, q0, target, valid, edge_step=step).status == "blocked"  # per state too
 
 
 # ---------------------------------------------------------------------- a real Panda scene
