@@ -1,12 +1,17 @@
-"""Key frames of a plan with PyBullet's offscreen renderer, saved as PNG (a strip) or GIF."""
+"""Key frames of a plan with PyBullet's offscreen renderer, saved as PNG (a grid) or GIF.
+
+Every frame is captioned with its step number and skill. The camera keeps its direction and
+is placed, once per plan, where it sees every body and every pose the robot takes in it.
+"""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import pybullet as p
-from PIL import Image
+from PIL import Image, ImageDraw, ImageFont
 
 from tamp.errors import TampError
 from tamp.geometry.scene import Scene
@@ -16,21 +21,104 @@ from tamp.sim.world import PyBulletWorld
 WIDTH, HEIGHT = 480, 360
 
 
-def snapshot(world: PyBulletWorld, target=(0.45, 0.0, 0.1), distance=1.5, yaw=50.0, pitch=-35.0) -> np.ndarray:
+FOV = 50.0  # vertical field of view, degrees
+CAPTION = 22  # px: the white band above each frame that carries its caption
+MARGIN = 1.08  # room around the fitted bounds
+
+
+@dataclass(frozen=True)
+class Camera:
+    target: tuple[float, float, float]
+    distance: float
+    yaw: float = 50.0
+    pitch: float = -35.0
+
+
+def camera_matrices(camera: Camera) -> tuple[list[float], list[float]]:
+    """PyBullet's view and projection matrices (column-major, as getCameraImage takes them)."""
+    view = p.computeViewMatrixFromYawPitchRoll(camera.target, camera.distance, camera.yaw, camera.pitch, 0, 2)
+    proj = p.computeProjectionMatrixFOV(FOV, WIDTH / HEIGHT, 0.05, 2 * camera.distance + 5.0)
+    return view, proj
+
+
+def snapshot(world: PyBulletWorld, camera: Camera) -> np.ndarray:
     """An RGB image of the world (TinyRenderer: works without a display or GPU)."""
-    view = p.computeViewMatrixFromYawPitchRoll(target, distance, yaw, pitch, 0, 2, physicsClientId=world.client)
-    proj = p.computeProjectionMatrixFOV(50, WIDTH / HEIGHT, 0.05, 5.0, physicsClientId=world.client)
+    view, proj = camera_matrices(camera)
     _, _, rgba, _, _ = p.getCameraImage(WIDTH, HEIGHT, view, proj, renderer=p.ER_TINY_RENDERER, physicsClientId=world.client)
     return np.asarray(rgba, dtype=np.uint8).reshape(HEIGHT, WIDTH, 4)[:, :, :3]
 
 
-def key_frames(scene: Scene, geometry: dict, every: int = 0) -> list[np.ndarray]:
-    """The start, the end of every segment, and (with ``every`` > 0) every n-th waypoint."""
+def world_bounds(world: PyBulletWorld, base: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The axis-aligned box around every robot link and body as they stand now, except the
+    support under the robot's ``base`` (a 1.6 m table would leave the robot a speck)."""
+    c = world.client
+    boxes = [p.getAABB(world.robot, link, physicsClientId=c) for link in range(-1, p.getNumJoints(world.robot, physicsClientId=c))]
+    for body in world.bodies.values():
+        lo, hi = p.getAABB(body, physicsClientId=c)
+        under_base = lo[0] <= base[0] <= hi[0] and lo[1] <= base[1] <= hi[1] and hi[2] <= base[2] + 0.02
+        if not under_base:
+            boxes.append((lo, hi))
+    return np.min([b[0] for b in boxes], axis=0), np.max([b[1] for b in boxes], axis=0)
+
+
+def fit_camera(lo: np.ndarray, hi: np.ndarray, yaw: float = 50.0, pitch: float = -35.0) -> Camera:
+    """The camera looking at the box's centre from ``yaw``/``pitch``, just far enough away
+    that all eight corners fall inside the image."""
+    target = (lo + hi) / 2
+    view = np.array(p.computeViewMatrixFromYawPitchRoll(target.tolist(), 1.0, yaw, pitch, 0, 2)).reshape(4, 4).T
+    corners = np.array([[x, y, z, 1.0] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
+    eye = corners @ view.T  # camera frame at distance 1: x right, y up, looking along -z
+    tan_v = np.tan(np.radians(FOV) / 2)
+    tan_h = tan_v * WIDTH / HEIGHT
+    # Moving the camera back by d - 1 shifts every corner's depth by that much: a corner fits
+    # when its depth -z + (d - 1) is at least |x| / tan_h and |y| / tan_v.
+    need = np.maximum(np.abs(eye[:, 0]) * MARGIN / tan_h, np.abs(eye[:, 1]) * MARGIN / tan_v) + eye[:, 2] + 1.0
+    return Camera(tuple(target.tolist()), float(max(need.max(), 0.3)), yaw, pitch)
+
+
+def _font() -> ImageFont.ImageFont:
+    try:
+        return ImageFont.load_default(size=15)
+    except TypeError:  # Pillow < 10.1: the fixed bitmap font
+        return ImageFont.load_default()
+
+
+def _caption(frame: np.ndarray, text: str) -> Image.Image:
+    image = Image.new("RGB", (WIDTH, HEIGHT + CAPTION), "white")
+    image.paste(Image.fromarray(frame), (0, CAPTION))
+    ImageDraw.Draw(image).text((6, 3), text, fill=(20, 20, 20), font=_font())
+    return image
+
+
+def caption_text(geometry: dict, step: int | None) -> str:
+    """``step 2/6: (place red rack)``; ``start: 6 steps`` for the first frame (``step`` None)."""
+    steps = geometry["steps"]
+    if step is None:
+        return f"start: {len(steps)} steps"
+    entry = steps[step]
+    return f"step {step + 1}/{len(steps)}: {entry.get('step') or entry['skill']}"
+
+
+def key_frames(scene: Scene, geometry: dict, every: int = 0) -> list[Image.Image]:
+    """The start, the end of every segment, and (with ``every`` > 0) every n-th waypoint,
+    each captioned with its step and skill."""
+    def wanted(frame) -> bool:
+        return frame.last or bool(every and frame.index % every == 0)
+
+    base = np.asarray(scene.robot.base.position, dtype=float)
     with PyBulletWorld(scene) as world:
-        frames = [snapshot(world)]
+        # First pass: the bounds of everything over the frames drawn, so the camera frames them all.
+        lo, hi = world_bounds(world, base)
         for frame in replay(world, geometry):
-            if frame.last or (every and frame.index % every == 0):
-                frames.append(snapshot(world))
+            if wanted(frame):
+                f_lo, f_hi = world_bounds(world, base)
+                lo, hi = np.minimum(lo, f_lo), np.maximum(hi, f_hi)
+    camera = fit_camera(lo, hi)
+    with PyBulletWorld(scene) as world:  # a fresh world: fingers and bodies as at the start
+        frames = [_caption(snapshot(world, camera), caption_text(geometry, None))]
+        for frame in replay(world, geometry):
+            if wanted(frame):
+                frames.append(_caption(snapshot(world, camera), f"{caption_text(geometry, frame.step)}, {frame.kind}"))
     return frames
 
 
@@ -41,15 +129,15 @@ def render(scene: Scene, geometry: dict, out: str | Path) -> Path:
     if suffix not in (".png", ".gif"):
         raise TampError(f"cannot render to {out}: use a .png or .gif file name")
     if suffix == ".gif":
-        frames = key_frames(scene, geometry, every=4)
-        images = [Image.fromarray(f) for f in frames]
+        images = key_frames(scene, geometry, every=4)
         images[0].save(out, save_all=True, append_images=images[1:], duration=80, loop=0)
         return out
     frames = key_frames(scene, geometry)
     columns = min(4, len(frames))
     rows = -(-len(frames) // columns)
-    sheet = Image.new("RGB", (columns * WIDTH, rows * HEIGHT), "white")
+    height = HEIGHT + CAPTION
+    sheet = Image.new("RGB", (columns * WIDTH, rows * height), "white")
     for i, frame in enumerate(frames):
-        sheet.paste(Image.fromarray(frame), ((i % columns) * WIDTH, (i // columns) * HEIGHT))
+        sheet.paste(frame, ((i % columns) * WIDTH, (i // columns) * height))
     sheet.save(out)
     return out
