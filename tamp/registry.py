@@ -36,7 +36,12 @@ class Registry(Generic[T]):
     def get(self, name: str) -> T:
         key = name.lower()
         if key not in self._items and key in self._lazy:
-            importlib.import_module(self._lazy[key])
+            try:
+                importlib.import_module(self._lazy[key])
+            except ImportError as exc:  # a missing optional stack is bad set-up, not a crash
+                raise TampError(f"{self.kind} {name!r} is unavailable: cannot import {self._lazy[key]} ({exc})") from None
+            if key not in self._items:  # the module does not register it after all: forget the name
+                del self._lazy[key]
         try:
             return self._items[key]
         except KeyError:
