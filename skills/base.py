@@ -33,11 +33,14 @@ class StepOutcome:
     """The result of checking one step with one parameter sample.
 
     On success ``scene`` is the scene after the step and ``segments`` the motions; on
-    failure ``reason`` says why (no IK, in collision with X, no path within T s).
+    failure ``reason`` says why (no IK, in collision with X, no path within T s), and
+    ``independent`` says that the failure holds whatever the earlier steps chose (an
+    unmoved box out of the arm's reach), so backtracking into them cannot help.
     """
 
     ok: bool
     reason: str = ""
+    independent: bool = False
     scene: Scene | None = None
     segments: list[Segment] = field(default_factory=list)
     params: dict[str, Any] = field(default_factory=dict)

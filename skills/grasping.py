@@ -89,9 +89,14 @@ def placements(
     count: int,
     region: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> list[Pose]:
-    """Stable poses of ``obj`` resting on ``support``: xy uniform in its top (or ``region``), yaw random.
+    """Stable poses of ``obj`` resting on ``support``: xy in its top (or ``region``), yaw random.
 
-    A block stacked on another block sits centred on it, aligned.
+    A block stacked on another block sits centred on it, aligned. Otherwise
+    :data:`OVERSAMPLE` times ``count`` uniform positions are drawn and the ``count`` with
+    the most clearance from the other bodies come first: a box put down beside another
+    one (or a rack's leg) blocks later grasps and the hook's slides, which cost whole
+    backtracking rounds to discover (TableEnv task 2: two boxes put down in the path of
+    the push under the rack).
     """
     body, base = scene.body(obj), scene.body(support)
     z = top_of(base) + bottom_offset(body) + 1e-3
@@ -108,6 +113,21 @@ def placements(
         low, high = np.maximum(low, region[0]), np.minimum(high, region[1])
     if np.any(low >= high):
         return []
-    xs = rng.uniform(low, high, size=(count, 2))
-    yaws = rng.uniform(-np.pi / 4, np.pi / 4, count)
-    return [Pose((float(x), float(y), z), rpy_to_quat(0.0, 0.0, float(yaw))) for (x, y), yaw in zip(xs, yaws)]
+    xs = rng.uniform(low, high, size=(OVERSAMPLE * count, 2))
+    yaws = rng.uniform(-np.pi / 4, np.pi / 4, OVERSAMPLE * count)
+    others = [aabb(b) for name, b in scene.bodies.items() if name not in (obj, support)]
+    best = np.argsort(-clearance(xs, others), kind="stable")[:count]
+    return [Pose((float(x), float(y), z), rpy_to_quat(0.0, 0.0, float(yaw))) for (x, y), yaw in zip(xs[best], yaws[best])]
+
+
+#: Placement candidates drawn per placement returned (see :func:`placements`).
+OVERSAMPLE = 4
+
+
+def clearance(xy: np.ndarray, boxes: list[tuple[np.ndarray, np.ndarray]]) -> np.ndarray:
+    """(N,) planar distance from each point to the nearest of the boxes' xy footprints (inf without boxes)."""
+    out = np.full(len(xy), np.inf)
+    for low, high in boxes:
+        gap = np.maximum(np.maximum(low[:2] - xy, xy - high[:2]), 0.0)
+        out = np.minimum(out, np.linalg.norm(gap, axis=1))
+    return out

@@ -27,13 +27,17 @@ class Leg:
     pushed: str | None = None
 
 
-def reach_then(ctx, scene: Scene, pre: np.ndarray, legs: list[Leg], *, reach: str, kind: str,
-               no_ik: str, held: str | None = None) -> tuple[list[Segment], np.ndarray] | StepOutcome:  # fmt: skip
-    """Segments (the ``kind`` motion to ``pre``, then each leg) and the final joint values, or the failure."""
+def reach_then(ctx, scene: Scene, pre: np.ndarray, legs: list[Leg], *, reach: str, kind: str, no_ik: str,
+               held: str | None = None, fixed_pre: bool = False) -> tuple[list[Segment], np.ndarray] | StepOutcome:  # fmt: skip
+    """Segments (the ``kind`` motion to ``pre``, then each leg) and the final joint values, or the failure.
+
+    ``fixed_pre``: ``pre`` is the same whatever the earlier steps chose, so a pre-pose out
+    of the arm's reach (no IK even ignoring collisions) is an independent failure.
+    """
     q0 = np.asarray(scene.robot.q)
     q_pre = ctx.ik(scene, pre, q0)
     if q_pre is None:
-        return StepOutcome(False, no_ik)
+        return StepOutcome(False, no_ik, independent=fixed_pre and ctx.unreachable(pre))
     q, segments = q_pre, []
     for leg in legs:
         motion = ctx.linear(leg.scene, q, leg.target)

@@ -15,7 +15,7 @@ from skills import register_skill
 from skills.base import SkillImplementation, StepOutcome
 from skills.grasping import grasp_candidates, lift, placements
 from skills.legs import Leg, reach_then
-from tamp.geometry.scene import Grasp, Scene
+from tamp.geometry.scene import Box, Grasp, Scene
 from tamp.geometry.transforms import Pose
 
 TABLE = "table"
@@ -59,8 +59,11 @@ class Pick(SkillImplementation):
         pre = lift(grasp_tcp, ctx.options.approach)
         held = self.effect(ctx, scene, args, params)
         legs = [Leg("approach", scene, grasp_tcp, f"approach to {obj}"), Leg("retreat", held, pre, f"lifting {obj}", held=obj)]
+        # A box's grasps are a fixed set (grasp_candidates), so while the box has not moved
+        # its pre-grasps are the same on every branch of the search.
+        unmoved = isinstance(body.shape, Box) and ctx.scene.bodies.get(obj) == body
         planned = reach_then(ctx, scene, pre, legs, reach=f"transit to {obj}", kind="transit",
-                             no_ik=f"no IK solution for the pre-grasp above {obj}")  # fmt: skip
+                             no_ik=f"no IK solution for the pre-grasp above {obj}", fixed_pre=unmoved)  # fmt: skip
         if isinstance(planned, StepOutcome):
             return planned
         segments, q = planned

@@ -55,6 +55,10 @@ class GeometryContext:
         self.rng = np.random.default_rng(self.seed)
         self.stats = GeometryStats()
         self.deadline = time.perf_counter() + self.options.time_limit
+        # tcp targets IK found no solution for, even ignoring collisions (the robot's base
+        # never moves, so that holds for the whole verification): asked again on every
+        # backtracking round, each a full set of restarts.
+        self._unreachable: set[bytes] = set()
 
     def check_budget(self) -> None:
         if time.perf_counter() > self.deadline:
@@ -71,14 +75,26 @@ class GeometryContext:
         return None if contact is None else f"{contact.a} in collision with {contact.b}"
 
     # -- kinematics and motion ----------------------------------------------------
+    @staticmethod
+    def _target_key(target: np.ndarray) -> bytes:
+        return np.round(np.asarray(target, dtype=float), 9).tobytes()
+
+    def unreachable(self, target: np.ndarray) -> bool:
+        """True when IK found no solution for the tcp ``target`` even ignoring collisions."""
+        return self._target_key(target) in self._unreachable
+
     def ik(self, scene: Scene, target: np.ndarray, seed_q) -> np.ndarray | None:
         """A collision-free IK solution for the tcp ``target`` in ``scene``, or None."""
         self.stats.ik_calls += 1
+        key = self._target_key(target)
+        if key in self._unreachable:
+            return None
         world = self.use(scene)
         for _ in range(2):  # a second round of restarts when the first answer collides
             q = solve_ik(self.robot, target, seed_q=np.asarray(seed_q, dtype=float), rng=self.rng,
                          restarts=self.options.ik_restarts)  # fmt: skip
             if q is None:
+                self._unreachable.add(key)
                 return None
             if world.valid(q):
                 return q

@@ -62,6 +62,15 @@ class _SampleBudget(Exception):
     """This plan used up its samples; the most common failure so far is the verdict."""
 
 
+class _Independent(Exception):
+    """Every sample of step ``step`` failed whatever the earlier steps chose: backtracking
+    into them is wasted, the plan fails there."""
+
+    def __init__(self, step: int) -> None:
+        super().__init__(step)
+        self.step = step
+
+
 def verify(ctx: GeometryContext, scene: Scene, steps: list[Step], cache: PrefixCache | None = None) -> Verification:
     """Find parameters and motions for ``steps`` from ``scene``, backtracking over samples.
 
@@ -82,6 +91,7 @@ def verify(ctx: GeometryContext, scene: Scene, steps: list[Step], cache: PrefixC
         if i == len(steps):
             return []
         deepest[0] = max(deepest[0], i)
+        independent = None  # every failure so far at step i independent of earlier choices
         for params in impls[i].sample(ctx, current, steps[i].args):
             ctx.check_budget()
             ctx.stats.samples += 1
@@ -91,13 +101,17 @@ def verify(ctx: GeometryContext, scene: Scene, steps: list[Step], cache: PrefixC
             outcome: StepOutcome = impls[i].check(ctx, current, steps[i].args, params)
             if not outcome.ok:
                 reasons[i][outcome.reason] += 1
+                independent = outcome.independent and independent is not False
                 continue
+            independent = False
             done = VerifiedStep(steps[i], outcome.params, outcome.segments, current, outcome.scene)
             rest = search(i + 1, outcome.scene, [*chain, done])
             if rest is not None:
                 return [done, *rest]
         if not reasons[i]:
             reasons[i]["no parameter sample for this step"] += 1
+        if independent:
+            raise _Independent(i)
         return None
 
     def from_cache() -> list[VerifiedStep] | None:
@@ -115,6 +129,8 @@ def verify(ctx: GeometryContext, scene: Scene, steps: list[Step], cache: PrefixC
         found, budget_reason = None, str(exc)
     except _SampleBudget:
         found = None
+    except _Independent as exc:
+        found, deepest[0] = None, exc.step
     seconds = time.perf_counter() - start
     if found is not None:
         return Verification(True, found, seconds=seconds, samples=ctx.stats.samples)
