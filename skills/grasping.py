@@ -6,14 +6,27 @@ fingers closing along y). Grasps are top-down: the tcp z axis points down.
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 
 from tamp.geometry.scene import Body, Box, Compound, Cylinder, Scene
-from tamp.geometry.shapes import aabb
+from tamp.geometry.shapes import aabb as _mesh_aabb
 from tamp.geometry.transforms import Pose, rpy_to_quat
 
 TOP_DOWN = Pose((0.0, 0.0, 0.0), rpy_to_quat(np.pi, 0.0, 0.0))  # tcp z = -world z
 MAX_OPENING = 0.075  # widest object the open gripper takes (m)
+
+
+@lru_cache(maxsize=4096)
+def aabb(body: Body) -> tuple[np.ndarray, np.ndarray]:
+    """World-frame bounds of ``body`` (read-only arrays), remembered per body and pose:
+    ``shapes.aabb`` builds a mesh each call (a hook's five boxes: ~4 ms), and the
+    samplers ask for the same bodies on every backtracking round."""
+    low, high = _mesh_aabb(body)
+    low.setflags(write=False)
+    high.setflags(write=False)
+    return low, high
 
 
 def lift(t: np.ndarray, dz: float) -> np.ndarray:

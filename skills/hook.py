@@ -15,11 +15,10 @@ import numpy as np
 
 from skills import register_skill
 from skills.base import SkillImplementation, StepOutcome
-from skills.grasping import bottom_offset, lift, top_of
+from skills.grasping import aabb, bottom_offset, lift, top_of
 from skills.legs import Leg, reach_then
 from skills.manipulation import TABLE, follow_hand
 from tamp.geometry.scene import Box, Compound, Scene
-from tamp.geometry.shapes import aabb
 from tamp.geometry.transforms import Pose, rpy_to_quat
 
 HOVER = 0.08  # how high the hook travels above the table before it is lowered (m)

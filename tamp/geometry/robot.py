@@ -677,7 +677,11 @@ class RobotModel:
             frame = moving[:, k + 1]
             # A revolute joint turns its frame about the axis expressed in that frame.
             w = frame[:, :3, :3] @ axis
-            jac[:, :3, qi] = np.cross(w, tcp[:, :3, 3] - frame[:, :3, 3])
+            r = tcp[:, :3, 3] - frame[:, :3, 3]
+            # w x r written out: np.cross costs ~10x more in its axis handling at this size.
+            jac[:, 0, qi] = w[:, 1] * r[:, 2] - w[:, 2] * r[:, 1]
+            jac[:, 1, qi] = w[:, 2] * r[:, 0] - w[:, 0] * r[:, 2]
+            jac[:, 2, qi] = w[:, 0] * r[:, 1] - w[:, 1] * r[:, 0]
             jac[:, 3:, qi] = w
         return jac, tcp
 
