@@ -58,6 +58,11 @@ class SkillImplementation(ABC):
     def sample(self, ctx: "GeometryContext", scene: Scene, args: tuple[str, ...]) -> Iterator[dict[str, Any]]:
         """Candidate continuous parameters (grasp, placement pose, hook pose) for this step."""
 
+    def unsampleable(self, ctx: "GeometryContext", scene: Scene, args: tuple[str, ...]) -> bool:
+        """True when ``sample`` yielding nothing here would yield nothing whatever the earlier
+        steps chose (so the verifier need not backtrack into them). Default: not known."""
+        return False
+
     @abstractmethod
     def effect(self, ctx: "GeometryContext", scene: Scene, args: tuple[str, ...], params: dict[str, Any]) -> Scene:
         """The scene after the step with ``params``, without planning motions (a fast model)."""

@@ -62,12 +62,23 @@ def _fits(width: float) -> bool:
 
 
 def _handle_grasps(shape: Compound, rng: np.random.Generator, count: int) -> list[Pose]:
-    """Grasps along the longest box part of a compound (a hook's handle), across its width."""
+    """Grasps along the longest box part of a compound (a hook's handle), across its width.
+
+    Farthest from the other parts (the hook's head) first: the tool then reaches farthest
+    and the hand stays clear of what the head touches (TableEnv task 4: a grasp near the
+    head could not reach behind the far box, and every pull sample failed before the
+    verifier backtracked to another grasp).
+    """
     boxes = [(part, pose) for part, pose in shape.parts if isinstance(part, Box)]
     part, pose = max(boxes, key=lambda item: max(item[0].size[:2]))
     along_x = part.size[0] >= part.size[1]
     length = part.size[0] if along_x else part.size[1]
     offsets = rng.uniform(-0.3, 0.3, count) * length
+    others = [p.position for b, p in shape.parts if b is not part]
+    if others:
+        head = pose.inverse() @ Pose(tuple(np.mean(others, axis=0)))  # in the handle's frame
+        side = 1.0 if head.position[0 if along_x else 1] >= 0 else -1.0
+        offsets = offsets[np.argsort(offsets * side)]
     out = []
     # A thin handle lies low: grip its upper half so the fingertips stay off the table.
     rise = max(0.0, 0.02 - part.size[2] / 2)

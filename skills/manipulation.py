@@ -87,6 +87,12 @@ class Place(SkillImplementation):
         for pose in placements(scene, obj, support, ctx.rng, ctx.options.samples_per_step, self.region(ctx, scene)):
             yield {"pose": pose}
 
+    def unsampleable(self, ctx, scene: Scene, args) -> bool:
+        # On a fixed support the placements depend only on the two shapes (the hook is
+        # longer than the rack is wide): no earlier choice changes that.
+        support = self.support(args)
+        return support in scene.bodies and not scene.body(support).movable
+
     def region(self, ctx, scene: Scene):
         """Placements on the table stay where the arm reaches comfortably."""
         base = np.asarray(scene.robot.base.position[:2])

@@ -108,6 +108,8 @@ def verify(ctx: GeometryContext, scene: Scene, steps: list[Step], cache: PrefixC
             rest = search(i + 1, outcome.scene, [*chain, done])
             if rest is not None:
                 return [done, *rest]
+        if independent is None and impls[i].unsampleable(ctx, current, steps[i].args):
+            independent = True  # no sample at all, and there never will be
         if not reasons[i]:
             reasons[i]["no parameter sample for this step"] += 1
         if independent:
