@@ -10,7 +10,8 @@ random cube, with a random yaw in [-45, 45] degrees; goals in collision are redr
 Two planners answer every query, on one core:
 
 * ours: ``plan_motion`` with ``CollisionWorld.valid`` / ``check_batch`` (RRTConnect by
-  default), straight line first, simplified, interpolated at 0.05 rad;
+  default), straight line first, simplified, interpolated at 0.05 rad, every returned
+  edge checked at 0.005 rad per joint;
 * the baseline: a compact re-implementation of pybullet-planning's ``plan_joint_motion``
   -> ``birrt``: the direct path first (``check_direct``), then ``rrt_connect`` with
   pybullet-planning's defaults (2 restarts of 20 iterations, each extension "connecting"
@@ -23,16 +24,17 @@ and both get the same time limit. A query is "blocked" when its joint-space stra
 is in collision (decided once, with our checker, for both planners). Printed per planner:
 success rate, median time over all queries, median time on the blocked queries, mean
 joint-space path length of the solved ones; then the ratios (baseline / ours) and the
-targets: ours median <= 50 ms on blocked queries and <= 10 ms over all queries. Every
-waypoint of every returned path is re-checked with our checker.
+targets: ours median <= 20 ms on blocked queries and <= 10 ms over all queries, and the
+baseline's median on blocked queries >= 10x ours. Every returned path is re-checked with
+our checker between its waypoints too: each edge interpolated at 0.005 rad per joint.
 
 Run from the repository root::
 
     python benchmarks/geometry_motion.py                 # 100 queries, about 10 s
     python benchmarks/geometry_motion.py --queries 20 --seed 3 --planner KPIECE1
 
-Exit code 0 when the targets hold and every waypoint of ours is valid, 1 otherwise (the
-baseline's waypoints that our checker rejects are reported with their unpadded distance).
+Exit code 0 when the targets hold and every re-checked state of ours is valid, 1 otherwise
+(the baseline's states that our checker rejects are reported with their unpadded distance).
 """
 
 from __future__ import annotations
@@ -61,13 +63,15 @@ from geometry_collision import build_tableenv_like_scene, pybullet_checker  # no
 
 from tamp.geometry.collision import PYBULLET_MARGIN, CollisionWorld  # noqa: E402
 from tamp.geometry.ik import solve_ik  # noqa: E402
-from tamp.geometry.motion import interpolate, path_length, plan_motion  # noqa: E402
+from tamp.geometry.motion import densify, interpolate, path_length, plan_motion  # noqa: E402
 from tamp.geometry.robot import RobotModel  # noqa: E402
 from tamp.geometry.scene import PANDA_HOME, Scene  # noqa: E402
 
-TARGET_BLOCKED_MS = 50.0
+TARGET_BLOCKED_MS = 20.0
 TARGET_ALL_MS = 10.0
-RESOLUTION = 0.05  # rad: both planners' edge-checking step
+TARGET_RATIO_BLOCKED = 10.0  # baseline / ours, median on blocked queries
+RESOLUTION = 0.05  # rad: both planners' waypoint step (and the baseline's edge checks)
+RECHECK_STEP = 0.005  # rad per joint: the re-check of every returned edge
 PREGRASP_HEIGHT = 0.10  # m above the cube's centre
 
 
@@ -253,7 +257,8 @@ class Run:
     solved: bool
     seconds: float
     length: float
-    rejected: list[np.ndarray]  # waypoints our (padded) checker finds in collision
+    rejected: list[np.ndarray]  # re-checked states our (padded) checker finds in collision
+    cpu_seconds: float = 0.0  # process time: what other load on the machine does not inflate
 
 
 def summarize(name: str, runs: list[Run], queries: list[Query]) -> dict[str, float]:
@@ -263,12 +268,15 @@ def summarize(name: str, runs: list[Run], queries: list[Query]) -> dict[str, flo
         "success": sum(r.solved for r in runs) / len(runs),
         "median_all_ms": 1000 * statistics.median(r.seconds for r in runs),
         "median_blocked_ms": 1000 * statistics.median(blocked) if blocked else float("nan"),
+        "cpu_blocked_ms": 1000 * statistics.median(r.cpu_seconds for r, q in zip(runs, queries) if q.blocked)
+        if blocked
+        else float("nan"),
         "mean_length": statistics.fmean(solved) if solved else float("nan"),
         "rejected": sum(len(r.rejected) for r in runs),
     }
     print(
         f"{name:<44} {100 * stats['success']:6.0f}% {stats['median_all_ms']:13.1f} {stats['median_blocked_ms']:17.1f}"
-        f" {stats['mean_length']:11.2f} {stats['rejected']:9d}"
+        f" {stats['cpu_blocked_ms']:13.1f} {stats['mean_length']:11.2f} {stats['rejected']:9d}"
     )
     return stats
 
@@ -302,13 +310,17 @@ def main(argv: list[str] | None = None) -> int:
         return f"{contact.a} with {contact.b}" if contact is not None else None
 
     def recheck(path: np.ndarray | None) -> list[np.ndarray]:
-        return [] if path is None else list(path[~world.check_batch(path)])
+        if path is None:
+            return []
+        states = densify(path, RECHECK_STEP)
+        return list(states[~world.check_batch(states)])
 
     # Warm-up (first-call costs: OMPL's planner table, FCL objects, numpy paths), not timed.
     plan_motion(world.valid, queries[0].start, queries[0].goal, robot.lower, robot.upper, valid_batch=world.check_batch, seed=0)
 
     ours: list[Run] = []
     for i, q in enumerate(queries):
+        cpu = time.process_time()
         result = plan_motion(
             world.valid,
             q.start,
@@ -322,25 +334,27 @@ def main(argv: list[str] | None = None) -> int:
             valid_batch=world.check_batch,
             explain=explain,
         )
-        ours.append(Run(result.solved, result.seconds, result.length, recheck(result.path)))
+        cpu = time.process_time() - cpu
+        ours.append(Run(result.solved, result.seconds, result.length, recheck(result.path), cpu))
 
     baseline: list[Run] = []
     with pybullet_checker(scene, world.pairs()) as checker:
         birrt = BiRRT(checker.collision, robot.lower, robot.upper, np.random.default_rng(args.seed))
         birrt.plan(queries[0].start, queries[0].goal, args.time_limit)  # warm-up, as for ours
         for q in queries:
-            t0 = time.perf_counter()
+            t0, cpu = time.perf_counter(), time.process_time()
             path = birrt.plan(q.start, q.goal, args.time_limit)
-            seconds = time.perf_counter() - t0
+            seconds, cpu = time.perf_counter() - t0, time.process_time() - cpu
             arr = np.asarray(path) if path is not None else None
-            baseline.append(Run(path is not None, seconds, path_length(arr), recheck(arr)))
+            baseline.append(Run(path is not None, seconds, path_length(arr), recheck(arr), cpu))
 
-    print(f"{'planner':<44} {'success':>7} {'median ms all':>13} {'median ms blocked':>17} {'mean length':>11} {'rejected':>9}")
+    print(f"{'planner':<44} {'success':>7} {'median ms all':>13} {'median ms blocked':>17} {'cpu ms blocked':>13} {'mean length':>11} {'rejected':>9}")
     mine = summarize(f"ours: plan_motion {args.planner} + FCL", ours, queries)
     theirs = summarize("pybullet-planning BiRRT + getClosestPoints", baseline, queries)
     print(
         f"ratios (baseline / ours): median all {theirs['median_all_ms'] / mine['median_all_ms']:.1f}x,"
-        f" median blocked {theirs['median_blocked_ms'] / mine['median_blocked_ms']:.1f}x,"
+        f" median blocked {theirs['median_blocked_ms'] / mine['median_blocked_ms']:.1f}x"
+        f" (cpu {theirs['cpu_blocked_ms'] / mine['cpu_blocked_ms']:.1f}x),"
         f" mean length {theirs['mean_length'] / mine['mean_length']:.2f}x"
     )
     ok_blocked = mine["median_blocked_ms"] <= TARGET_BLOCKED_MS or n_blocked == 0
@@ -350,7 +364,13 @@ def main(argv: list[str] | None = None) -> int:
         ("over all queries", TARGET_ALL_MS, ok_all, "median_all_ms"),
     ):
         print(f"target ours median {label} <= {target:.0f} ms: {'met' if ok else 'MISSED'} ({mine[key]:.1f} ms)")
-    print("rejected = returned waypoints that our checker (hulls + PyBullet's 1 mm margin) finds in collision")
+    ratio = theirs["median_blocked_ms"] / mine["median_blocked_ms"] if n_blocked else float("inf")
+    ok_ratio = ratio >= TARGET_RATIO_BLOCKED
+    print(f"target baseline / ours on blocked queries >= {TARGET_RATIO_BLOCKED:.0f}x: {'met' if ok_ratio else 'MISSED'} ({ratio:.1f}x)")
+    print(
+        f"rejected = states of the returned paths (each edge interpolated at {RECHECK_STEP} rad per joint) that our"
+        " checker (hulls + PyBullet's 1 mm margin) finds in collision"
+    )
     rejected = [q for r in baseline for q in r.rejected]
     if rejected:
         # PyBullet accepted these; how far are they from contact without the margin?
@@ -362,12 +382,12 @@ def main(argv: list[str] | None = None) -> int:
             else "SOME IN CONTACT"
         )
         print(
-            f"  baseline: {len(rejected)} waypoints PyBullet accepts are"
+            f"  baseline: {len(rejected)} states PyBullet accepts (or never checked) are"
             f" {1000 * min(gaps):.2f}-{1000 * max(gaps):.2f} mm from contact without the margin: {verdict}"
         )
     if mine["rejected"]:
-        print(f"OURS RETURNED {mine['rejected']} INVALID WAYPOINTS")
-    return 0 if ok_blocked and ok_all and mine["rejected"] == 0 else 1
+        print(f"OURS RETURNED {mine['rejected']} INVALID STATES")
+    return 0 if ok_blocked and ok_all and ok_ratio and mine["rejected"] == 0 else 1
 
 
 if __name__ == "__main__":
