@@ -1,0 +1,285 @@
+"""Training data: template instructions in randomised scenes, labelled by BFS with geometric verification.
+
+Each instance (a scene template sampled with a seed, one family's instruction and goal)
+gives, in the exact strings the LLM planners score (:mod:`tamp.llmplan.prompts`, with the
+domain's header and no few-shot examples):
+
+- ``goals``: the goal-set prompt and the disjunct of the goal's DNF that the verified plan
+  reaches, as ``['atom', ...]]``;
+- ``next``: at every step of the verified plan (and after its last, ``'done()'``) the plan
+  prompt with the relationships of the verified scene at that step and the executed
+  skills, and the next skill as the list continuation;
+- ``plan``: the whole plan as the continuation of ``Robot action sequence: [``.
+
+Training scenes use seeds from ``TRAIN_SEED`` on, held-out ones from ``HELDOUT_SEED`` on;
+the benchmark's seeds (0-9) are never used.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import random
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from tamp.errors import TampError
+from tamp.lang import check_problem, load_domain, load_problem, parse_formula
+from tamp.llmplan import prompts
+from tamp.llmplan.parsing import Vocabulary
+from tamp.llmplan.state import Symbolic, objects_of, scene_atoms
+from tamp.model import Problem
+from tamp.plan import Plan, Step
+from tamp.llmtrain.leakage import find_leaks, protected_instructions
+from tamp.llmtrain.templates import Instance, Templates, instantiate, load_templates
+
+TRAIN_SEED = 1000
+HELDOUT_SEED = 5000
+PLAN_TIME_LIMIT = 20.0  # seconds of BFS + verification per instance; slower instances are dropped
+
+
+@dataclass
+class Example:
+    """One scored string pair: ``prompt`` and the ``target`` continuation the model learns.
+
+    ``options``: the valid alternatives the planners score against the target (for ``next``
+    the applicable skills and done; for ``goals`` the candidate atoms)."""
+
+    kind: str  # goals | next | plan
+    prompt: str
+    target: str
+    options: list[str] = field(default_factory=list)
+    family: str = ""
+    saycan: str = ""
+    scene: str = ""
+    seed: int = 0
+    heldout: bool = False
+    instruction: str = ""
+    gold: list[str] = field(default_factory=list)  # goals: the atoms; plan: the skills
+
+
+@dataclass
+class DataStats:
+    instances: int = 0
+    heldout_instances: int = 0
+    dropped_unsolved: int = 0
+    dropped_trivial: int = 0
+    dropped_leak: int = 0
+    seconds: float = 0.0
+    by_family: dict[str, int] = field(default_factory=dict)
+    by_kind: dict[str, int] = field(default_factory=dict)
+
+
+@dataclass
+class Dataset:
+    train: list[Example]
+    heldout: list[Example]
+    stats: DataStats
+    templates: str
+
+
+def scene_templates(domain_dir: Path) -> list[Path]:
+    files = sorted(Path(domain_dir).glob("problems/*.pddl"))
+    if not files:
+        raise TampError(f"{domain_dir}: no problems/*.pddl to use as scene templates")
+    return files
+
+
+def with_goal(problem: Problem, instance: Instance, source: str) -> Problem:
+    """``problem`` with the instance's instruction and goal (checked against the domain)."""
+    try:
+        goal = parse_formula(instance.goal)
+        new = dataclasses.replace(problem, goal=goal, instruction=instance.instruction, source=None)
+        return check_problem(new)
+    except TampError as err:
+        raise TampError(f"{source}: family {instance.family!r}: goal {instance.goal}: {err.message}") from None
+
+
+@dataclass
+class Strings:
+    """The prompt parts shared by every example of one instance."""
+
+    fewshot: prompts.FewShot
+    objects: list[str]
+    vocab: Vocabulary
+    symbolic: Symbolic
+
+
+def _strings(problem: Problem) -> Strings:
+    header = prompts.load_fewshot(problem).header
+    return Strings(prompts.FewShot(header=header, examples=[]), objects_of(problem), Vocabulary(problem), Symbolic(problem))
+
+
+def step_relations(problem: Problem, plan: Plan, strings: Strings) -> list[list[str]]:
+    """The relationships shown before each step and after the last (len(plan) + 1 lists).
+
+    With a scene: the classifiers' atoms of the verified scene at that point (the initial
+    scene, then each step's recorded scene), as :class:`tamp.llmplan.common.Run` shows them;
+    without: the symbolic state."""
+    surf = strings.vocab.atom_surface
+    if getattr(problem, "initial_scene", None) is None:
+        state, out = strings.symbolic.init, []
+        for step in [*plan.steps, None]:
+            out.append([surf(a) for a in strings.symbolic.atoms(state)])
+            if step is not None:
+                state = strings.symbolic.apply(state, step)
+        return out
+    from tamp.verify.replay import scene_from_data
+
+    geometry = plan.geometry or {}
+    robot = geometry.get("robot")
+    scenes = [problem.initial_scene]
+    scenes += [scene_from_data(s["scene"], robot) for s in geometry.get("steps", [])[1:]]
+    if plan.steps:
+        scenes.append(scene_from_data(geometry["final_scene"], robot))
+    return [[surf(a) for a in scene_atoms(problem, scene)] for scene in scenes]
+
+
+def reached_goal(strings: Strings, steps: list[Step]) -> list[str]:
+    """The atoms (sorted text) of the first goal disjunct that holds after ``steps``."""
+    task = strings.symbolic.task
+    state = task.init
+    for step in steps:
+        state = strings.symbolic.apply(state, step)
+    goals = [g for g in task.goals if g.holds(state)] or task.goals
+    return sorted(strings.vocab.atom_surface(task.facts[i]) for i in goals[0].pos)
+
+
+def goal_target(atoms: list[str]) -> str:
+    return "[" + ", ".join(repr(a) for a in atoms) + "]]"
+
+
+def plan_target(skills: list[str]) -> str:
+    return ", ".join(repr(s) for s in [*skills, "done()"]) + "]"
+
+
+def examples_of(problem: Problem, plan: Plan, instance: Instance, scene: str, seed: int) -> list[Example]:
+    """The goal-set, next-skill and whole-plan examples of one verified plan."""
+    s = _strings(problem)
+    relations = step_relations(problem, plan, s)
+    skills = [s.vocab.surface(step.skill, step.args) for step in plan.steps]
+    meta = dict(family=instance.family, saycan=instance.saycan, scene=scene, seed=seed, heldout=instance.heldout,
+                instruction=instance.instruction)  # fmt: skip
+    atoms = reached_goal(s, list(plan.steps))
+    candidates = sorted({s.vocab.atom_surface(f) for f in s.symbolic.task.facts})
+    out = [Example("goals", prompts.build(s.fewshot, "goals", s.objects, relations[0], instance.instruction),
+                   goal_target(atoms), candidates, gold=atoms, **meta)]  # fmt: skip
+    state = s.symbolic.init
+    for k in range(len(skills) + 1):
+        executed = skills[:k]
+        prompt = prompts.build(s.fewshot, "plan", s.objects, relations[k], instance.instruction, executed=executed)
+        applicable = [s.vocab.surface(a.skill, a.args) for a in s.symbolic.applicable(state)]
+        options = prompts.next_options(executed, applicable, done=True)
+        if k < len(skills):
+            target = prompts.next_options(executed, [skills[k]], done=False)[0]
+            state = s.symbolic.apply(state, plan.steps[k])
+        else:
+            target = prompts.next_options(executed, [], done=True)[-1]
+        out.append(Example("next", prompt, target, options, **meta))
+    whole = prompts.build(s.fewshot, "plan", s.objects, relations[0], instance.instruction)
+    out.append(Example("plan", whole, plan_target(skills), gold=skills, **meta))
+    return out
+
+
+def object_names(domain_dir: Path, templates: Templates) -> set[str]:
+    """Every object name of the scene templates and classes (masked in leakage checks)."""
+    names = {o for members in templates.classes.values() for o in members}
+    domain = load_domain(Path(domain_dir) / "domain.pddl")
+    for path in scene_templates(domain_dir):
+        try:
+            names |= set(load_problem(path, domain).all_objects())
+        except TampError:
+            continue
+    return {n.lower() for n in names}
+
+
+def generate(domain_dir: str | Path, n_train: int, n_heldout: int, seed: int = 0, log=sys.stderr) -> Dataset:
+    """``n_train`` training and ``n_heldout`` held-out instances' examples (see the module doc)."""
+    from tamp.planning import plan as run_planner
+
+    domain_dir = Path(domain_dir)
+    started = time.perf_counter()
+    templates = load_templates(domain_dir)
+    domain_file = domain_dir / "domain.pddl"
+    if not domain_file.is_file():
+        raise TampError(f"{domain_dir}: no domain.pddl")
+    domain = load_domain(domain_file)
+    scenes = scene_templates(domain_dir)
+    protected = protected_instructions(domain_dir)
+    names = object_names(domain_dir, templates)
+    rng = random.Random(seed)
+    stats = DataStats()
+    data: dict[bool, list[Example]] = {False: [], True: []}
+    for heldout, wanted, first_seed in ((False, n_train, TRAIN_SEED), (True, n_heldout, HELDOUT_SEED)):
+        made, attempt = 0, 0
+        while made < wanted and attempt < 4 * wanted + 20:
+            scene_seed = first_seed + seed * 100000 + attempt
+            attempt += 1
+            path = rng.choice(scenes)
+            problem = load_problem(path, domain, seed=scene_seed)
+            families = [f for f in templates.families if f.fits_scene(path.stem) and (f.heldout or not heldout)]
+            if not families:
+                continue
+            instance = instantiate(rng.choice(families), problem, templates.classes, rng, heldout)
+            if instance is None:
+                continue
+            if find_leaks([instance.instruction], protected, names):
+                stats.dropped_leak += 1
+                continue
+            task_problem = with_goal(problem, instance, templates.source)
+            result = run_planner(task_problem, "bfs", seed=scene_seed, time_limit=PLAN_TIME_LIMIT)
+            if not result.solved:
+                stats.dropped_unsolved += 1
+                if log is not None:
+                    print(f"data: dropped {instance.family} in {path.stem} seed {scene_seed}: {result.reason}"[:300],
+                          file=log, flush=True)  # fmt: skip
+                continue
+            if not result.steps:
+                stats.dropped_trivial += 1
+                continue
+            exs = examples_of(task_problem, result, instance, path.stem, scene_seed)
+            data[heldout].extend(exs)
+            made += 1
+            stats.by_family[instance.family] = stats.by_family.get(instance.family, 0) + 1
+            for e in exs:
+                stats.by_kind[e.kind] = stats.by_kind.get(e.kind, 0) + 1
+            if log is not None and (made % 10 == 0 or made == wanted):
+                which = "held-out" if heldout else "training"
+                print(f"data: {which} {made}/{wanted} instances, {len(data[heldout])} examples, "
+                      f"{time.perf_counter() - started:.0f} s", file=log, flush=True)  # fmt: skip
+        if heldout:
+            stats.heldout_instances = made
+        else:
+            stats.instances = made
+    stats.seconds = round(time.perf_counter() - started, 1)
+    return Dataset(data[False], data[True], stats, templates.source)
+
+
+def save(dataset: Dataset, path: str | Path) -> None:
+    """The dataset as JSON lines: a header line, then one example per line."""
+    import json
+
+    with open(path, "w") as out:
+        out.write(json.dumps({"stats": dataclasses.asdict(dataset.stats), "templates": dataset.templates}) + "\n")
+        for e in [*dataset.train, *dataset.heldout]:
+            out.write(json.dumps(dataclasses.asdict(e)) + "\n")
+
+
+def load(path: str | Path) -> Dataset:
+    import json
+
+    lines = Path(path).read_text().splitlines()
+    if not lines:
+        raise TampError(f"{path}: an empty data file")
+    try:
+        head = json.loads(lines[0])
+        examples = [Example(**json.loads(line)) for line in lines[1:] if line.strip()]
+        stats = DataStats(**head["stats"])
+    except (ValueError, TypeError, KeyError) as exc:
+        raise TampError(f"{path}: not a data file written by tamp train-llm ({exc})") from None
+    return Dataset([e for e in examples if not e.heldout], [e for e in examples if e.heldout], stats, head.get("templates", ""))
+
+
+__all__ = ["load", "save", "Dataset", "DataStats", "Example", "HELDOUT_SEED", "TRAIN_SEED", "examples_of", "generate", "goal_target",
+           "plan_target", "step_relations", "with_goal"]  # fmt: skip

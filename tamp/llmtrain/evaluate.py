@@ -1,0 +1,94 @@
+"""Held-out metrics, scored the way the LLM planners score: options against each other.
+
+- Goal-set exact match: greedy decoding over the candidate atoms, ``['atom'`` first, then
+  ``, 'atom'`` or ``]`` to close the set, by mean token log-probability; a match is the
+  decoded set equal to the gold disjunct.
+- Next-skill accuracy: the gold continuation has the highest mean log-probability among the
+  applicable skills and ``'done()'``.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+from tamp.llm.base import LanguageModel
+from tamp.llmtrain.data import Example
+
+MAX_ATOMS = 8
+
+
+@dataclass
+class Metrics:
+    goal_exact: float = 0.0
+    goal_n: int = 0
+    next_accuracy: float = 0.0
+    next_n: int = 0
+    by_family: dict[str, dict[str, float]] = field(default_factory=dict)
+    seconds: float = 0.0
+
+
+def _best(model: LanguageModel, prompt: str, options: list[str]) -> str:
+    result = model.score(prompt, options)
+    best, best_value = options[0], -math.inf
+    for s in result.scores:
+        value = s.mean_logprob if s.mean_logprob is not None and math.isfinite(s.mean_logprob) else -math.inf
+        if value > best_value:
+            best, best_value = s.option, value
+    return best
+
+
+def decode_goal_set(model: LanguageModel, prompt: str, candidates: list[str]) -> list[str]:
+    """Greedy decoding of one goal set after a ``goals`` prompt (which ends with ``[``)."""
+    chosen: list[str] = []
+    text = prompt
+    while len(chosen) < MAX_ATOMS:
+        rest = [a for a in candidates if a not in chosen]
+        if not chosen:
+            options = {f"[{a!r}": a for a in rest}
+        else:
+            options = {f", {a!r}": a for a in rest}
+            options["]"] = None
+        if not options:
+            break
+        pick = _best(model, text, list(options))
+        if options[pick] is None:
+            break
+        chosen.append(options[pick])
+        text += pick
+    return chosen
+
+
+def evaluate(model: LanguageModel, examples: list[Example]) -> Metrics:
+    """Goal-set exact match and next-skill accuracy of ``model`` on ``examples``."""
+    started = time.perf_counter()
+    metrics = Metrics()
+    tallies: dict[str, list[int]] = {}  # family -> [goal hits, goals, next hits, nexts]
+    goal_hits = next_hits = 0
+    for e in examples:
+        tally = tallies.setdefault(e.family, [0, 0, 0, 0])
+        if e.kind == "goals":
+            hit = sorted(decode_goal_set(model, e.prompt, e.options)) == sorted(e.gold)
+            goal_hits += hit
+            metrics.goal_n += 1
+            tally[0] += hit
+            tally[1] += 1
+        elif e.kind == "next" and e.options:
+            hit = _best(model, e.prompt, e.options) == e.target
+            next_hits += hit
+            metrics.next_n += 1
+            tally[2] += hit
+            tally[3] += 1
+    metrics.goal_exact = round(goal_hits / metrics.goal_n, 4) if metrics.goal_n else 0.0
+    metrics.next_accuracy = round(next_hits / metrics.next_n, 4) if metrics.next_n else 0.0
+    metrics.by_family = {
+        f: {"goal_exact": round(t[0] / t[1], 4) if t[1] else None, "goals": t[1],
+            "next_accuracy": round(t[2] / t[3], 4) if t[3] else None, "nexts": t[3]}  # fmt: skip
+        for f, t in sorted(tallies.items())
+    }
+    metrics.seconds = round(time.perf_counter() - started, 1)
+    return metrics
+
+
+__all__ = ["Metrics", "decode_goal_set", "evaluate"]

@@ -1,0 +1,193 @@
+"""LoRA fine-tuning of the embedded model on prompt/target pairs, with the loss on the target only.
+
+The base model is loaded as :mod:`tamp.llm.local` loads it (float32 weights); the LoRA
+matrices (rank ``r`` on the attention projections) are the only trained parameters. Steps
+run under bfloat16 autocast where the CPU computes bfloat16 natively. The learning rate
+warms up, then decays linearly with progress, which is the larger of the step fraction and
+the time fraction (``max_minutes``), so a time-capped run still ends at a small rate.
+
+Target tokens follow the scoring boundary of ``LocalModel.score``: ``prompt + target`` is
+tokenised as one text and a token belongs to the target when it holds any of its characters.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import random
+import sys
+import time
+import warnings
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from tamp.errors import TampError
+from tamp.llmtrain.data import Example
+
+TARGET_MODULES = ("q_proj", "k_proj", "v_proj", "o_proj")
+
+
+@dataclass
+class TrainConfig:
+    steps: int = 200
+    batch: int = 8
+    lr: float = 1e-3
+    warmup: int = 10
+    rank: int = 8
+    alpha: int = 16
+    dropout: float = 0.05
+    seed: int = 0
+    max_minutes: float | None = None
+    max_tokens: int = 640  # longer examples are dropped (none are near this)
+    threads: int = 2
+    dtype: str = "auto"  # autocast: auto | bfloat16 | float32
+
+
+@dataclass
+class TrainResult:
+    steps: int
+    seconds: float
+    tokens: int
+    target_tokens: int
+    losses: list[float] = field(default_factory=list)  # mean loss per logged window
+    capped: bool = False
+    autocast: str = "float32"
+    dropped_long: int = 0
+
+
+def encode(tokenizer, example: Example, max_tokens: int) -> tuple[list[int], list[int]] | None:
+    """(input ids, labels with -100 outside the target) or None when too long."""
+    text = example.prompt + example.target
+    enc = tokenizer(text, add_special_tokens=False, return_offsets_mapping=True)
+    ids = list(enc["input_ids"])
+    if len(ids) > max_tokens:
+        return None
+    cut = len(example.prompt)
+    labels = [i if end > cut else -100 for i, (_, end) in zip(ids, enc["offset_mapping"])]
+    return ids, labels
+
+
+def base_model(folder: Path):
+    """(tokenizer, model): a private float32 copy of the converted base model (peft edits the
+    model it wraps, so the copy :mod:`tamp.llm.local` shares within the process is not used)."""
+    from tamp.llm.local import _import_transformers
+
+    torch, transformers = _import_transformers()
+    tokenizer = transformers.AutoTokenizer.from_pretrained(str(folder))
+    model = transformers.AutoModelForCausalLM.from_pretrained(str(folder), dtype=torch.float32)
+    return tokenizer, model
+
+
+def lora_model(model, config: TrainConfig):
+    from peft import LoraConfig, get_peft_model
+
+    lora = LoraConfig(r=config.rank, lora_alpha=config.alpha, lora_dropout=config.dropout,
+                      target_modules=list(TARGET_MODULES), bias="none", task_type="CAUSAL_LM")  # fmt: skip
+    return get_peft_model(model, lora)
+
+
+def train(model, tokenizer, examples: list[Example], config: TrainConfig, log=sys.stderr) -> tuple[object, TrainResult]:
+    """Train LoRA on ``examples``; returns (the peft model, the result)."""
+    import torch
+
+    from tamp.llm.local import resolve_dtype
+
+    if not examples:
+        raise TampError("no training examples")
+    torch.manual_seed(config.seed)
+    torch.set_num_threads(config.threads)
+    rng = random.Random(config.seed)
+    encoded, dropped = [], 0
+    for e in examples:
+        pair = encode(tokenizer, e, config.max_tokens)
+        if pair is None or all(l == -100 for l in pair[1]):
+            dropped += 1
+        else:
+            encoded.append(pair)
+    if not encoded:
+        raise TampError("every training example is longer than the token limit")
+    with warnings.catch_warnings():  # peft's and transformers' deprecation notices are not the user's concern
+        warnings.simplefilter("ignore")
+        peft_model = lora_model(model, config)
+    peft_model.train()
+    params = [p for p in peft_model.parameters() if p.requires_grad]
+    optim = torch.optim.AdamW(params, lr=config.lr, weight_decay=0.0)
+    autocast = resolve_dtype(config.dtype)
+    pad = tokenizer.pad_token_id if tokenizer.pad_token_id is not None else 0
+    started = time.perf_counter()
+    budget = config.max_minutes * 60 if config.max_minutes else None
+    order: list[int] = []
+    result = TrainResult(0, 0.0, 0, 0, autocast=autocast, dropped_long=dropped)
+    window: list[float] = []
+    for step in range(config.steps):
+        elapsed = time.perf_counter() - started
+        progress = max(step / config.steps, elapsed / budget if budget else 0.0)
+        if progress >= 1.0:
+            result.capped = True
+            break
+        # Shuffled epochs; a batch is sorted by nothing (lengths vary little, padding is cheap).
+        batch = []
+        while len(batch) < config.batch:
+            if not order:
+                order = list(range(len(encoded)))
+                rng.shuffle(order)
+            batch.append(encoded[order.pop()])
+        width = max(len(ids) for ids, _ in batch)
+        ids = torch.full((len(batch), width), pad, dtype=torch.long)
+        labels = torch.full((len(batch), width), -100, dtype=torch.long)
+        mask = torch.zeros((len(batch), width), dtype=torch.long)
+        for row, (i, l) in enumerate(batch):
+            ids[row, : len(i)] = torch.tensor(i)
+            labels[row, : len(l)] = torch.tensor(l)
+            mask[row, : len(i)] = 1
+        lr = config.lr * min(1.0, (step + 1) / max(config.warmup, 1)) * max(0.0, 1.0 - progress)
+        for group in optim.param_groups:
+            group["lr"] = lr
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=autocast == "bfloat16"):
+            out = peft_model(input_ids=ids, attention_mask=mask, labels=labels)
+        loss = out.loss
+        value = float(loss.detach())
+        if not math.isfinite(value):
+            raise TampError(f"training diverged at step {step + 1} (loss {value})")
+        optim.zero_grad(set_to_none=True)
+        loss.backward()
+        torch.nn.utils.clip_grad_norm_(params, 1.0)
+        optim.step()
+        result.steps = step + 1
+        result.tokens += int(mask.sum())
+        result.target_tokens += int((labels != -100).sum())
+        window.append(value)
+        if log is not None and (result.steps % 10 == 0 or result.steps == 1):
+            mean = sum(window) / len(window)
+            result.losses.append(round(mean, 4))
+            window = []
+            print(f"train: step {result.steps}/{config.steps} loss {mean:.4f} lr {lr:.2e} "
+                  f"{time.perf_counter() - started:.0f} s", file=log, flush=True)  # fmt: skip
+    if window:
+        result.losses.append(round(sum(window) / len(window), 4))
+    result.seconds = round(time.perf_counter() - started, 1)
+    peft_model.eval()
+    return peft_model, result
+
+
+def save_adapter(peft_model, out: str | Path, base_model_id: str) -> Path:
+    """peft's ``save_pretrained`` into ``out``, with the base recorded as ``base_model_id``
+    (a name, not this machine's cache path, so the adapter is portable)."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    for config in peft_model.peft_config.values():
+        config.base_model_name_or_path = base_model_id
+    with warnings.catch_warnings():  # "no config file in <name>": the name is not a hub id, by design
+        warnings.simplefilter("ignore")
+        peft_model.save_pretrained(str(out))
+    config_file = out / "adapter_config.json"
+    data = json.loads(config_file.read_text())
+    data["base_model_name_or_path"] = base_model_id
+    config_file.write_text(json.dumps(data, indent=2, sort_keys=True) + "\n")
+    readme = out / "README.md"
+    if readme.exists():  # peft's model-card boilerplate says nothing about this adapter
+        readme.unlink()
+    return out
+
+
+__all__ = ["TARGET_MODULES", "TrainConfig", "TrainResult", "base_model", "encode", "lora_model", "save_adapter", "train"]

@@ -1,0 +1,94 @@
+"""Instruction template files: the shipped ones parse and instantiate; bad ones give one clear error."""
+
+from __future__ import annotations
+
+import json
+import random
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import tamp
+from tamp.errors import TampError
+from tamp.llmtrain.data import with_goal
+from tamp.llmtrain.templates import bindings, goal_text, instantiate, load_templates
+
+ROOT = Path(__file__).resolve().parents[2]
+TABLE = ROOT / "domains" / "tableenv"
+
+
+@pytest.mark.parametrize("name", ["tableenv", "blocks"])
+def test_shipped_templates_parse_and_have_heldout_phrasings(name):
+    t = load_templates(ROOT / "domains" / name)
+    assert len(t.families) >= 8
+    for f in t.families:
+        assert f.heldout, f"{f.name} has no held-out phrasings"
+        assert not set(f.heldout) & set(f.phrasings), f"{f.name}: a held-out phrasing is also a training one"
+    assert len({f.saycan for f in t.families}) == 7  # SayCan's seven families, all covered
+
+
+def test_instances_fit_the_scene_and_their_goals_check():
+    t = load_templates(TABLE)
+    domain = tamp.load_domain(TABLE / "domain.pddl")
+    problem = tamp.load_problem(TABLE / "problems" / "task2-table-then-under.pddl", domain, seed=1000)
+    family = next(f for f in t.families if f.name == "table-then-under")
+    options = bindings(family, problem, t.classes)
+    # x must be on the rack (yellow, blue) and y on the table (cyan)
+    assert sorted((b["x"], b["y"]) for b in options) == [("blue", "cyan"), ("yellow", "cyan")]
+    leave = next(f for f in t.families if f.name == "named-leave-others")
+    b = next(b for b in bindings(leave, problem, t.classes) if b["x"] == "cyan")
+    assert goal_text(leave, problem, b) == "(and (on cyan rack) (on yellow rack) (on blue rack))"
+    inst = instantiate(family, problem, t.classes, random.Random(3))
+    assert inst.binding["x"] in inst.instruction and inst.binding["y"] in inst.instruction
+    task = with_goal(problem, inst, "instructions.json")  # the goal checks against the domain
+    assert task.instruction == inst.instruction and str(task.goal) == inst.goal
+    primary = next(f for f in t.families if f.name == "two-primary-to-rack")
+    p6 = tamp.load_problem(TABLE / "problems" / "task6-primary-to-rack.pddl", domain, seed=1000)
+    text = goal_text(primary, p6, bindings(primary, p6, t.classes)[0])
+    assert text.startswith("(or (and (on ") and text.count("(and") == 3  # the 3 pairs of red, yellow, blue
+
+
+def _write(tmp_path: Path, data) -> Path:
+    (tmp_path / "llm").mkdir(exist_ok=True)
+    path = tmp_path / "llm" / "instructions.json"
+    path.write_text(data if isinstance(data, str) else json.dumps(data))
+    return path
+
+
+GOOD = {"families": [{"name": "a", "saycan": "nouns", "roles": {"x": {"type": "box"}}, "goal": "(on {x} rack)",
+                      "phrasings": ["Rack {x}."], "heldout": ["Put {x} up."]}]}
+
+
+@pytest.mark.parametrize("mutate, message", [
+    (lambda d: "{not json", "not valid JSON"),
+    (lambda d: {"families": []}, 'non-empty "families"'),
+    (lambda d: {"families": [{**d["families"][0], "goal": "(on {y} rack)"}]}, "unknown role {y}"),
+    (lambda d: {"families": [{**d["families"][0], "phrasings": ["Rack {z}."]}]}, "not an object role"),
+    (lambda d: {"families": [{**d["families"][0], "roles": {"x": {"class": "nope"}}}]}, "unknown class 'nope'"),
+    (lambda d: {"families": [{k: v for k, v in d["families"][0].items() if k != "phrasings"}]}, '"phrasings"'),
+])
+def test_bad_template_files_name_the_problem(tmp_path, mutate, message):
+    path = _write(tmp_path, mutate(GOOD))
+    with pytest.raises(TampError, match=message.replace("{", r"\{").replace("}", r"\}").replace("(", r"\(")):
+        load_templates(tmp_path)
+    assert load_templates(_write(tmp_path, GOOD)).families[0].name == "a"
+    assert str(path)  # the message names the file (checked in the CLI test)
+
+
+def _cli(*args, **kw):
+    return subprocess.run([sys.executable, "-m", "tamp.cli", *args], capture_output=True, text=True, cwd=ROOT, **kw)
+
+
+def test_cli_missing_or_bad_instruction_file_is_one_line_and_exit_2(tmp_path):
+    (tmp_path / "domain.pddl").write_text((TABLE / "domain.pddl").read_text())
+    r = _cli("train-llm", str(tmp_path))
+    assert r.returncode == 2, r.stderr
+    assert "no instruction file" in r.stderr and "instructions.json" in r.stderr
+    assert "Traceback" not in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    _write(tmp_path, "[1, 2")
+    r = _cli("train-llm", str(tmp_path))
+    assert r.returncode == 2 and "not valid JSON" in r.stderr and "Traceback" not in r.stderr
+    r = _cli("train-llm", str(tmp_path / "missing"))
+    assert r.returncode == 2 and "not a folder" in r.stderr
