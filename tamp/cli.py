@@ -50,8 +50,10 @@ def _build_parser() -> argparse.ArgumentParser:
     # Learned feasibility and planner comparison load torch / matplotlib only when they run.
     from tamp.compare.cli import register as register_compare
     from tamp.learn.cli import register as register_learn
+    from tamp.llmtrain.cli import register as register_train_llm
 
     register_learn(sub)
+    register_train_llm(sub)
     register_compare(sub)
     return parser
 

@@ -28,6 +28,14 @@ of its batch by ~0.02 (float32: below 1e-4). Choose ``float32`` for exact compar
 precision is part of ``model_id`` (``smollm2-135m-instruct:bfloat16``), so replay files never
 mix the two, and results stay deterministic per machine.
 
+Adapter: ``adapter=`` / ``TAMP_LLM_ADAPTER``: a LoRA adapter folder (peft's
+``adapter_config.json`` + ``adapter_model.safetensors``, as ``tamp train-llm`` writes) is
+loaded onto a fresh float32 copy of the base model and merged into its weights, so scoring
+costs what the base model costs. ``none`` (argument or environment) disables adapters,
+also one passed by a planner. The adapter's recorded base model and every tensor's name
+and shape must match the model, else a :class:`TampError` says how they differ. The
+adapter is part of ``model_id`` (``+adapter:<folder>:<sha256 prefix of its weights>``).
+
 Threads: ``threads=`` / ``TAMP_LLM_THREADS`` (default 1) sets ``torch.set_num_threads``. On
 a machine shared with other busy processes, export ``OMP_WAIT_POLICY=PASSIVE`` before
 starting Python (torch reads it once): spinning OpenMP threads otherwise make 2 threads
@@ -44,6 +52,7 @@ import shutil
 import tempfile
 import threading
 import time
+import warnings
 from pathlib import Path
 
 from tamp.errors import TampError
@@ -54,7 +63,9 @@ MODEL_ID = "smollm2-135m-instruct"
 DEFAULT_CACHE = Path("~/.cache/tamp") / MODEL_ID
 _MARKER = "tamp-converted.json"  # written last: a folder without it is an interrupted conversion
 
-_LOADED: dict[tuple[str, str], tuple[object, object]] = {}  # (cache folder, dtype) -> (tokenizer, model)
+_LOADED: dict[tuple, tuple[object, object]] = {}  # (cache folder, dtype[, adapter sha]) -> (tokenizer, model)
+ADAPTER_ENV = "TAMP_LLM_ADAPTER"
+_OFF = ("none", "off", "")
 DTYPES = ("auto", "float32", "bfloat16")
 _LOAD_LOCK = threading.Lock()
 
@@ -138,14 +149,40 @@ def resolve_dtype(dtype: str | None = None) -> str:
     return dtype
 
 
-def load(cache_dir: str | os.PathLike | None = None, gguf: str | os.PathLike | None = None,
-         dtype: str = "float32"):  # fmt: skip
-    """(tokenizer, model) from the cache folder, converting the GGUF first when needed."""
+def cached_folder(cache_dir: str | os.PathLike | None = None, gguf: str | os.PathLike | None = None) -> Path:
+    """The converted model's folder, converting the GGUF first when needed."""
     folder = Path(cache_dir or os.environ.get("TAMP_LLM_CACHE") or DEFAULT_CACHE).expanduser()
     with _LOAD_LOCK:
         if not is_cached(folder):
             convert(gguf or smollm2_gguf(), folder)
-    return _load_folder(folder, dtype)
+    return folder
+
+
+def load(cache_dir: str | os.PathLike | None = None, gguf: str | os.PathLike | None = None,
+         dtype: str = "float32"):  # fmt: skip
+    """(tokenizer, model) from the cache folder, converting the GGUF first when needed."""
+    return _load_folder(cached_folder(cache_dir, gguf), dtype)
+
+
+def resolve_adapter(adapter: str | os.PathLike | None = None) -> Path | None:
+    """The adapter folder to use: ``adapter``, else ``TAMP_LLM_ADAPTER``; None when either says ``none``."""
+    env = os.environ.get(ADAPTER_ENV)
+    if env is not None and env.strip().lower() in _OFF:
+        return None
+    value = adapter if adapter is not None else env
+    if value is None or str(value).strip().lower() in _OFF:
+        return None
+    path = Path(value).expanduser()
+    if not (path / "adapter_config.json").is_file() or not (path / "adapter_model.safetensors").is_file():
+        raise TampError(f"adapter {path}: not an adapter folder (it needs adapter_config.json and "
+                        "adapter_model.safetensors, as tamp train-llm writes them)")  # fmt: skip
+    return path
+
+
+def adapter_sha(path: Path) -> str:
+    import hashlib
+
+    return hashlib.sha256((Path(path) / "adapter_model.safetensors").read_bytes()).hexdigest()
 
 
 @register_backend("local")
@@ -157,12 +194,15 @@ class LocalModel(LanguageModel):
     ``threads``: torch threads (``TAMP_LLM_THREADS``, default 1). ``dtype``: ``auto``
     (default), ``bfloat16`` or ``float32`` (``TAMP_LLM_DTYPE``; see the module doc).
     ``prefix_cache``: keep the last scored context's key/value cache, so scoring again after
-    the same (or an extended) prompt only runs the new tokens."""
+    the same (or an extended) prompt only runs the new tokens. ``adapter``: a LoRA adapter
+    folder merged into the model (``TAMP_LLM_ADAPTER``; ``none`` disables; see the module doc);
+    ``self.adapter`` is its path, or None."""
 
     name = "local"
 
     def __init__(self, model: str | None = None, cache_dir: str | None = None, threads: int | None = None,
-                 prefix_cache: bool = True, dtype: str | None = None, **_ignored) -> None:  # fmt: skip
+                 prefix_cache: bool = True, dtype: str | None = None, adapter: str | os.PathLike | None = None,
+                 **_ignored) -> None:  # fmt: skip
         super().__init__()
         self.threads = int(threads or os.environ.get("TAMP_LLM_THREADS") or 1)
         model = model or os.environ.get("TAMP_LLM_MODEL") or None
@@ -171,25 +211,33 @@ class LocalModel(LanguageModel):
         self.torch, _ = _import_transformers()
         self.torch.set_num_threads(self.threads)
         self.dtype = resolve_dtype(dtype)
+        adapter_path = resolve_adapter(adapter)
+        self.adapter = str(adapter_path) if adapter_path is not None else None
         started = time.perf_counter()
         if model is not None and (Path(model).expanduser() / "config.json").is_file():
-            self.tokenizer, self.model = _load_folder(Path(model).expanduser(), self.dtype)
-            self.model_id = Path(model).name
+            folder = Path(model).expanduser()
+            self.model_id = folder.name
         elif model is not None and str(model).endswith(".gguf"):
             gguf = Path(model).expanduser()
             if not gguf.is_file():
                 raise TampError(f"local model file {gguf} does not exist")
             folder = cache_dir or os.environ.get("TAMP_LLM_CACHE") or Path("~/.cache/tamp") / gguf.stem.lower()
-            self.tokenizer, self.model = load(folder, gguf, self.dtype)
+            folder = cached_folder(folder, gguf)
             self.model_id = gguf.stem
         elif model is not None:
             raise TampError(f"local model {model!r} is neither a transformers folder nor a .gguf file "
                             f"(leave it unset for {MODEL_ID})")  # fmt: skip
         else:
-            self.tokenizer, self.model = load(cache_dir, dtype=self.dtype)
+            folder = cached_folder(cache_dir)
             self.model_id = MODEL_ID
+        if adapter_path is None:
+            self.tokenizer, self.model = _load_folder(folder, self.dtype)
+        else:
+            self.tokenizer, self.model = _load_adapted(folder, self.dtype, adapter_path, self.model_id)
         if self.dtype != "float32":
             self.model_id += f":{self.dtype}"
+        if adapter_path is not None:
+            self.model_id += f"+adapter:{adapter_path.name}:{adapter_sha(adapter_path)[:12]}"
         # The output layer in float32 (see the module doc); a copy only when the model is not.
         weight = self.model.lm_head.weight
         self._head = weight if weight.dtype == self.torch.float32 else weight.detach().float()
@@ -448,4 +496,65 @@ def _load_folder(folder: Path, dtype: str = "float32"):
         return _LOADED[key]
 
 
-__all__ = ["LocalModel", "convert", "is_cached", "load", "resolve_dtype", "smollm2_gguf", "MODEL_ID", "DEFAULT_CACHE"]
+def _load_adapted(folder: Path, dtype: str, adapter: Path, base_id: str):
+    """(tokenizer, model): a fresh float32 copy of ``folder``'s model with ``adapter`` merged, in ``dtype``."""
+    torch, transformers = _import_transformers()
+
+    def mismatch(why: str) -> TampError:
+        return TampError(f"adapter {adapter} does not match model {base_id}: {why}")
+
+    try:
+        text = (adapter / "adapter_config.json").read_text()
+        data = json.loads(text)
+    except (OSError, ValueError) as exc:
+        raise TampError(f"adapter {adapter}: unreadable adapter_config.json ({exc})") from None
+    if not isinstance(data, dict):
+        raise TampError(f"adapter {adapter}: adapter_config.json is not a JSON object")
+    base = str(data.get("base_model_name_or_path") or "")
+    if base and Path(base).name != base_id and base != base_id:
+        raise mismatch(f"it was trained on {base}")
+    if data.get("peft_type", "LORA") != "LORA":
+        raise mismatch(f"only LoRA adapters are supported, not {data.get('peft_type')}")
+    key = (str(folder.resolve()), dtype, adapter_sha(adapter), text)
+    with _LOAD_LOCK:
+        if key in _LOADED:
+            return _LOADED[key]
+    try:
+        from peft import LoraConfig, get_peft_model, set_peft_model_state_dict
+        from peft.utils import get_peft_model_state_dict
+        from safetensors.torch import load_file
+    except ImportError as exc:  # pragma: no cover - depends on the environment
+        raise TampError(f"loading an adapter needs peft ({exc}): pip install peft") from None
+    tokenizer = transformers.AutoTokenizer.from_pretrained(str(folder))
+    model = transformers.AutoModelForCausalLM.from_pretrained(str(folder), dtype=torch.float32)
+    fields = {k: v for k, v in data.items() if k in LoraConfig.__dataclass_fields__}
+    try:
+        config = LoraConfig(**{**fields, "inference_mode": True})
+        with warnings.catch_warnings():  # peft notes the renamed base path: the name was checked above
+            warnings.simplefilter("ignore")
+            peft_model = get_peft_model(model, config)
+    except (ValueError, TypeError, KeyError) as exc:
+        raise mismatch(str(exc).splitlines()[0] if str(exc) else type(exc).__name__) from None
+    expected = {k: tuple(v.shape) for k, v in get_peft_model_state_dict(peft_model).items()}
+    try:
+        saved = load_file(str(adapter / "adapter_model.safetensors"))
+    except Exception as exc:  # safetensors raises its own error types for a damaged file
+        raise TampError(f"adapter {adapter}: unreadable adapter_model.safetensors ({exc})") from None
+    missing = sorted(set(expected) - set(saved))
+    extra = sorted(set(saved) - set(expected))
+    if missing or extra:
+        what = f"{len(missing)} tensors missing (e.g. {missing[0]})" if missing else f"{len(extra)} unknown tensors (e.g. {extra[0]})"
+        raise mismatch(what)
+    for name, shape in expected.items():
+        if tuple(saved[name].shape) != shape:
+            raise mismatch(f"{name} has shape {tuple(saved[name].shape)}, the model needs {shape}")
+    set_peft_model_state_dict(peft_model, saved)
+    merged = peft_model.merge_and_unload()
+    merged = merged.to(getattr(torch, dtype))
+    merged.eval()
+    with _LOAD_LOCK:
+        return _LOADED.setdefault(key, (tokenizer, merged))
+
+
+__all__ = ["LocalModel", "adapter_sha", "cached_folder", "convert", "is_cached", "load", "resolve_adapter", "resolve_dtype",
+           "smollm2_gguf", "ADAPTER_ENV", "MODEL_ID", "DEFAULT_CACHE"]  # fmt: skip
