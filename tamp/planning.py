@@ -25,7 +25,7 @@ register_planner = PLANNERS.register
 # The one list of planners tamp.llmplan registers when imported: known by name here (for
 # --help, errors and did-you-mean) without loading the language-model stack. A new LLM
 # planner is added by appending its name.
-LLM_PLANNERS: tuple[str, ...] = ("saycan", "text2motion", "hierarchical")
+LLM_PLANNERS: tuple[str, ...] = ("saycan", "text2motion", "hierarchical", "llmp")
 for _name in LLM_PLANNERS:
     PLANNERS.register_lazy(_name, "tamp.llmplan")
 

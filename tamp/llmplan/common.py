@@ -17,6 +17,7 @@ from tamp.errors import TampError
 from tamp.llm.base import Generation, LanguageModel, ScoreResult
 from tamp.model import Problem
 from tamp.plan import Plan, Step
+from tamp.llmplan.decoding import option_values
 from tamp.llmplan.parsing import Rejection, Vocabulary
 from tamp.llmplan.state import Node, Symbolic, objects_of
 
@@ -42,6 +43,26 @@ def resolve_backend(backend: str | LanguageModel = "local", **options) -> Langua
     return make_backend(backend, **options)
 
 
+def _adapter_option(problem: Problem, backend, adapter: str | bool | None) -> dict:
+    """``{"adapter": path}`` for a ``local`` backend made here, else nothing."""
+    import os
+
+    from tamp.llmplan.prompts import adapter_path
+
+    if not isinstance(backend, str) or (backend or os.environ.get("TAMP_LLM_BACKEND") or "local") != "local":
+        return {}
+    if adapter is False:
+        return {"adapter": "none"}
+    if adapter is None:
+        if os.environ.get("TAMP_LLM_ADAPTER", "").strip().lower() in ("none", "0", "off", "false"):
+            return {"adapter": "none"}
+        if os.environ.get("TAMP_LLM_ADAPTER"):
+            return {}  # the backend reads the path from the environment itself
+        found = adapter_path(problem)
+        return {"adapter": str(found)} if found is not None else {}
+    return {"adapter": str(adapter)}
+
+
 @dataclass
 class LLMAccount:
     """Wraps a backend: counts what this planning run used and keeps the rejections."""
@@ -57,6 +78,7 @@ class LLMAccount:
     rejections: list[dict] = field(default_factory=list)
     rejected: int = 0
     rejected_by_kind: dict[str, int] = field(default_factory=dict)
+    score_methods: dict[str, int] = field(default_factory=dict)  # "logprobs", or a server's "ranked-list" fallback
 
     def score(self, prompt: str, options: list[str]) -> ScoreResult | None:
         start = time.perf_counter()
@@ -70,6 +92,8 @@ class LLMAccount:
         finally:
             self.seconds += time.perf_counter() - start
         self.prompt_tokens += int(getattr(result, "prompt_tokens", 0) or 0)
+        method = getattr(result, "method", "logprobs")
+        self.score_methods[method] = self.score_methods.get(method, 0) + 1
         return result
 
     def generate(self, prompt: str, **kwargs) -> Generation | None:
@@ -96,6 +120,8 @@ class LLMAccount:
     def to_dict(self) -> dict:
         return {
             "backend": getattr(self.model, "name", "") or type(self.model).__name__,
+            "model": getattr(self.model, "model_id", None),
+            "adapter": getattr(self.model, "adapter", None),
             "calls": self.calls,
             "score_calls": self.score_calls,
             "generate_calls": self.generate_calls,
@@ -104,6 +130,7 @@ class LLMAccount:
             "seconds": round(self.seconds, 4),
             "rejected": self.rejected,
             "rejected_by_kind": dict(self.rejected_by_kind),
+            "score_methods": dict(self.score_methods),
             "rejections": list(self.rejections),
             "errors": list(self.errors),
         }
@@ -119,22 +146,14 @@ def softmax(values: list[float]) -> list[float]:
     return [e / total for e in exps]
 
 
-def option_logprobs(result: ScoreResult | None, options: list[str], normalize: str = "mean") -> list[float]:
-    """The log-likelihood of each option (by position; a missing one is -inf)."""
-    if result is None:
-        return [-math.inf] * len(options)
-    by_text = {}
-    for s in result.scores:
-        by_text.setdefault(s.option, s)
-    out = []
-    for i, opt in enumerate(options):
-        s = by_text.get(opt) or (result.scores[i] if i < len(result.scores) else None)
-        if s is None:
-            out.append(-math.inf)
-        else:
-            v = s.mean_logprob if normalize == "mean" else s.logprob
-            out.append(float(v) if v is not None and math.isfinite(float(v)) else -math.inf)
-    return out
+def log_softmax(values: list[float]) -> list[float]:
+    """log of :func:`softmax` (``-inf`` stays ``-inf``)."""
+    finite = [v for v in values if math.isfinite(v)]
+    if not finite:
+        return [-math.inf] * len(values)
+    top = max(finite)
+    log_total = top + math.log(sum(math.exp(v - top) for v in finite))
+    return [v - log_total if math.isfinite(v) else -math.inf for v in values]
 
 
 def learned_score(run: "Run", fn, node: Node, step: Step) -> float:
@@ -152,8 +171,12 @@ class Run:
     """One LLM planning run: problem, vocabulary, symbolic model, geometry, clock, accounting."""
 
     def __init__(self, problem: Problem, planner: str, backend, seed: int | None, time_limit: float | None,
-                 examples=None, verify_options=None):  # fmt: skip
-        from tamp.llmplan.prompts import load_fewshot
+                 examples=None, verify_options=None, adapter: str | bool | None = None):  # fmt: skip
+        """``adapter``: for the ``local`` backend, the LoRA adapter to load: a path, ``False``
+        for none, or ``None`` (the default) for the domain's own (``<domain>/llm/adapter``)
+        unless ``TAMP_LLM_ADAPTER=none``. A model with an adapter was trained on prompts
+        without few-shot examples, so it gets none unless ``examples`` are given."""
+        from tamp.llmplan.prompts import FewShot, load_fewshot
 
         self.start = time.perf_counter()
         self.problem = problem
@@ -163,7 +186,9 @@ class Run:
         self.vocab = Vocabulary(problem)
         self.symbolic = Symbolic(problem)
         self.fewshot = load_fewshot(problem, examples)
-        self.llm = LLMAccount(resolve_backend(backend))
+        self.llm = LLMAccount(resolve_backend(backend, **_adapter_option(problem, backend, adapter)))
+        if getattr(self.llm.model, "adapter", None) and examples is None:
+            self.fewshot = FewShot(self.fewshot.header, [], self.fewshot.source)
         self.objects = objects_of(problem)
         self.scene = getattr(problem, "initial_scene", None)
         self.ctx = None
@@ -193,6 +218,21 @@ class Run:
 
     def executed_text(self, node: Node) -> list[str]:
         return [self.vocab.surface(s.skill, s.args) for s in node.steps]
+
+    def prompt_pair(self, mode: str, node: Node, normalize: str, **kwargs) -> tuple[str, str | None]:
+        """The ``mode`` prompt (``goals`` or ``plan``) for ``node`` and, for ``normalize="pmi"``,
+        its content-free variant: the same prompt with the instruction left empty."""
+        from tamp.llmplan import prompts
+
+        relations = self.relations_text(node)
+        prompt = prompts.build(self.fewshot, mode, self.objects, relations, self.problem.instruction or "", **kwargs)
+        null = prompts.build(self.fewshot, mode, self.objects, relations, "", **kwargs) if normalize == "pmi" else None
+        return prompt, null
+
+    def option_values(self, mode: str, node: Node, options: list[str], normalize: str, **kwargs) -> list[float]:
+        """One value per continuation option of the ``mode`` prompt (see :mod:`tamp.llmplan.decoding`)."""
+        prompt, null = self.prompt_pair(mode, node, normalize, **kwargs)
+        return option_values(self.llm, prompt, options, normalize, null)
 
     # -- geometry -------------------------------------------------------------------------
     def verify(self, steps: list[Step], scene=None, cache: dict | None = None):
@@ -248,17 +288,23 @@ class Run:
         return Node(steps, nxt, chain[-1].scene_after, chain, node.score)
 
     # -- the result -------------------------------------------------------------------------
-    def finish(self, steps: list[Step], why_not: str = "", extra: dict | None = None) -> Plan:
-        """The plan: solved only when it verifies geometrically and reaches the formal goal."""
+    def finish(self, steps: list[Step], why_not: str = "", extra: dict | None = None, verified: Plan | None = None) -> Plan:
+        """The plan: solved only when it verifies geometrically and reaches the formal goal.
+
+        ``verified``: the same steps as already planned by :func:`tamp.verify.planner.plan_with_geometry`
+        (which verified them in full from the initial scene); its replay data is kept instead
+        of verifying a second time."""
         from tamp.validate import validate
 
         steps = [s for s in steps if s.skill != "done"]
         plan = Plan(list(steps), self.planner, False, "failed", why_not)
         verification = None
         valid = validate(self.problem, plan)
-        if self.ctx is not None and steps and valid.valid:
+        reuse = (verified is not None and verified.solved and list(verified.steps) == steps
+                 and (self.ctx is None or verified.geometry is not None))  # fmt: skip
+        if self.ctx is not None and steps and valid.valid and not reuse:
             verification = self.verify(steps)
-        geo_ok = self.ctx is None or not steps or (verification is not None and verification.ok)
+        geo_ok = self.ctx is None or not steps or reuse or (verification is not None and verification.ok)
         if valid.valid and geo_ok:
             plan.solved, plan.status, plan.reason = True, "solved", ""
         elif not valid.valid:
@@ -276,11 +322,16 @@ class Run:
         if self.ctx is not None:
             from tamp.verify.replay import replay_data
 
-            if plan.solved and verification is not None:
+            if plan.solved and reuse:
+                plan.geometry = verified.geometry
+            elif plan.solved and verification is not None:
                 plan.geometry = replay_data(self.ctx, verification)
             elif plan.solved:  # the empty plan of a goal that already holds
                 plan.geometry = None
             stats = self.ctx.stats
+            if reuse:  # the search's own verification: its counts, not this run's (unused) context
+                plan.stats["geometry"] = dict(verified.stats.get("geometry", {}))
+                return plan
             plan.stats["geometry"] = {
                 "candidates_verified": self.verifications,
                 "seconds": round(self.elapsed() - self.llm.seconds, 4),

@@ -1,24 +1,57 @@
-"""Hierarchical (generate-then-verify) LLM planning: k whole plans, each verified geometrically.
+"""Hierarchical (propose-then-verify) LLM planning: k whole plans, each verified geometrically.
 
-The LLM writes ``k`` complete plans as Python lists of skills. Candidate i is generated
-with temperature 0 for i = 0 and ``temperature`` afterwards, each with seed ``seed + i``
-and the few-shot examples in a rotated order, so the k prompts differ even for a greedy
-backend. Each plan is parsed (rejections recorded), simulated symbolically (cut at the
-first step whose preconditions do not hold, which is recorded as a rejection), and the
-rest verified geometrically from the initial scene. The first plan that verifies and
-reaches the problem's goal is returned; otherwise the candidate with the longest
-geometrically verified prefix, unsolved, with the reason.
+The LLM proposes ``k`` complete plans by structured decoding: a beam search over the
+symbolic model in which every step is a choice among the ground skills whose preconditions
+hold (or ``done()``), scored by the model as the continuation of the plan list written so
+far (:mod:`tamp.llmplan.decoding`). A plan's score is the sum of its steps' log-softmax
+probabilities, so it can only fall as the plan grows and the search stops exactly once
+``k`` finished plans beat every open one. No proposal can be malformed or symbolically
+inapplicable. The proposals are verified geometrically from the initial scene, best first;
+the first that verifies and reaches the problem's goal is returned, otherwise the one with
+the longest geometrically verified prefix, unsolved, with the reason.
 """
 
 from __future__ import annotations
+
+import math
 
 from tamp.llm.base import LanguageModel
 from tamp.model import Problem
 from tamp.plan import Plan, Step
 from tamp.planning import register_planner
 from tamp.llmplan import prompts
-from tamp.llmplan.common import Run
-from tamp.llmplan.parsing import DONE, Rejection
+from tamp.llmplan.common import Run, log_softmax
+from tamp.llmplan.decoding import check_normalize, option_values
+
+
+def decode_plans(run: Run, width: int, max_steps: int, normalize: str) -> list[tuple[float, list[Step]]]:
+    """Up to ``width`` whole plans (score, steps), best first, by beam search over skills."""
+    prompt, null = run.prompt_pair("plan", run.root(), normalize)
+    live: list[tuple[float, int, list[Step]]] = [(0.0, run.symbolic.init, [])]
+    finished: list[tuple[float, list[Step]]] = []
+    for depth in range(max_steps + 1):
+        grown = []
+        for score, state, steps in live:
+            if run.out_of_time():
+                break
+            executed = [run.vocab.surface(s.skill, s.args) for s in steps]
+            applicable = run.symbolic.applicable(state) if depth < max_steps else []
+            options = prompts.next_options(executed, [run.vocab.surface(s.skill, s.args) for s in applicable])
+            tail = ", ".join(repr(e) for e in executed)  # what build(..., executed=) appends
+            values = log_softmax(option_values(run.llm, prompt + tail, options, normalize,
+                                               None if null is None else null + tail))  # fmt: skip
+            for i in sorted(range(len(options)), key=lambda j: -values[j])[:width]:
+                if not math.isfinite(values[i]):
+                    continue
+                if i == len(applicable):  # done()
+                    finished.append((score + values[i], steps))
+                else:
+                    grown.append((score + values[i], run.symbolic.apply(state, applicable[i]), [*steps, applicable[i]]))
+        live = sorted(grown, key=lambda h: -h[0])[:width]
+        finished.sort(key=lambda h: -h[0])
+        if not live or (len(finished) >= width and finished[width - 1][0] >= live[0][0]):
+            break  # scores only fall: no open plan can enter the best `width`
+    return finished[:width]
 
 
 @register_planner("hierarchical")
@@ -29,68 +62,37 @@ def hierarchical(
     time_limit: float | None = 120.0,
     max_steps: int = 12,
     top_k: int = 3,
-    temperature: float = 0.7,
-    max_tokens: int = 160,
+    normalize: str = "mean",
     examples=None,
+    adapter: str | bool | None = None,
 ) -> Plan:
     """``top_k`` (k) whole plans proposed by the LLM; the first feasible one (see the module docstring)."""
-    run = Run(problem, "hierarchical", backend, seed, time_limit, examples)
-    n = len(run.fewshot.examples)
+    check_normalize(normalize)
+    run = Run(problem, "hierarchical", backend, seed, time_limit, examples, adapter=adapter)
     candidates: list[dict] = []
+    extra = {"candidates": candidates, "normalize": normalize, "decoding": "structured"}
     best: tuple[int, list[Step], str] | None = None  # (verified prefix length, steps, reason)
-    for i in range(max(1, int(top_k))):
-        if run.out_of_time():
-            break
-        order = [(j + i) % n for j in range(n)] if n else None
-        node = run.root()
-        prompt = prompts.build(run.fewshot, "plan", run.objects, run.relations_text(node), problem.instruction or "",
-                               order=order)  # fmt: skip
-        gen = run.llm.generate(prompt, max_tokens=max_tokens, stop=["\n"], temperature=0.0 if i == 0 else temperature,
-                               seed=run.seed + i)  # fmt: skip
-        if gen is None:
-            break
-        parsed = run.vocab.parse_skill_list("[" + gen.text, allow_done=True)
-        for r in parsed.rejections:
-            run.llm.reject(r, f"candidate {i + 1}")
-        steps: list[Step] = []
-        state = run.symbolic.init
-        cut = ""
-        for step in parsed.items:
-            if step.skill == DONE:
-                break
-            if len(steps) >= max_steps:
-                cut = f"cut at max_steps={max_steps}"
-                break
-            nxt = run.symbolic.apply(state, step)
-            if isinstance(nxt, Rejection):
-                run.llm.reject(nxt, f"candidate {i + 1}, step {len(steps) + 1}")
-                cut = f"step {len(steps) + 1}: {nxt.reason}"
-                break
-            steps.append(step)
-            state = nxt
-        info = {"text": gen.text[:300], "steps": [str(s) for s in steps], "cut": cut}
+    for score, steps in decode_plans(run, max(1, int(top_k)), max_steps, normalize):
+        info = {"steps": [str(s) for s in steps], "score": round(score, 3)}
         candidates.append(info)
-        if not steps:
-            info["verified_prefix"] = 0
-            continue
-        if run.ctx is not None:
-            v = run.verify(steps)
-            verified = len(steps) if v.ok else (v.failed_step or 0)
-            reason = "" if v.ok else f"geometric verification failed at {v.message()}"
-        else:
-            verified, reason = len(steps), ""
+        if run.out_of_time():
+            info["reason"] = "not verified: time limit reached"
+            break
+        v = run.verify(steps) if run.ctx is not None and steps else None
+        verified = len(steps) if v is None or v.ok else (v.failed_step or 0)
+        reason = "" if v is None or v.ok else f"geometric verification failed at {v.message()}"
         info["verified_prefix"] = verified
         if verified == len(steps):
-            plan = run.finish(steps, "", {"candidates": candidates})
+            plan = run.finish(steps, "", extra)
             if plan.solved:
                 return plan
             reason = plan.reason
-        info["reason"] = reason or cut
+        info["reason"] = reason
         if best is None or verified > best[0]:
-            best = (verified, steps, reason or cut)
+            best = (verified, steps, reason)
     if best is None:
-        return run.finish([], f"none of the {len(candidates)} proposed plans parsed into applicable skills",
-                          {"candidates": candidates})  # fmt: skip
+        return run.finish([], "the language model proposed no plan" + (f" ({run.llm.errors[-1]})" if run.llm.errors else ""),
+                          extra)  # fmt: skip
     verified, steps, reason = best
     why = f"no proposed plan is feasible and reaches the goal; the best verified {verified} of {len(steps)} steps ({reason})"
-    return run.finish(steps, why, {"candidates": candidates})
+    return run.finish(steps, why, extra)

@@ -45,6 +45,15 @@ def fewshot_path(problem: Problem) -> Path | None:
     return path if path.exists() else None
 
 
+def adapter_path(problem: Problem) -> Path | None:
+    """The domain's trained LoRA adapter (``<domain folder>/llm/adapter``, made by ``tamp train-llm``), if any."""
+    file = getattr(problem.domain, "file", None)
+    if not file:
+        return None
+    path = Path(file).resolve().parent / "llm" / "adapter"
+    return path if (path / "adapter_config.json").is_file() else None
+
+
 def load_fewshot(problem: Problem, examples: str | Path | FewShot | None = None) -> FewShot:
     """The few-shot examples: ``examples`` (a path or :class:`FewShot`), else the domain's file, else none."""
     if isinstance(examples, FewShot):

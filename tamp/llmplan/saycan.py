@@ -20,6 +20,7 @@ the problem's goal.
 
 from __future__ import annotations
 
+import math
 from typing import Callable
 
 from tamp.errors import TampError
@@ -28,7 +29,8 @@ from tamp.model import Problem
 from tamp.plan import Plan, Step
 from tamp.planning import register_planner
 from tamp.llmplan import prompts
-from tamp.llmplan.common import Run, learned_score, option_logprobs, softmax
+from tamp.llmplan.common import Run, learned_score, softmax
+from tamp.llmplan.decoding import check_normalize
 from tamp.llmplan.parsing import DONE, Rejection
 from tamp.llmplan.state import Node
 
@@ -43,15 +45,16 @@ def saycan(
     affordance: Callable | None = None,
     normalize: str = "mean",
     examples=None,
+    adapter: str | bool | None = None,
 ) -> Plan:
     """SayCan: greedy skill selection by p_LLM x p_affordance (see the module docstring).
 
-    ``normalize``: ``"mean"`` (per-token mean log-probability, the default: summed
-    log-likelihoods favour short options such as ``done()``) or ``"sum"``.
+    ``normalize``: ``"mean"`` (per-token mean log-probability: summed log-likelihoods
+    favour short options such as ``done()``), ``"sum"`` or ``"pmi"`` (see
+    :mod:`tamp.llmplan.decoding`).
     """
-    if normalize not in ("mean", "sum"):
-        raise TampError(f"normalize must be 'mean' or 'sum', not {normalize!r}")
-    run = Run(problem, "saycan", backend, seed, time_limit, examples)
+    check_normalize(normalize)
+    run = Run(problem, "saycan", backend, seed, time_limit, examples, adapter=adapter)
     node = run.root()
     trace: list[dict] = []
     why = ""
@@ -62,14 +65,12 @@ def saycan(
         options = [*run.symbolic.applicable(node.symbolic), Step(DONE)]
         texts = [run.vocab.surface(s.skill, s.args) for s in options]
         executed = run.executed_text(node)
-        prompt = prompts.build(run.fewshot, "plan", run.objects, run.relations_text(node), problem.instruction or "",
-                               executed=executed)  # fmt: skip
         scored = prompts.next_options(executed, texts[:-1], done=True)  # done() last
-        result = run.llm.score(prompt, scored)
-        if result is None:
+        values = run.option_values("plan", node, scored, normalize, executed=executed)
+        if not any(math.isfinite(v) for v in values):
             why = "the language model failed: " + (run.llm.errors[-1] if run.llm.errors else "?")
             break
-        p_llm = softmax(option_logprobs(result, scored, normalize))
+        p_llm = softmax(values)
         order = sorted(range(len(options)), key=lambda i: -p_llm[i])
         evaluated: dict[str, float] = {}
         known: dict[int, tuple[float, Node | None]] = {}  # option -> (affordance, verified successor)

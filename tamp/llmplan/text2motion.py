@@ -1,10 +1,10 @@
 """Text2Motion (Lin et al. 2023): LLM task planning interleaved with geometric feasibility.
 
-1. **Goal prediction.** The LLM generates goal predicate sets from the instruction, the
-   objects and their relationships (``[["on(red, rack)", ...], ...]``); they are parsed
-   into sets of ground atoms (invalid atoms are rejected with reasons). The formal goal
-   (``problem.goal``) is never read here; it is only used at the very end, by
-   ``tamp.validate``, to decide whether the returned plan is solved.
+1. **Goal prediction.** Goal predicate sets are structured-decoded from the instruction,
+   the objects and their relationships (:mod:`tamp.llmplan.decoding`): atom by atom over
+   the ground task's facts, in sets some reachable state satisfies, so every predicted set
+   is well formed. The formal goal (``problem.goal``) is never read here; it is only used
+   at the very end, by ``tamp.validate``, to decide whether the returned plan is solved.
 2. **Search.** Each beam node proposes its top-k next skills. ``proposal="score"`` (the
    default) scores every symbolically applicable skill in one batched ``score`` call and
    takes the k most likely (S_llm = softmax probability); ``proposal="generate"`` lets the
@@ -31,30 +31,10 @@ from tamp.model import Problem
 from tamp.plan import Plan, Step
 from tamp.planning import register_planner
 from tamp.llmplan import prompts
-from tamp.llmplan.common import Run, learned_score, option_logprobs, softmax
+from tamp.llmplan.common import Run, learned_score, softmax
+from tamp.llmplan.decoding import check_normalize, predict_goal_sets
 from tamp.llmplan.parsing import DONE, Rejection
 from tamp.llmplan.state import Node
-
-
-def predict_goals(run: Run, attempts: int = 3, temperature: float = 0.7, max_tokens: int = 96,
-                  texts: list | None = None) -> list[frozenset]:  # fmt: skip
-    """Goal sets predicted from the instruction: greedy first, then up to ``attempts - 1``
-    samples at ``temperature`` (seeds ``seed + i``) while no valid set has been parsed."""
-    node = run.root()
-    prompt = prompts.build(run.fewshot, "goals", run.objects, run.relations_text(node), run.problem.instruction or "")
-    for i in range(max(1, attempts)):
-        gen = run.llm.generate(prompt, max_tokens=max_tokens, stop=["\n"], temperature=0.0 if i == 0 else temperature,
-                               seed=run.seed + i)  # fmt: skip
-        if gen is None:
-            return []
-        if texts is not None:
-            texts.append(gen.text[:300])
-        parsed = run.vocab.parse_goal_sets("[" + gen.text)
-        for r in parsed.rejections:
-            run.llm.reject(r, f"goal prediction {i + 1}")
-        if parsed.items:
-            return parsed.items
-    return []
 
 
 def goal_holds(run: Run, node: Node, goals: list[frozenset]) -> frozenset | None:
@@ -95,12 +75,10 @@ def _propose(run: Run, node: Node, top_k: int, proposal: str, normalize: str, te
         return [(s, 1.0 / (rank + 1)) for rank, s in enumerate(out[:top_k])]
     executed = run.executed_text(node)
     texts = prompts.next_options(executed, [run.vocab.surface(s.skill, s.args) for s in applicable], done=False)
-    prompt = prompts.build(run.fewshot, "plan", run.objects, run.relations_text(node), run.problem.instruction or "",
-                           goals=goals_text, executed=executed)  # fmt: skip
-    result = run.llm.score(prompt, texts)
-    if result is None:
+    values = run.option_values("plan", node, texts, normalize, goals=goals_text, executed=executed)
+    if not any(math.isfinite(v) for v in values):
         return []
-    p = softmax(option_logprobs(result, texts, normalize))
+    p = softmax(values)
     order = sorted(range(len(applicable)), key=lambda i: -p[i])[:top_k]
     return [(applicable[i], p[i]) for i in order]
 
@@ -125,10 +103,11 @@ def text2motion(
     proposal: str = "score",
     normalize: str = "mean",
     temperature: float = 0.0,
-    goal_attempts: int = 3,
+    goal_beam: int = 2,
     goals: str | list | None = None,
     feasibility: Callable | None = None,
     examples=None,
+    adapter: str | bool | None = None,
 ) -> Plan:
     """Text2Motion's integrated search (see the module docstring).
 
@@ -143,19 +122,18 @@ def text2motion(
     """
     if proposal not in ("score", "generate"):
         raise TampError(f"text2motion proposal must be 'score' or 'generate', not {proposal!r}")
-    if normalize not in ("mean", "sum"):
-        raise TampError(f"normalize must be 'mean' or 'sum', not {normalize!r}")
-    run = Run(problem, "text2motion", backend, seed, time_limit, examples)
+    check_normalize(normalize)
+    run = Run(problem, "text2motion", backend, seed, time_limit, examples, adapter=adapter)
     top_k, beam = max(1, int(top_k)), max(1, int(beam))
-    goal_texts: list[str] = []
     if goals is not None:
         parsed = run.vocab.parse_goal_sets(goals if isinstance(goals, str) else repr([list(g) for g in goals]))
         for r in parsed.rejections:
             run.llm.reject(r, "given goals")
-        goals = parsed.items
+        goals, decoding = parsed.items, "given"
     else:
-        goals = predict_goals(run, goal_attempts, texts=goal_texts)
-    extra = {"goal_texts": goal_texts, "predicted_goals": [sorted(run.vocab.atom_surface(a) for a in g) for g in goals],
+        goals, decoding = predict_goal_sets(run, normalize=normalize, beam=goal_beam, top=top_k).sets, "structured"
+    extra = {"goal_decoding": decoding, "normalize": normalize,
+             "predicted_goals": [sorted(run.vocab.atom_surface(a) for a in g) for g in goals],
              "proposal": proposal, "top_k": top_k, "beam": beam,
              "s_geo": "verified" if feasibility is None else "learned"}  # fmt: skip
     if not goals:

@@ -1,0 +1,157 @@
+"""Structured decoding: goal sets chosen only from the domain's grounded vocabulary.
+
+Instead of free generation (whose output must be parsed and may name unknown objects,
+wrong arities or types), a goal set is decoded one atom at a time: at each position the
+backend scores every grounded atom not chosen yet, plus closing the set, as the
+continuation of the prompt, in one batched ``score`` call. Only well-formed atoms can be
+chosen, so goal prediction can never be rejected for syntax, arity, objects or types.
+
+The search is a small beam over partial sets (``beam`` hypotheses, each extended by its
+best options); finished sets are ranked by their total score and returned best first, so
+the caller gets several alternative goal sets, as Text2Motion's goal prediction does.
+
+Option scores (``normalize``):
+
+- ``sum``: the option's summed token log-probability;
+- ``mean``: its per-token mean (length-normalised);
+- ``pmi``: ``log p(option | prompt) - log p(option | content-free prompt)``, the pointwise
+  mutual information between option and instruction (Holtzman et al. 2021, surface-form
+  competition): the content-free prompt is the same prompt with the instruction left
+  empty, so what an option gains is what the instruction adds.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Callable
+
+from tamp.llmplan.parsing import GroundAtom
+
+NORMALIZATIONS = ("mean", "sum", "pmi")
+
+
+def check_normalize(normalize: str) -> str:
+    from tamp.errors import TampError
+
+    if normalize not in NORMALIZATIONS:
+        raise TampError(f"normalize must be one of {', '.join(NORMALIZATIONS)}, not {normalize!r}")
+    return normalize
+
+
+def option_values(account, prompt: str, options: list[str], normalize: str, null_prompt: str | None = None) -> list[float]:
+    """One value per option (higher is better) under ``normalize``; ``-inf`` where the
+    backend gave none. ``pmi`` needs ``null_prompt``: the content-free variant of ``prompt``."""
+    result = account.score(prompt, options)
+    if result is None:
+        return [-math.inf] * len(options)
+    key = "mean_logprob" if normalize == "mean" else "logprob"
+    values = _by_option(result, options, key)
+    if normalize != "pmi" or null_prompt is None:
+        return values
+    base = account.score(null_prompt, options)
+    if base is None:
+        return values
+    return [v - b if math.isfinite(v) and math.isfinite(b) else v for v, b in zip(values, _by_option(base, options, "logprob"))]
+
+
+def _by_option(result, options: list[str], key: str) -> list[float]:
+    by_text = {}
+    for s in result.scores:
+        by_text.setdefault(s.option, s)
+    out = []
+    for i, opt in enumerate(options):
+        s = by_text.get(opt) or (result.scores[i] if i < len(result.scores) else None)
+        v = None if s is None else getattr(s, key)
+        out.append(float(v) if v is not None and math.isfinite(float(v)) else -math.inf)
+    return out
+
+
+@dataclass(order=True)
+class _Hypothesis:
+    score: float
+    atoms: tuple[GroundAtom, ...] = field(compare=False)
+
+
+def _quoted(atom_text: str) -> str:
+    return repr(atom_text)
+
+
+@dataclass
+class GoalDecoding:
+    """The decoded goal sets, best first, with what the decoder did."""
+
+    sets: list[frozenset]
+    scores: list[float]
+    calls: int
+
+
+def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: list[GroundAtom], surface,
+                     normalize: str = "mean", beam: int = 2, max_atoms: int = 6, top: int = 3,
+                     consistent: Callable[[tuple], bool] | None = None) -> GoalDecoding:  # fmt: skip
+    """Goal sets over ``vocabulary`` (ground atoms; ``surface(atom)`` is how the prompt writes
+    one), decoded after ``prompt``, which ends where the goal list opens (``...: [``).
+    ``consistent(atoms)``: whether a set of atoms can hold together (options that would make
+    the set impossible are never offered)."""
+    texts = {a: _quoted(surface(a)) for a in vocabulary}
+    live = [_Hypothesis(0.0, ())]
+    finished: list[_Hypothesis] = []
+    calls = 0
+    for depth in range(max_atoms + 1):
+        grown: list[_Hypothesis] = []
+        for hyp in live:
+            chosen = set(hyp.atoms)
+            written = "[" + ", ".join(texts[a] for a in hyp.atoms)
+            rest = [a for a in vocabulary if a not in chosen] if depth < max_atoms else []
+            if consistent is not None:
+                rest = [a for a in rest if consistent((*hyp.atoms, a))]
+            sep = ", " if hyp.atoms else ""
+            options = [sep + texts[a] for a in rest]
+            closing = hyp.atoms and True
+            if closing:
+                options.append("]")
+            if not options:
+                continue
+            values = option_values(account, prompt + written, options, normalize,
+                                   None if null_prompt is None else null_prompt + written)  # fmt: skip
+            calls += 1
+            ranked = sorted(range(len(options)), key=lambda i: -values[i])[: max(1, beam)]
+            for i in ranked:
+                if not math.isfinite(values[i]):
+                    continue
+                if closing and i == len(options) - 1:
+                    finished.append(_Hypothesis(hyp.score + values[i], hyp.atoms))
+                else:
+                    grown.append(_Hypothesis(hyp.score + values[i], (*hyp.atoms, rest[i])))
+        # keep the best partial sets; identical sets reached in another order are one hypothesis
+        unique: dict[frozenset, _Hypothesis] = {}
+        for h in sorted(grown, reverse=True):
+            unique.setdefault(frozenset(h.atoms), h)
+        live = list(unique.values())[: max(1, beam)]
+        best_done = max((h.score for h in finished), default=-math.inf)
+        if not live or (len(finished) >= top and all(h.score < best_done for h in live) and normalize == "sum"):
+            break  # summed log-probabilities only fall: no live hypothesis can still win
+    out: dict[frozenset, float] = {}
+    for h in sorted(finished, reverse=True):
+        out.setdefault(frozenset(h.atoms), h.score)
+    sets = list(out)[:top]
+    return GoalDecoding(sets, [out[s] for s in sets], calls)
+
+
+def predict_goal_sets(run, normalize: str = "pmi", beam: int = 2, top: int = 3, max_atoms: int = 6) -> GoalDecoding:
+    """Goal sets for ``run``'s instruction, structured-decoded over its ground task's facts.
+
+    Only sets that some reachable state satisfies are decoded (when the state space is
+    small enough to enumerate, see :mod:`tamp.search.statespace`). The formal goal is
+    never read."""
+    from tamp.search.statespace import reachable_states
+
+    task = run.symbolic.task
+    prompt, null = run.prompt_pair("goals", run.root(), normalize)
+    space = reachable_states(task)
+    consistent = None
+    if space is not None:
+        index = task.fact_index
+        consistent = lambda atoms: space.satisfiable([index[a] for a in atoms])  # noqa: E731
+    return decode_goal_sets(run.llm, prompt, null, list(task.facts), run.vocab.atom_surface, normalize=normalize,
+                            beam=beam, max_atoms=max_atoms, top=top, consistent=consistent)  # fmt: skip

@@ -1,0 +1,62 @@
+"""LLM+P (Liu et al. 2023): the language model translates the instruction into goal sets,
+the project's breadth-first search with geometric verification plans to them.
+
+1. **Goal translation.** Goal sets are structured-decoded over the ground task's facts
+   (:mod:`tamp.llmplan.decoding`): only well-formed atoms over known objects, in sets some
+   reachable state satisfies, best first.
+2. **Planning.** For each predicted set in order, BFS over skills to a state where the set
+   holds, each candidate plan verified geometrically (:func:`tamp.verify.planner.plan_with_geometry`);
+   a set that cannot be planned (unreachable, or no candidate verifies) passes to the next.
+3. **The check.** The plan is returned as solved only when it also reaches the problem's
+   formal goal (``tamp.validate``); the planner itself never reads that goal.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from tamp.llm.base import LanguageModel
+from tamp.model import Problem
+from tamp.model.formulas import And, Atom
+from tamp.plan import Plan
+from tamp.planning import PLANNERS, register_planner
+from tamp.llmplan.common import Run
+from tamp.llmplan.decoding import check_normalize, predict_goal_sets
+
+
+@register_planner("llmp")
+def llmp(
+    problem: Problem,
+    backend: str | LanguageModel = "local",
+    seed: int | None = 0,
+    time_limit: float | None = 120.0,
+    normalize: str = "pmi",
+    beam: int = 2,
+    top_k: int = 3,
+    examples=None,
+    adapter: str | bool | None = None,
+) -> Plan:
+    """LLM+P: predicted goal sets (``top_k`` of them, ``beam`` wide), planned by BFS with
+    geometric verification (see the module docstring)."""
+    check_normalize(normalize)
+    run = Run(problem, "llmp", backend, seed, time_limit, examples, adapter=adapter)
+    decoded = predict_goal_sets(run, normalize=normalize, beam=beam, top=top_k)
+    predicted = [sorted(run.vocab.atom_surface(a) for a in g) for g in decoded.sets]
+    extra = {"predicted_goals": predicted, "goal_scores": [round(s, 3) for s in decoded.scores],
+             "normalize": normalize, "decoding": "structured"}  # fmt: skip
+    why = "no goal set was decoded" + (f" ({run.llm.errors[-1]})" if run.llm.errors else "")
+    for i, goal in enumerate(decoded.sets):
+        remaining = None if time_limit is None else float(time_limit) - run.elapsed()
+        if remaining is not None and remaining <= 0:
+            why = f"time limit of {time_limit:g} s reached after {i} of {len(decoded.sets)} predicted goal sets"
+            break
+        # the remaining sets share what is left: a wrong set cannot use up the whole budget
+        share = None if remaining is None else remaining / (len(decoded.sets) - i)
+        target = replace(problem, goal=And(tuple(Atom(a[0], tuple(a[1:])) for a in sorted(goal))))
+        found = PLANNERS.get("bfs")(target, time_limit=share, seed=run.seed)
+        extra.setdefault("attempts", []).append({"goal": predicted[i], "status": found.status, "reason": found.reason})
+        if found.solved:
+            extra["chosen_goal"] = predicted[i]
+            return run.finish(found.steps, "", extra, verified=found)
+        why = f"no predicted goal set could be planned (the last: {found.reason})"
+    return run.finish([], why, extra)

@@ -1,0 +1,115 @@
+"""Structured decoding and option normalisation, with the real local model (SmolLM2-135M)."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+
+import tamp
+from tamp.llmplan.common import Run
+from tamp.llmplan.decoding import decode_goal_sets, option_values, predict_goal_sets
+from tamp.search.statespace import reachable_states
+
+ROOT = Path(__file__).resolve().parents[2]
+TABLEENV = ROOT / "domains" / "tableenv"
+BLOCKS = ROOT / "domains" / "blocks"
+
+
+def load(folder: Path, name: str, seed: int = 0):
+    return tamp.load_problem(folder / "problems" / name, tamp.load_domain(folder / "domain.pddl"), seed=seed)
+
+
+@pytest.fixture(scope="module")
+def model():
+    from tamp.llm.factory import make_backend
+
+    return make_backend("local", dtype="float32", adapter="none")
+
+
+def _python_bfs(task) -> set[int]:
+    """Every reachable state by a plain set-based search: the oracle for the vectorised one."""
+    seen, frontier = {task.init}, [task.init]
+    while frontier:
+        nxt = []
+        for state in frontier:
+            for _, succ in task.successors(state):
+                if succ not in seen:
+                    seen.add(succ)
+                    nxt.append(succ)
+        frontier = nxt
+    return seen
+
+
+@pytest.mark.parametrize("folder,name", [(BLOCKS, "stack4.pddl"), (TABLEENV, "task2-table-then-under.pddl")])
+def test_reachable_states_match_a_plain_search(folder, name):
+    task = tamp.ground(load(folder, name))
+    space = reachable_states(task)
+    oracle = _python_bfs(task)
+    assert space is not None and len(space) == len(oracle)
+    for fact in range(task.num_facts):  # a fact is satisfiable iff some oracle state holds it
+        assert space.satisfiable([fact]) == any(s >> fact & 1 for s in oracle)
+    assert space.count([]) == len(oracle)
+    assert reachable_states(task, max_states=len(oracle) - 1) is None
+
+
+def test_impossible_pairs_are_unsatisfiable():
+    task = tamp.ground(load(TABLEENV, "task1-all-on-rack.pddl"))
+    space = reachable_states(task)
+    index = task.fact_index
+    assert not space.satisfiable([index[("on", "red", "rack")], index[("on", "red", "table")]])
+    assert not space.satisfiable([index[("inhand", "red")], index[("handempty",)]])
+    assert space.satisfiable([index[("on", "red", "rack")], index[("on", "blue", "rack")]])
+
+
+def test_pmi_is_the_log_probability_ratio(model):
+    from tamp.llmplan.common import LLMAccount
+
+    account = LLMAccount(model)
+    prompt, null = "Put the red box on the rack.\nGoal: ", "\nGoal: "
+    options = ["on(red, rack)", "on(blue, table)", "done"]
+    given = model.score(prompt, options).scores
+    base = model.score(null, options).scores
+    pmi = option_values(account, prompt, options, "pmi", null)
+    mean = option_values(account, prompt, options, "mean")
+    total = option_values(account, prompt, options, "sum")
+    for i in range(len(options)):
+        assert pmi[i] == pytest.approx(given[i].logprob - base[i].logprob, abs=1e-4)
+        assert mean[i] == pytest.approx(given[i].mean_logprob, abs=1e-4)
+        assert total[i] == pytest.approx(given[i].logprob, abs=1e-4)
+    assert pmi[0] > pmi[1]  # the instruction raises the atom it names
+
+
+@pytest.mark.parametrize("normalize", ["mean", "sum", "pmi"])
+def test_decoded_goal_sets_are_well_formed_and_consistent(model, normalize):
+    problem = load(TABLEENV, "task5-two-to-rack.pddl")
+    run = Run(problem, "test", model, 0, None)
+    decoded = predict_goal_sets(run, normalize=normalize, beam=2, top=3, max_atoms=3)
+    task = run.symbolic.task
+    space = reachable_states(task)
+    assert decoded.sets and decoded.calls >= 2
+    assert decoded.scores == sorted(decoded.scores, reverse=True)
+    for goal in decoded.sets:
+        assert 1 <= len(goal) <= 3
+        assert all(atom in task.fact_index for atom in goal)  # only grounded facts
+        assert space.satisfiable([task.fact_index[a] for a in goal])
+        for atom in goal:  # what the prompt shows parses back to the same atom
+            assert run.vocab.parse_atom(run.vocab.atom_surface(atom)) == atom
+    assert run.llm.rejected == 0
+
+
+def test_decoding_follows_the_model_and_respects_consistency(model):
+    """With a vocabulary of two contradictory atoms, the model's favourite comes first and
+    the other can never join it."""
+    from tamp.llmplan.common import LLMAccount
+
+    atoms = [("on", "red", "rack"), ("on", "red", "table")]
+    prompt = "The red box must end on the rack. Goal predicate set: ["
+    decoded = decode_goal_sets(LLMAccount(model), prompt, None, atoms, lambda a: f"{a[0]}({', '.join(a[1:])})",
+                               normalize="sum", beam=2, top=2, consistent=lambda s: len(s) < 2)  # fmt: skip
+    assert all(len(s) == 1 for s in decoded.sets)
+    values = option_values(LLMAccount(model), prompt + "[", ["'on(red, rack)'", "'on(red, table)'"], "sum")
+    best = atoms[0] if values[0] >= values[1] else atoms[1]
+    assert decoded.sets[0] == frozenset([best])
+    assert all(math.isfinite(s) for s in decoded.scores)
