@@ -14,7 +14,7 @@ from pathlib import Path
 from tamp.errors import TampError
 from tamp.lang.loader import load_domain, load_problem, read_source
 from tamp.model import Domain
-from tamp.plan import parse_plan
+from tamp.plan import Plan, parse_plan
 from tamp.planning import PLANNERS, plan
 from tamp.search.heuristics import HEURISTICS
 from tamp.validate import validate
@@ -156,7 +156,7 @@ def _plan(args) -> int:
     return EXIT_OK
 
 
-def _summary(result) -> str:
+def _summary(result: Plan) -> str:
     """``; planner P: STATUS, <work>, search S s, geometry G s, LLM L s`` (the parts that ran)."""
     stats = result.stats
     llm = stats.get("llm")
