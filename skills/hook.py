@@ -24,6 +24,7 @@ from tamp.geometry.transforms import Pose, rpy_to_quat
 HOVER = 0.08  # how high the hook travels above the table before it is lowered (m)
 GAP = 0.01  # clearance between the hook head and the box before the slide (m)
 REACH = 0.55  # where a pulled box ends, as a planar distance from the robot base (m)
+SWEEP_STEP = 0.01  # the slid box is checked against the scene at least this often on its way (m)
 
 
 def head_geometry(shape: Compound) -> tuple[float, float, float]:
@@ -93,6 +94,9 @@ class _Slide(SkillImplementation):
         blocked = [b for b in ctx.use(after).body_contacts(box) if b not in (TABLE, hook)]
         if blocked:
             return StepOutcome(False, f"{box} would end in collision with {blocked[0]}")
+        hit = _sweep_hit(ctx, scene, box, hook, delta)
+        if hit is not None:
+            return StepOutcome(False, f"{box} would hit {hit} on its way")
         to_tcp = scene.held.hand_to_object.inverse().matrix()
         slide_start = hook_start.matrix() @ to_tcp
         slide_end = slide_start.copy()
@@ -110,6 +114,20 @@ class _Slide(SkillImplementation):
             return planned
         segments, q = planned
         return StepOutcome(True, scene=follow_hand(ctx, after, q), segments=segments, params=params)
+
+
+def _sweep_hit(ctx, scene: Scene, box: str, hook: str, delta: np.ndarray) -> str | None:
+    """A body the slid box runs into between its start and end (the slide leg leaves the
+    box out of the collision world, and a rack leg can stand in its way), or None."""
+    pose = scene.body(box).pose
+    n = max(1, int(np.ceil(float(np.linalg.norm(delta)) / SWEEP_STEP)))
+    for k in range(1, n):
+        x, y, z = pose.position
+        moved = Pose((x + delta[0] * k / n, y + delta[1] * k / n, z), pose.quat)
+        hits = [b for b in ctx.use(scene.with_pose(box, moved)).body_contacts(box) if b not in (TABLE, hook)]
+        if hits:
+            return hits[0]
+    return None
 
 
 def _without(scene: Scene, name: str) -> Scene:

@@ -29,6 +29,7 @@ from tamp.geometry.collision import PYBULLET_MARGIN, CollisionWorld
 from tamp.geometry.motion import plan_motion
 from tamp.geometry.robot import RobotModel
 from tamp.geometry.scene import Scene
+from tamp.geometry.transforms import Pose
 from tamp.verify.replay import scene_from_data
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -160,6 +161,46 @@ def test_tableenv_trajectories_are_free_between_waypoints(tableenv_plans, task):
                 if contact is not None:
                     bad.append(f"seed {seed} {step['step']} {segment['kind']}: {contact}")
     assert not bad, "\n".join(bad)
+
+
+def test_slid_boxes_hit_nothing_on_their_way(tableenv_plans):
+    """A pulled or pushed box moves with the hook (its xy follows the tcp's from the slide's
+    start): at every waypoint it touches nothing but the table and the hook."""
+    checked, bad = 0, []
+    world = robot = None
+    for (task, seed), plan in tableenv_plans.items():
+        if not plan.solved:
+            continue
+        geometry = plan.geometry
+        for step in geometry["steps"]:
+            for segment in step["segments"]:
+                box = segment["pushed"]
+                if box is None:
+                    continue
+                scene = scene_from_data(step["scene"], geometry["robot"])
+                if world is None:
+                    robot = RobotModel.load(scene.robot.urdf, scene.robot.base)
+                    world = CollisionWorld(robot, scene)
+                path = np.array(segment["waypoints"])
+                start = scene.body(box).pose
+                for q in path:
+                    shift = robot.tcp(q)[:2, 3] - robot.tcp(path[0])[:2, 3]
+                    x, y, z = start.position
+                    moved = scene.with_pose(box, Pose((x + shift[0], y + shift[1], z), start.quat))
+                    world.set_scene(moved.with_q(q))
+                    hits = [b for b in world.body_contacts(box) if b not in ("table", segment["held"])]
+                    if hits:
+                        bad.append(f"{task} seed {seed} {step['step']}: {box} with {hits[0]}")
+                        break
+                checked += 1
+                slid, slid_scene, slid_start = box, scene, start
+    assert checked >= 20  # task 2 pushes and task 4 pulls, on every seed
+    assert not bad, "\n".join(bad)
+    # The check can fail: the last box, moved onto a leg of the rack (TableEnv's leg at (0.1, 0.19)).
+    rack = slid_scene.body("rack").pose.position
+    on_leg = Pose((rack[0] + 0.1, rack[1] + 0.19, slid_start.position[2]), slid_start.quat)
+    world.set_scene(slid_scene.with_pose(slid, on_leg))
+    assert "rack" in world.body_contacts(slid)
 
 
 # ---------------------------------------------------------------------- search effort
