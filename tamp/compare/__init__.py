@@ -1,8 +1,11 @@
 """Compare planners on problems and seeds: ``tamp compare PROBLEM... --planners bfs,saycan --seeds 5``.
 
 :func:`tamp.compare.runner.run_all` runs the (problem, planner, seed) jobs in worker
-processes and scores each run from the plan's final scene; :mod:`tamp.compare.report`
-aggregates them into a table, ``results.csv``, ``results.md`` and ``results.png``.
+processes and scores each run itself (``tamp.validate`` against the formal goal, verified
+geometry for scenes); :mod:`tamp.compare.report` aggregates them into a table,
+``results.csv``, ``results.md`` and ``results.png``;
+:mod:`tamp.compare.suite` reads instruction suites (``tamp compare --suite FILE``), whose
+runs are also summarised per instruction family.
 """
 
 
@@ -14,7 +17,13 @@ from typing import Any
 # Loaded on first use: the ``tamp`` command imports tamp.compare.cli on every run, and the
 # runner's multiprocessing imports would slow down a plain ``tamp plan``.
 _LAZY = {
+    "Family": "tamp.compare.suite",
     "Job": "tamp.compare.runner",
+    "Verdict": "tamp.compare.runner",
+    "judge": "tamp.compare.runner",
+    "read_suite": "tamp.compare.suite",
+    "suite_jobs": "tamp.compare.suite",
+    "summarize_families": "tamp.compare.report",
     "jobs_for": "tamp.compare.runner",
     "run_all": "tamp.compare.runner",
     "run_job": "tamp.compare.runner",

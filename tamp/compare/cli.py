@@ -1,11 +1,15 @@
-"""``tamp compare PROBLEM... --planners bfs,saycan,text2motion,hierarchical --seeds N [--workers W]
-[--out DIR] [--time-limit S] [--domain DOMAIN]``.
+"""``tamp compare (PROBLEM... | --suite FILE) --planners bfs,saycan,text2motion,hierarchical --seeds N
+[--workers W] [--out DIR] [--time-limit S] [--domain DOMAIN]``.
 
 Runs every planner on every problem with seeds 0..N-1 in W worker processes (a progress line
 on stderr when it is a terminal), prints the table per planner x problem, and writes
 ``results.csv`` (one row per run), ``results.md`` and ``results.png`` into ``--out`` (default ``compare-out/``). A
 planner's failure (unknown planner, crash) is a failed run with its message. Exit 0 when
 the runs completed, whatever their success; 2 on bad input.
+
+``--suite FILE`` runs an instruction suite (:mod:`tamp.compare.suite`) instead: each row's
+scene with its instruction and formal goal; it prints success per planner x instruction
+family and also writes ``families.csv``. A bad row is bad input (``FILE:LINE:COL``).
 """
 
 from __future__ import annotations
@@ -19,7 +23,8 @@ DEFAULT_PLANNERS = "bfs,saycan,text2motion,hierarchical"
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("problems", nargs="+", metavar="PROBLEM", help="problem files (domain.pddl beside them or one folder up)")
+    p.add_argument("problems", nargs="*", metavar="PROBLEM", help="problem files (domain.pddl beside them or one folder up)")
+    p.add_argument("--suite", metavar="FILE", help="an instruction suite (TSV: id, family, scene, instruction, goal) instead of problems")
     p.add_argument("--planners", default=DEFAULT_PLANNERS, help=f"comma-separated planner names (default {DEFAULT_PLANNERS})")
     p.add_argument("--seeds", type=int, default=3, metavar="N", help="seeds 0..N-1 per problem and planner (default 3)")
     p.add_argument("--workers", type=int, default=1, metavar="W", help="worker processes (default 1)")
@@ -58,6 +63,10 @@ def command(args) -> int:
         return _error("--time-limit must be positive")
     if args.domain is not None and not Path(args.domain).is_file():
         return _error(f"{args.domain}: no such domain file")
+    if bool(args.problems) == bool(args.suite):
+        return _error("give problem files or --suite FILE (one of the two)")
+    if args.suite:
+        return _suite(args, planners)
     domains = {}
     for path in args.problems:
         if not Path(path).is_file():
@@ -81,6 +90,34 @@ def command(args) -> int:
         for message in s["messages"]:
             print(f"{s['planner']} on {s['problem']}: {message}")
     print(f"wrote {paths['csv']}, {paths['md']}, {paths['png']}")
+    return EXIT_OK
+
+
+def _suite(args, planners: list[str]) -> int:
+    import tamp
+    from tamp.compare.report import family_table, summarize_families, write_all
+    from tamp.compare.runner import run_all
+    from tamp.compare.suite import check_suite, read_suite, suite_jobs
+    from tamp.progress import shown
+
+    if not Path(args.suite).is_file():
+        return _error(f"{args.suite}: no such suite file")
+    try:  # every row checked before any run: a bad goal is bad input, not N failed runs
+        suite = read_suite(args.suite)
+        check_suite(suite, args.domain, seed=0)
+    except tamp.TampError as err:
+        print(err.render(), file=sys.stderr)
+        return EXIT_INPUT
+    jobs = suite_jobs(suite, planners, list(range(args.seeds)), args.time_limit, args.domain)
+    with shown("compare runs", total=len(jobs), delay=0.0):
+        rows = run_all(jobs, args.workers)
+    _, paths = write_all(rows, args.out)
+    print(family_table(summarize_families(rows)))
+    errors = sorted({(r["planner"], r["error"]) for r in rows if r["error"]})
+    for planner, message in errors:
+        print(f"{planner}: {message}")
+    print(f"{len(suite.rows)} instructions x {len(planners)} planners x {args.seeds} seeds; per instruction in {paths['md']}")
+    print(f"wrote {paths['csv']}, {paths['families']}, {paths['md']}, {paths['png']}")
     return EXIT_OK
 
 

@@ -1,12 +1,18 @@
-"""Aggregate compare runs: a table per planner x problem, results.csv / results.md / results.png."""
+"""Aggregate compare runs: a table per planner x problem, results.csv / results.md / results.png.
+
+Suite runs (``tamp compare --suite``) also get a table per planner x instruction family
+(:func:`summarize_families`), ``families.csv``, and a chart per family instead of per task.
+"""
 
 from __future__ import annotations
 
 import csv
 import statistics
+from collections import Counter
+from dataclasses import asdict, dataclass
 from pathlib import Path
 
-from tamp.compare.runner import FIELDS
+from tamp.compare.runner import FIELDS, Verdict
 
 COLUMNS = ("planner", "problem", "runs", "success", "subgoals", "length", "time_s", "llm_calls", "geo_checks", "errors")
 HEADERS = {
@@ -59,6 +65,60 @@ def summarize(rows: list[dict]) -> list[dict]:
     return out
 
 
+ALL = "all"  # the family row over every instruction
+FAMILY_COLUMNS = ("planner", "family", "instructions", "runs", "success", "subgoals", "length", "time_s", "errors", "failures")
+FAMILY_HEADERS = {**HEADERS, "family": "family", "instructions": "instructions", "failures": "failures"}
+
+
+@dataclass
+class FamilySummary:
+    """Success of one planner on one instruction family (``family == "all"``: every row)."""
+
+    planner: str
+    family: str
+    instructions: int
+    runs: int
+    success: float  # the mean over runs: each (instruction, seed) run counts once
+    subgoals: float
+    length: float | None  # mean over successful runs
+    time_s: float
+    errors: int
+    failures: str  # failed runs by verdict, e.g. "goal-missed 3, unverified 1"
+
+
+def _family_order(families) -> list[str]:
+    from tamp.compare.suite import Family
+
+    known = [f.value for f in Family]
+    return sorted(dict.fromkeys(families), key=lambda f: (known.index(f) if f in known else len(known), f))
+
+
+def summarize_families(rows: list[dict]) -> list[FamilySummary]:
+    """Per planner (first-seen order): one entry per family (SayCan's order), then ``all``."""
+    out = []
+    for planner in dict.fromkeys(r["planner"] for r in rows):
+        mine = [r for r in rows if r["planner"] == planner and r.get("family")]
+        groups = {f: [r for r in mine if r["family"] == f] for f in _family_order(r["family"] for r in mine)}
+        if mine:
+            groups[ALL] = mine
+        for family, runs in groups.items():
+            solved = [r for r in runs if r["success"]]
+            verdicts = Counter(r.get("verdict") or Verdict.ERROR.value for r in runs if not r["success"])
+            out.append(FamilySummary(
+                planner=planner,
+                family=family,
+                instructions=len({r["problem"] for r in runs}),
+                runs=len(runs),
+                success=sum(bool(r["success"]) for r in runs) / len(runs),
+                subgoals=sum(float(r["subgoals"]) for r in runs) / len(runs),
+                length=_mean(int(r["length"]) for r in solved),
+                time_s=statistics.median(float(r["seconds"]) for r in runs),
+                errors=len([r for r in runs if r["error"]]),
+                failures=", ".join(f"{v} {n}" for v, n in sorted(verdicts.items(), key=lambda kv: (-kv[1], kv[0]))) or "-",
+            ))  # fmt: skip
+    return out
+
+
 def _fmt(key: str, value) -> str:
     if value is None:
         return "-"
@@ -75,26 +135,49 @@ def _fmt(key: str, value) -> str:
 
 def table(summary: list[dict]) -> str:
     """A plain-text table (the one printed on stdout)."""
-    cells = [[HEADERS[c] for c in COLUMNS]] + [[_fmt(c, s[c]) for c in COLUMNS] for s in summary]
-    widths = [max(len(row[i]) for row in cells) for i in range(len(COLUMNS))]
+    return _text_table([[HEADERS[c] for c in COLUMNS]] + [[_fmt(c, s[c]) for c in COLUMNS] for s in summary])
+
+
+def family_table(families: list[FamilySummary]) -> str:
+    """The plain-text table per planner x family (printed for a suite)."""
+    rows = [asdict(f) for f in families]
+    cells = [[FAMILY_HEADERS[c] for c in FAMILY_COLUMNS]] + [[_fmt(c, r[c]) for c in FAMILY_COLUMNS] for r in rows]
+    return _text_table(cells, left=(0, 1, len(FAMILY_COLUMNS) - 1))
+
+
+def _text_table(cells: list[list[str]], left: tuple[int, ...] = (0, 1)) -> str:
+    widths = [max(len(row[i]) for row in cells) for i in range(len(cells[0]))]
     lines = []
     for n, row in enumerate(cells):
-        lines.append("  ".join(v.ljust(w) if i < 2 else v.rjust(w) for i, (v, w) in enumerate(zip(row, widths))))
+        lines.append("  ".join(v.ljust(w) if i in left else v.rjust(w) for i, (v, w) in enumerate(zip(row, widths))).rstrip())
         if n == 0:
             lines.append("  ".join("-" * w for w in widths))
     return "\n".join(lines)
 
 
-def markdown(summary: list[dict], rows: list[dict]) -> str:
-    lines = ["| " + " | ".join(HEADERS[c] for c in COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
+def family_markdown(families: list[FamilySummary]) -> str:
+    lines = ["| " + " | ".join(FAMILY_HEADERS[c] for c in FAMILY_COLUMNS) + " |", "|" + "---|" * len(FAMILY_COLUMNS)]
+    for f in families:
+        row = asdict(f)
+        lines.append("| " + " | ".join(_fmt(c, row[c]) for c in FAMILY_COLUMNS) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def markdown(summary: list[dict], rows: list[dict], families: list[FamilySummary] | None = None) -> str:
+    lines = []
+    if families:
+        lines += ["## Success per instruction family", "", family_markdown(families).rstrip(), "",
+                  "## Success per instruction", ""]  # fmt: skip
+    lines += ["| " + " | ".join(HEADERS[c] for c in COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
     for s in summary:
         lines.append("| " + " | ".join(_fmt(c, s[c]) for c in COLUMNS) + " |")
     messages = [(s["planner"], s["problem"], m) for s in summary for m in s["messages"]]
     if messages:
         lines += ["", "Errors:", ""]
         lines += [f"- {planner} on {problem}: {m}" for planner, problem, m in messages]
-    lines += ["", f"{len(rows)} runs. Success: the goal holds (by the predicate classifiers) in the verified plan's "
-              "final scene, or in the simulated final state for problems without a scene."]  # fmt: skip
+    lines += ["", f"{len(rows)} runs. Success: the planner says solved, `tamp validate` accepts the steps against "
+              "the formal goal and, for a problem with a scene, the plan carries geometry verified for these steps "
+              "and the goal holds (by the predicate classifiers) in its final scene."]  # fmt: skip
     return "\n".join(lines) + "\n"
 
 
@@ -106,16 +189,25 @@ def write_csv(rows: list[dict], path: Path) -> None:
             writer.writerow({k: row.get(k, "") for k in FIELDS})
 
 
-def write_png(summary: list[dict], path: Path) -> None:
-    """Grouped bars: success rate per task (groups) and planner (bars), as Text2Motion's Fig. 4."""
+def write_families_csv(families: list[FamilySummary], path: Path) -> None:
+    with open(path, "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(FAMILY_COLUMNS))
+        writer.writeheader()
+        for family in families:
+            writer.writerow(asdict(family))
+
+
+def write_png(summary: list[dict], path: Path, key: str = "problem") -> None:
+    """Grouped bars: success rate per task (groups; ``key="family"``: per family) and planner
+    (bars), as Text2Motion's Fig. 4."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    problems = list(dict.fromkeys(s["problem"] for s in summary))
+    problems = list(dict.fromkeys(s[key] for s in summary))
     planners = list(dict.fromkeys(s["planner"] for s in summary))
-    rate = {(s["planner"], s["problem"]): s["success"] for s in summary}
+    rate = {(s["planner"], s[key]): s["success"] for s in summary}
     width = 0.8 / max(len(planners), 1)
     fig, ax = plt.subplots(figsize=(max(4.0, 1.3 * len(problems) * max(1, len(planners)) / 2 + 2), 3.6))
     for k, planner in enumerate(planners):
@@ -134,11 +226,18 @@ def write_png(summary: list[dict], path: Path) -> None:
 
 
 def write_all(rows: list[dict], out: str | Path) -> tuple[list[dict], dict[str, Path]]:
+    """results.csv / .md / .png (and families.csv for suite runs); the per-task summary and the paths."""
     folder = Path(out)
     folder.mkdir(parents=True, exist_ok=True)
     summary = summarize(rows)
+    families = summarize_families(rows)
     paths = {"csv": folder / "results.csv", "md": folder / "results.md", "png": folder / "results.png"}
     write_csv(rows, paths["csv"])
-    paths["md"].write_text(markdown(summary, rows))
-    write_png(summary, paths["png"])
+    paths["md"].write_text(markdown(summary, rows, families))
+    if families:
+        paths["families"] = folder / "families.csv"
+        write_families_csv(families, paths["families"])
+        write_png([asdict(f) for f in families if f.family != ALL], paths["png"], key="family")
+    else:
+        write_png(summary, paths["png"])
     return summary, paths

@@ -1,14 +1,17 @@
 """Run planners on problems and seeds in worker processes, and score each run.
 
-A run loads the problem with its seed (a new geometric instance per seed), calls
-``tamp.plan(problem, planner, seed=seed, time_limit=...)`` and scores the result
-independently of the planner's own verdict:
+A run loads the problem with its seed (a new geometric instance per seed); a suite run
+(:mod:`tamp.compare.suite`) then substitutes its row's instruction and formal goal. It
+calls ``tamp.plan(problem, planner, seed=seed, time_limit=...)`` and scores the result
+itself, never trusting the planner's own ``solved`` alone (:func:`judge`, :class:`Verdict`):
 
-- ``success``: the plan is solved and the goal holds in its final state: for a problem with
-  a scene, the predicate classifiers' state of the verified plan's final scene (rebuilt from
-  ``plan.geometry["final_scene"]``); without a scene, the state ``tamp.validate`` simulates;
+- ``success``: the planner says solved, ``tamp.validate`` accepts the steps against the
+  formal goal, and, for a problem with a scene, the plan carries verified geometry for
+  exactly these steps and the goal holds in the predicate classifiers' state of its final
+  scene (rebuilt from ``plan.geometry["final_scene"]``); ``verdict`` says which check failed;
 - ``subgoals``: the fraction of the goal's top-level conjuncts that hold there (a ``forall``
-  counts each instance, a disjunctive goal its best disjunct);
+  counts each instance, a disjunctive goal its best disjunct); for a plan without verified
+  geometry, in the state ``tamp.validate`` simulates up to the first inapplicable step;
 - ``length``, ``seconds`` (wall time of the call), ``llm_calls`` (``stats["llm"]["calls"]``),
   ``llm_tokens`` (``stats["llm"]``'s ``tokens``, or prompt + completion tokens),
   ``geo_samples`` / ``geo_motion_plans`` (``stats["geometry"]``).
@@ -18,29 +21,51 @@ A planner that raises (an unknown planner, a crash) gives a failed run with ``er
 
 from __future__ import annotations
 
+import dataclasses
 import os
-import sys
 import time
 import traceback
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import asdict, dataclass
+from enum import Enum
 from itertools import product
 from pathlib import Path
-from typing import Callable
+from typing import TYPE_CHECKING, Callable
+
+if TYPE_CHECKING:
+    from tamp.model import Problem
+    from tamp.plan import Plan
 
 FIELDS = (
-    "problem", "planner", "seed", "success", "solved", "subgoals", "length", "seconds",
-    "llm_calls", "llm_tokens", "geo_samples", "geo_motion_plans", "status", "error",
+    "problem", "family", "scene", "planner", "seed", "success", "verdict", "solved", "subgoals", "length",
+    "seconds", "llm_calls", "llm_tokens", "geo_samples", "geo_motion_plans", "status", "error",
 )  # fmt: skip
+
+
+class Verdict(str, Enum):
+    """Why a run counts as a success or not (the first check that fails)."""
+
+    SUCCESS = "success"
+    ERROR = "error"  # the planner raised
+    UNSOLVED = "unsolved"  # the planner says it found no plan
+    INAPPLICABLE = "inapplicable"  # tamp.validate: a step's precondition fails
+    GOAL_MISSED = "goal-missed"  # tamp.validate: the steps run but miss the formal goal
+    UNVERIFIED = "unverified"  # a scene problem's plan without geometry verified for these steps
+    SCENE_GOAL_MISSED = "scene-goal-missed"  # the verified final scene does not satisfy the goal
 
 
 @dataclass
 class Run:
+    """One (problem or suite row, planner, seed) run; ``family`` and ``scene`` for suite rows."""
+
     problem: str
     planner: str
     seed: int
+    family: str = ""
+    scene: str = ""
     success: bool = False
+    verdict: str = ""
     solved: bool = False
     subgoals: float = 0.0
     length: int = 0
@@ -58,11 +83,20 @@ class Run:
 
 @dataclass(frozen=True)
 class Job:
+    """``goal`` / ``instruction`` (a suite row's) replace the problem's; ``label`` names the run."""
+
     problem_path: str
     domain_path: str
     planner: str
     seed: int
     time_limit: float | None
+    label: str | None = None
+    family: str = ""
+    instruction: str | None = None
+    goal: str | None = None
+
+    def name(self) -> str:
+        return self.label or problem_label(self.problem_path)
 
 
 def find_domain(problem_path: str | Path) -> Path | None:
@@ -117,11 +151,11 @@ def scene_state(problem, scene) -> frozenset:
 
 
 def final_state(problem, plan) -> frozenset:
-    """The state the plan leaves: classified from its final scene, or simulated symbolically."""
-    geometry = getattr(plan, "geometry", None)
-    if geometry and geometry.get("final_scene") is not None:
+    """The state the plan leaves: classified from its verified final scene, or simulated symbolically."""
+    if verified_geometry(plan):
         from tamp.verify.replay import scene_from_data
 
+        geometry = plan.geometry
         return scene_state(problem, scene_from_data(geometry["final_scene"], geometry["robot"]))
     if problem.initial_scene is not None and not plan.steps:
         return scene_state(problem, problem.initial_scene)
@@ -131,25 +165,66 @@ def final_state(problem, plan) -> frozenset:
     return states[-1]  # the last state reached (up to the first inapplicable step)
 
 
-def score(problem, plan) -> tuple[bool, float]:
+def verified_geometry(plan: Plan) -> bool:
+    """The plan carries replay geometry for exactly its steps (as geometric verification writes it)."""
+    geometry = getattr(plan, "geometry", None)
+    if not geometry or geometry.get("final_scene") is None:
+        return False
+    return [s.get("step") for s in geometry.get("steps", [])] == [str(s) for s in plan.steps]
+
+
+def judge(problem: Problem, plan: Plan) -> tuple[Verdict, float]:
+    """The run's verdict against ``problem.goal`` (the formal goal) and its sub-goal completion."""
+    from tamp.validate import validate
+
     holds, completion = goal_scores(problem, final_state(problem, plan))
-    if problem.initial_scene is not None and not getattr(plan, "geometry", None) and plan.steps:
-        holds = False  # a geometric problem's plan without verified geometry is not a success
-    return bool(plan.solved) and holds, completion
+    if not plan.solved:
+        return Verdict.UNSOLVED, completion
+    valid = validate(problem, plan.steps)
+    if not valid:
+        missed = valid.failed_step == len(plan.steps) + 1
+        return (Verdict.GOAL_MISSED if missed else Verdict.INAPPLICABLE), completion
+    if problem.initial_scene is not None:
+        if plan.steps and not verified_geometry(plan):
+            return Verdict.UNVERIFIED, completion
+        if not holds:
+            return Verdict.SCENE_GOAL_MISSED, completion
+    return Verdict.SUCCESS, completion
+
+
+def score(problem: Problem, plan: Plan) -> tuple[bool, float]:
+    """(success, sub-goal completion): :func:`judge`'s verdict as a flag."""
+    verdict, completion = judge(problem, plan)
+    return verdict is Verdict.SUCCESS, completion
+
+
+def job_problem(job: Job) -> Problem:
+    """The job's problem: loaded with its seed; a suite row's instruction and goal substituted."""
+    import tamp
+
+    domain = tamp.load_domain(job.domain_path)
+    problem = tamp.load_problem(job.problem_path, domain, seed=job.seed)
+    if job.goal is not None:
+        problem = dataclasses.replace(problem, goal=tamp.parse_formula(job.goal), instruction=job.instruction)
+    return problem
 
 
 # ---------------------------------------------------------------------- one run
 
 
+def _run(job: Job, **fields) -> Run:
+    scene = problem_label(job.problem_path) if job.label else ""
+    return Run(job.name(), job.planner, job.seed, family=job.family, scene=scene, **fields)
+
+
 def run_job(job: Job) -> dict:
     """One (problem, planner, seed) run in this process; never raises."""
-    run = Run(problem_label(job.problem_path), job.planner, job.seed)
+    run = _run(job)
     start = time.perf_counter()
     try:
         import tamp  # tamp.plan registers the LLM planners on first use
 
-        domain = tamp.load_domain(job.domain_path)
-        problem = tamp.load_problem(job.problem_path, domain, seed=job.seed)
+        problem = job_problem(job)
         options = {"seed": job.seed}
         if job.time_limit is not None:
             options["time_limit"] = job.time_limit
@@ -167,13 +242,13 @@ def run_job(job: Job) -> dict:
         geo = stats.get("geometry") or {}
         run.geo_samples = int(geo.get("samples", 0) or 0)
         run.geo_motion_plans = int(geo.get("motion_plans", 0) or 0)
-        run.success, run.subgoals = score(problem, plan)
-        run.subgoals = round(run.subgoals, 4)
+        verdict, completion = judge(problem, plan)
+        run.success, run.verdict, run.subgoals = verdict is Verdict.SUCCESS, verdict.value, round(completion, 4)
     except Exception as exc:  # noqa: BLE001 -- a planner failure is a failed run, never a traceback
         run.seconds = round(time.perf_counter() - start, 4)
         message = getattr(exc, "message", None) or str(exc) or type(exc).__name__
         run.error = f"{type(exc).__name__}: {message}".replace("\n", " ")
-        run.status = "error"
+        run.status = run.verdict = Verdict.ERROR.value
         if os.environ.get("TAMP_COMPARE_DEBUG"):
             traceback.print_exc()
     return run.row()
@@ -192,13 +267,20 @@ def jobs_for(problems: list[str], planners: list[str], seeds: list[int], time_li
 
 
 def run_all(jobs: list[Job], workers: int = 1, progress: Callable[[str], None] | None = None) -> list[dict]:
-    """Every job in ``workers`` processes; rows in job order. Each finished job calls
-    ``progress`` (default :func:`tamp.progress.tick`: a line on stderr under ``tamp compare``)."""
+    """Every job in ``workers`` processes (0: in this process, which sees planners registered
+    here); rows in job order. Each finished job calls ``progress`` (default
+    :func:`tamp.progress.tick`: a line on stderr under ``tamp compare``)."""
     import multiprocessing
 
     from tamp.progress import tick
 
     progress = progress or tick
+    if workers == 0:
+        rows = []
+        for job in jobs:
+            rows.append(run_job(job))
+            progress(f"{job.planner} {job.name()} seed {job.seed}")
+        return rows
     results: dict[int, dict] = {}
     context = multiprocessing.get_context("spawn")  # fresh interpreters: no forked OMPL/FCL state
     with ProcessPoolExecutor(max_workers=max(1, workers), mp_context=context) as pool:
@@ -209,11 +291,10 @@ def run_all(jobs: list[Job], workers: int = 1, progress: Callable[[str], None] |
             try:
                 results[i] = future.result()
             except BrokenProcessPool:
-                row = Run(problem_label(job.problem_path), job.planner, job.seed, status="error",
-                          error="worker process died (crash or out of memory)").row()  # fmt: skip
-                results[i] = row
+                results[i] = _run(job, status="error", verdict=Verdict.ERROR.value,
+                                  error="worker process died (crash or out of memory)").row()  # fmt: skip
             except Exception as exc:  # noqa: BLE001
-                results[i] = Run(problem_label(job.problem_path), job.planner, job.seed, status="error",
-                                 error=f"{type(exc).__name__}: {exc}").row()  # fmt: skip
-            progress(f"{job.planner} {problem_label(job.problem_path)} seed {job.seed}")
+                results[i] = _run(job, status="error", verdict=Verdict.ERROR.value,
+                                  error=f"{type(exc).__name__}: {exc}").row()  # fmt: skip
+            progress(f"{job.planner} {job.name()} seed {job.seed}")
     return [results[i] for i in range(len(jobs))]
