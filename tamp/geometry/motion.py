@@ -171,12 +171,17 @@ def densify(waypoints: np.ndarray, max_step: float = EDGE_STEP) -> np.ndarray:
     if len(waypoints) < 2:
         return waypoints.copy()
     deltas = np.diff(waypoints, axis=0)
-    counts = np.maximum(1, np.ceil(np.abs(deltas).max(axis=1) / max_step - 1e-9).astype(int))
+    counts = _step_counts(waypoints, max_step)
     # One vectorised pass: for every output state, its segment and its fraction along it.
     seg = np.repeat(np.arange(len(deltas)), counts)
     first = np.cumsum(counts) - counts
     t = (np.arange(len(seg)) - first[seg] + 1) / counts[seg]
     return np.concatenate([waypoints[:1], waypoints[seg] + t[:, None] * deltas[seg]])
+
+
+def _step_counts(waypoints: np.ndarray, max_step: float) -> np.ndarray:
+    """How many equal steps :func:`densify` divides each segment into (at least one)."""
+    return np.maximum(1, np.ceil(np.abs(np.diff(waypoints, axis=0)).max(axis=1) / max_step - 1e-9).astype(int))
 
 
 def _states_valid(states: np.ndarray, valid: Validity, valid_batch: BatchValidity | None) -> bool:
@@ -207,10 +212,8 @@ def first_invalid_edge(
     ok = _all_valid(states, valid, valid_batch)
     if ok.all():
         return None
-    deltas = np.diff(path, axis=0)
-    counts = np.maximum(1, np.ceil(np.abs(deltas).max(axis=1) / max_step - 1e-9).astype(int))
-    bad = int(np.flatnonzero(~ok)[0])  # state k > 0 lies on the edge that ends at cumsum >= k
-    return 0 if bad == 0 else int(np.searchsorted(np.cumsum(counts), bad))
+    bad = int(np.flatnonzero(~ok)[0])  # state k > 0 lies on the first edge whose steps reach k
+    return 0 if bad == 0 else int(np.searchsorted(np.cumsum(_step_counts(path, max_step)), bad))
 
 
 def _all_valid(path: np.ndarray, valid: Validity, valid_batch: BatchValidity | None) -> np.ndarray:
