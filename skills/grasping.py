@@ -12,6 +12,7 @@ import numpy as np
 
 from tamp.geometry.scene import Body, Box, Compound, Cylinder, Scene
 from tamp.geometry.shapes import aabb as _mesh_aabb
+from tamp.geometry.shapes import to_trimesh
 from tamp.geometry.transforms import Pose, rpy_to_quat
 
 TOP_DOWN = Pose((0.0, 0.0, 0.0), rpy_to_quat(np.pi, 0.0, 0.0))  # tcp z = -world z
@@ -142,6 +143,37 @@ def placements(
     others = [aabb(b) for name, b in scene.bodies.items() if name not in (obj, support)]
     best = np.argsort(-clearance(xs, others), kind="stable")[:count]
     return [Pose((float(x), float(y), z), rpy_to_quat(0.0, 0.0, float(yaw))) for (x, y), yaw in zip(xs[best], yaws[best])]
+
+
+def never_placeable(
+    scene: Scene, obj: str, support: str, region: tuple[np.ndarray, np.ndarray] | None = None
+) -> bool:
+    """True when :func:`placements` finds no room for ``obj`` on the fixed ``support``
+    however ``obj`` is turned about the vertical (it is held upright, at a yaw that the
+    earlier steps chose): the room left at the smallest margin any yaw gives is empty."""
+    base = scene.body(support)
+    if base.movable:
+        return False
+    margin = _smallest_margin(scene.body(obj).shape)
+    low, high = support_region(base, margin)
+    if region is not None:
+        low, high = np.maximum(low, region[0]), np.minimum(high, region[1])
+    return bool(np.any(low >= high))
+
+
+@lru_cache(maxsize=256)
+def _smallest_margin(shape) -> float:
+    """A lower bound, over yaws, of the margin :func:`placements` keeps (half the largest
+    xy extent of the upright shape, plus 1 cm)."""
+    xy = np.asarray(to_trimesh(shape).vertices)[:, :2]
+    step = np.pi / 360  # the extents repeat every quarter turn
+    angles = np.arange(0.0, np.pi / 2 + step, step)
+    rot = np.stack([np.cos(angles), -np.sin(angles), np.sin(angles), np.cos(angles)], axis=1).reshape(-1, 2, 2)
+    turned = np.einsum("aij,nj->ani", rot, xy)
+    largest = np.ptp(turned, axis=1).max(axis=1)
+    # Between two sampled yaws an extent changes by at most the radius times the angle.
+    slack = float(np.linalg.norm(xy, axis=1).max()) * step
+    return float(largest.min()) / 2 + 0.01 - slack
 
 
 #: Placement candidates drawn per placement returned (see :func:`placements`).

@@ -13,7 +13,7 @@ import numpy as np
 
 from skills import register_skill
 from skills.base import SkillImplementation, StepOutcome
-from skills.grasping import grasp_candidates, lift, placements
+from skills.grasping import grasp_candidates, lift, never_placeable, placements
 from skills.legs import Leg, reach_then
 from tamp.geometry.scene import Box, Grasp, Scene
 from tamp.geometry.transforms import Pose
@@ -88,10 +88,11 @@ class Place(SkillImplementation):
             yield {"pose": pose}
 
     def unsampleable(self, ctx, scene: Scene, args) -> bool:
-        # On a fixed support the placements depend only on the two shapes (the hook is
-        # longer than the rack is wide): no earlier choice changes that.
+        # A fixed support too small for the object at any yaw (the hook on the rack).
         support = self.support(args)
-        return support in scene.bodies and not scene.body(support).movable
+        if support not in scene.bodies or args[0] not in scene.bodies:
+            return False
+        return never_placeable(scene, args[0], support, self.region(ctx, scene))  # as sample() asks
 
     def region(self, ctx, scene: Scene):
         """Placements on the table stay where the arm reaches comfortably."""

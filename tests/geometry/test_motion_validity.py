@@ -230,3 +230,19 @@ def test_an_unmoved_box_out_of_reach_fails_without_backtracking():
     # One sample for each of the first two steps, then each of red's four grasps once:
     # no other hook grasp or placement is tried, since none can bring red into reach.
     assert result.samples <= 2 + 4 + 2, result.samples
+
+
+def test_never_placeable_holds_at_every_yaw():
+    """The hook (30 cm) fits the rack's 22 x 40 cm top at no yaw; a 5 cm box fits it."""
+    from skills.grasping import never_placeable, placements
+    from tamp.geometry.transforms import rpy_to_quat
+
+    domain = tamp.load_domain(TABLEENV / "domain.pddl")
+    scene = tamp.load_problem(TABLEENV / "problems" / "task4-out-of-reach.pddl", domain, seed=0).initial_scene
+    assert never_placeable(scene, "hook", "rack") and not never_placeable(scene, "red", "rack")
+    rng = np.random.default_rng(0)
+    hook = scene.body("hook").pose
+    for yaw in np.linspace(0.0, np.pi, 37):  # placements agrees at every yaw the hook could be held at
+        turned = scene.with_pose("hook", Pose(hook.position, rpy_to_quat(0.0, 0.0, float(yaw))))
+        assert placements(turned, "hook", "rack", rng, 4) == []
+    assert placements(scene, "red", "rack", rng, 4)
