@@ -55,6 +55,10 @@ class Verdict(str, Enum):
     SCENE_GOAL_MISSED = "scene-goal-missed"  # the verified final scene does not satisfy the goal
 
 
+# Rejection kinds that structured decoding rules out (tamp.llmplan.parsing); preconditions may still fail.
+FORM_REJECTIONS = ("malformed", "unknown-skill", "unknown-predicate", "unknown-object", "wrong-arity", "wrong-type")
+
+
 @dataclass
 class Run:
     """One (problem or suite row, planner, seed) run; ``family`` and ``scene`` for suite rows."""
@@ -72,6 +76,9 @@ class Run:
     seconds: float = 0.0
     llm_calls: int = 0
     llm_tokens: int = 0
+    llm_load_seconds: float = 0.0  # the model's cold load, inside ``seconds``
+    llm_rejected_form: int = 0  # proposals rejected for syntax, arity, unknown names or types
+    llm_rejected_precondition: int = 0
     geo_samples: int = 0
     geo_motion_plans: int = 0
     status: str = ""
@@ -217,24 +224,49 @@ def _run(job: Job, **fields) -> Run:
     return Run(job.name(), job.planner, job.seed, family=job.family, scene=scene, **fields)
 
 
+def planner_spec(spec: str) -> tuple[str, dict]:
+    """A planner and its options from ``name`` or ``name:key=value:key=value`` (values read
+    as Python literals where they parse, else as strings): ``text2motion:normalize=pmi``."""
+    import ast
+
+    name, *pairs = spec.split(":")
+    options = {}
+    for pair in pairs:
+        key, eq, value = pair.partition("=")
+        if not eq or not key.strip():
+            from tamp.errors import TampError
+
+            raise TampError(f"planner {spec!r}: expected name:key=value, got {pair!r}")
+        try:
+            options[key.strip()] = ast.literal_eval(value.strip())
+        except (ValueError, SyntaxError):
+            options[key.strip()] = value.strip()
+    return name.strip(), options
+
+
 def run_job(job: Job) -> dict:
-    """One (problem, planner, seed) run in this process; never raises."""
+    """One (problem, planner, seed) run in this process; never raises. ``job.planner`` may
+    carry options (:func:`planner_spec`); the row names the planner as written."""
     run = _run(job)
     start = time.perf_counter()
     try:
         import tamp  # tamp.plan registers the LLM planners on first use
 
         problem = job_problem(job)
-        options = {"seed": job.seed}
+        name, options = planner_spec(job.planner)
+        options["seed"] = job.seed
         if job.time_limit is not None:
             options["time_limit"] = job.time_limit
         start = time.perf_counter()
-        plan = tamp.plan(problem, job.planner, **options)
+        plan = tamp.plan(problem, name, **options)
         run.seconds = round(time.perf_counter() - start, 4)
         run.solved, run.status, run.length = bool(plan.solved), plan.status, len(plan.steps)
         stats = plan.stats or {}
         llm = stats.get("llm") or {}
         run.llm_calls = int(llm.get("calls", 0) or 0)
+        run.llm_load_seconds = float(llm.get("load_seconds", 0.0) or 0.0)
+        run.llm_rejected_form = sum(int(llm.get("rejected_by_kind", {}).get(k, 0)) for k in FORM_REJECTIONS)
+        run.llm_rejected_precondition = int(llm.get("rejected_by_kind", {}).get("precondition", 0))
         tokens = llm.get("tokens")
         if tokens is None:
             tokens = int(llm.get("prompt_tokens", 0) or 0) + int(llm.get("completion_tokens", 0) or 0)

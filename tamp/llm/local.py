@@ -68,6 +68,7 @@ ADAPTER_ENV = "TAMP_LLM_ADAPTER"
 _OFF = ("none", "off", "")
 DTYPES = ("auto", "float32", "bfloat16")
 _LOAD_LOCK = threading.Lock()
+PREFIX_SLOTS = 4  # key/value caches kept between score calls (~50 KB per token each)
 
 
 def smollm2_gguf() -> Path:
@@ -250,7 +251,9 @@ class LocalModel(LanguageModel):
         self.eos_ids = {int(e) for e in eos if isinstance(e, int) and e >= 0}
         self._lock = threading.Lock()
         self.prefix_cache = bool(prefix_cache)
-        self._kept = None  # (context ids, key/value cache, last logits) of the last score call
+        # (context ids, key/value cache, last logits) of recent score calls, newest last: a
+        # beam of hypotheses and PMI's content-free prompt alternate between a few contexts
+        self._kept: list[tuple[list[int], object, object]] = []
         # transformers 5.x renamed ``past_key_values`` to ``cache``; accept either.
         params = inspect.signature(self.model.model.forward).parameters
         self._cache_kw = "cache" if "cache" in params else "past_key_values"
@@ -383,7 +386,7 @@ class LocalModel(LanguageModel):
         if self.prefix_cache and shared:
             cache = _out_cache(out)
             cache.crop(-n)  # back to the context (a negative crop removes tokens, in every version)
-            self._kept = (list(context), cache, last_logits)
+            self._kept = [*self._kept[-(PREFIX_SLOTS - 1):], (list(context), cache, last_logits)]
         # log-softmax only where a prediction is needed: the parents of scored tokens.
         plan = []
         needed: dict[int, int] = {}
@@ -409,16 +412,27 @@ class LocalModel(LanguageModel):
         return results
 
     def _kept_prefix(self, context: list[int]):
-        """(key/value cache, tokens it holds, last logits) of the kept context when it is a
-        prefix of ``context``, else (None, 0, None). A kept cache is handed over (it is
-        extended in place and cropped back), so it is dropped here."""
-        kept, self._kept = self._kept, None
-        if kept is not None and len(kept[0]) <= len(context) and context[: len(kept[0])] == kept[0]:
-            return kept[1], len(kept[0]), kept[2]
-        return None, 0, None
+        """(key/value cache, tokens it holds, last logits) of the kept context sharing the
+        longest prefix with ``context``, cropped to that prefix; else (None, 0, None). A kept
+        cache is handed over (it is extended in place and cropped back), so it is dropped here."""
+        best, common = -1, 0
+        for i, (ids, _, _) in enumerate(self._kept):
+            n = _common_prefix(ids, context)
+            if n > common:
+                best, common = i, n
+        if best < 0:
+            return None, 0, None
+        ids, cache, last_logits = self._kept.pop(best)
+        if common == len(ids):
+            return cache, common, last_logits
+        common = min(common, len(context) - 1)  # >= 1 new token, whose logits predict the options
+        if common <= 0:
+            return None, 0, None
+        cache.crop(common - len(ids))  # keep the shared prefix (negative: drop tokens, in every version)
+        return cache, common, None
 
     def clear_prefix_cache(self) -> None:
-        self._kept = None
+        self._kept = []
 
     def generate(self, prompt: str, *, max_tokens: int = 128, stop: list[str] | None = None, temperature: float = 0.0,
                  seed: int | None = None) -> Generation:  # fmt: skip
@@ -466,6 +480,15 @@ class LocalModel(LanguageModel):
         self.stats.seconds += seconds
         return Generation(text=text, prompt_tokens=len(ids), completion_tokens=len(produced), seconds=seconds,
                           stopped_by=stopped_by)  # fmt: skip
+
+
+def _common_prefix(a: list[int], b: list[int]) -> int:
+    n = 0
+    for x, y in zip(a, b):
+        if x != y:
+            break
+        n += 1
+    return n
 
 
 def _out_cache(out):

@@ -122,6 +122,7 @@ class LLMAccount:
             "backend": getattr(self.model, "name", "") or type(self.model).__name__,
             "model": getattr(self.model, "model_id", None),
             "adapter": getattr(self.model, "adapter", None),
+            "load_seconds": round(float(self.model.stats.extra.get("load_seconds", 0.0)), 4),
             "calls": self.calls,
             "score_calls": self.score_calls,
             "generate_calls": self.generate_calls,

@@ -103,6 +103,13 @@ def test_local_batched_scoring_equals_one_at_a_time_and_is_deterministic(local):
     for p in (prompt, longer):
         kept, plain = local.score(p, options), fresh.score(p, options)
         assert [s.logprob for s in kept.scores] == pytest.approx([s.logprob for s in plain.scores], abs=1e-4)
+    # beam- and PMI-style alternation: sibling contexts and a content-free variant reuse a
+    # cropped shared prefix from one of the kept caches; the scores stay the same
+    null = "Q:\nA: The robot should pick up"
+    for p in (longer, prompt + " the red box. Then", null, prompt + " the hook. Then it", null + " the", prompt):
+        kept, plain = local.score(p, options), fresh.score(p, options)
+        assert [s.logprob for s in kept.scores] == pytest.approx([s.logprob for s in plain.scores], abs=1e-4), p
+    assert 1 <= len(local._kept) <= 4
 
 
 @needs_model

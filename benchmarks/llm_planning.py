@@ -1,0 +1,151 @@
+"""LLM planning against issue 8's targets: the six TableEnv tasks x seeds and the instruction suite.
+
+Every run goes through ``tamp compare``'s runner, so a success is a plan that passed full
+geometric verification and ``tamp.validate`` against the formal goal, judged by compare, not
+by the planner. bfs runs in the same run as the reference. Prints, per planner (and option
+normalisation when ``--normalize`` lists several): success on the tasks and on the suite
+(overall and its worst family), the median run time without the model's cold load (reported
+beside it), and rejections for form (syntax, arity, unknown names, types: structured
+decoding must make these 0) and for preconditions; then each target, met or missed.
+
+    python benchmarks/llm_planning.py                          # 6 tasks x 10 seeds + the suite x 1 seed
+    python benchmarks/llm_planning.py --normalize mean,sum,pmi --seeds 3 --no-suite
+    python benchmarks/llm_planning.py --quick                  # smoke: 2 tasks x 1 seed, 3 suite rows
+
+Writes ``results.{csv,md,png}`` into ``--out`` (tasks) and ``--out/suite`` (the suite, with
+``families.csv``). Exit 0 when every run completed (whatever its success), 1 if one crashed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import statistics
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+TASKS = sorted(str(p) for p in (ROOT / "domains" / "tableenv" / "problems").glob("task*.pddl"))
+SUITE = ROOT / "domains" / "tableenv" / "eval" / "instructions.tsv"
+LLM_PLANNERS = "saycan,text2motion,hierarchical,llmp"
+# (planner, where, lowest success rate) from the issue; "suite-family" is every family of the suite
+TARGETS = [("text2motion", "tasks", 0.90), ("saycan", "tasks", 0.60), ("hierarchical", "tasks", 0.60),
+           ("llmp", "tasks", 0.90), ("text2motion", "suite", 0.80), ("text2motion", "suite-family", 0.60)]  # fmt: skip
+MEDIAN_SECONDS = 10.0
+
+
+def specs(planners: list[str], normalize: list[str]) -> list[str]:
+    """Planner specs for compare's runner: each planner with each normalisation asked for."""
+    out: list[str] = []
+    for planner in planners:
+        if planner == "bfs" or not normalize:
+            out.append(planner)
+        else:
+            out.extend(f"{planner}:normalize={n}" for n in normalize)
+    return out
+
+
+def base(spec: str) -> str:
+    return spec.split(":", 1)[0]
+
+
+def report(task_rows: list[dict], suite_rows: list[dict]) -> list[tuple[str, bool]]:
+    """The per-planner table, and (target text, met) pairs."""
+    from tamp.compare.report import ALL, summarize_families
+
+    families = summarize_families(suite_rows) if suite_rows else []
+    planners = list(dict.fromkeys(r["planner"] for r in task_rows + suite_rows))
+    head = f"{'planner':<28} {'tasks':>7} {'suite':>7} {'worst family':>22} {'median s':>9} {'load s':>7} {'form rej':>9} {'precond rej':>11}"
+    print(head)
+    print("-" * len(head))
+    met: list[tuple[str, bool]] = []
+    for planner in planners:
+        mine = [r for r in task_rows if r["planner"] == planner]
+        theirs = [r for r in suite_rows if r["planner"] == planner]
+        rate = sum(r["success"] for r in mine) / len(mine) if mine else None
+        fam = [f for f in families if f.planner == planner]
+        overall = next((f.success for f in fam if f.family == ALL), None)
+        worst = min((f for f in fam if f.family != ALL), key=lambda f: f.success, default=None)
+        runs = mine + theirs
+        median = statistics.median(r["seconds"] - r.get("llm_load_seconds", 0.0) for r in runs) if runs else 0.0
+        loads = [r.get("llm_load_seconds", 0.0) for r in runs if r.get("llm_load_seconds")]
+        form = sum(r.get("llm_rejected_form", 0) for r in runs)
+        pre = sum(r.get("llm_rejected_precondition", 0) for r in runs)
+        pct = lambda v: "-" if v is None else f"{v:.0%}"  # noqa: E731
+        worst_text = "-" if worst is None else f"{worst.family} {worst.success:.0%}"
+        load = f"{statistics.median(loads):.2f}" if loads else "-"
+        print(f"{planner:<28} {pct(rate):>7} {pct(overall):>7} {worst_text:>22} {median:>9.2f} {load:>7} {form:>9} {pre:>11}")
+        name = base(planner)
+        if name == "bfs":
+            continue
+        for target_planner, where, lowest in TARGETS:
+            if target_planner != name:
+                continue
+            value = {"tasks": rate, "suite": overall, "suite-family": None if worst is None else worst.success}[where]
+            if value is not None:
+                met.append((f"{planner} {where} success {value:.0%} >= {lowest:.0%}", value >= lowest))
+        met.append((f"{planner} median run {median:.2f} s <= {MEDIAN_SECONDS:g} s", median <= MEDIAN_SECONDS))
+        met.append((f"{planner} form rejections {form} == 0", form == 0))
+    return met
+
+
+def main(argv: list[str] | None = None) -> int:
+    from tamp.compare.report import write_all
+    from tamp.compare.runner import jobs_for, run_all
+    from tamp.compare.suite import check_suite, read_suite, suite_jobs
+
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--planners", default=LLM_PLANNERS, help=f"LLM planners (default {LLM_PLANNERS}); bfs is added")
+    ap.add_argument("--normalize", default="", help="comma-separated option normalisations to compare (mean,sum,pmi)")
+    ap.add_argument("--seeds", type=int, default=10, help="seeds 0..N-1 per task (default 10)")
+    ap.add_argument("--suite", default=str(SUITE), help="instruction suite TSV (default the TableEnv suite)")
+    ap.add_argument("--suite-seeds", type=int, default=1, help="seeds per suite row (default 1)")
+    ap.add_argument("--no-suite", action="store_true", help="the six tasks only")
+    ap.add_argument("--time-limit", type=float, default=60.0, help="seconds per run (default 60)")
+    ap.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
+    ap.add_argument("--out", default=str(ROOT / "compare-out" / "llm_planning"), help="output folder")
+    ap.add_argument("--quick", action="store_true", help="smoke run: tasks 1 and 5, one seed, three suite rows")
+    args = ap.parse_args(argv)
+
+    planners = ["bfs", *[p.strip() for p in args.planners.split(",") if p.strip() and p.strip() != "bfs"]]
+    planners = specs(planners, [n.strip() for n in args.normalize.split(",") if n.strip()])
+    tasks, seeds = (TASKS[0::4], [0]) if args.quick else (TASKS, list(range(args.seeds)))
+    jobs = jobs_for(tasks, planners, seeds, args.time_limit)
+    n_tasks = len(jobs)
+    if not args.no_suite:
+        suite = read_suite(args.suite)
+        check_suite(suite)
+        if args.quick:
+            suite = dataclasses.replace(suite, rows=suite.rows[::21][:3])
+        jobs += suite_jobs(suite, planners, list(range(args.suite_seeds)), args.time_limit)
+    print(f"{len(jobs)} runs ({n_tasks} on the tasks), {args.workers} workers, time limit {args.time_limit:g} s", flush=True)
+    start = time.perf_counter()
+    done = [0]
+
+    def progress(text: str) -> None:
+        done[0] += 1
+        print(f"  [{done[0]}/{len(jobs)}] {text} ({time.perf_counter() - start:.0f} s)", file=sys.stderr, flush=True)
+
+    rows = run_all(jobs, args.workers, progress)
+    task_rows, suite_rows = rows[:n_tasks], rows[n_tasks:]
+    out = Path(args.out)
+    write_all(task_rows, out)
+    if suite_rows:
+        write_all(suite_rows, out / "suite")
+    print(f"\n{len(rows)} runs in {time.perf_counter() - start:.0f} s; rows in {out}/results.csv"
+          + (f" and {out}/suite/" if suite_rows else "") + "\n")  # fmt: skip
+    targets = report(task_rows, suite_rows)
+    print()
+    for text, ok in targets:
+        print(f"{'met   ' if ok else 'MISSED'} {text}")
+    errors = [r for r in rows if r["error"]]
+    for r in errors[:10]:
+        print(f"error: {r['planner']} {r['problem']} seed {r['seed']}: {r['error']}")
+    return 1 if errors else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
