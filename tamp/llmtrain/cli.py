@@ -32,7 +32,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seed", type=int, default=0, metavar="S")
     p.add_argument("--max-minutes", type=float, metavar="M", help="stop training after M minutes (the adapter is still saved)")
     p.add_argument("--out", metavar="DIR", help="adapter folder (default DOMAIN_DIR/llm/adapter)")
-    p.add_argument("--data", metavar="FILE", help="read the examples from FILE (written by --save-data) instead of generating")
+    p.add_argument("--data", metavar="FILE", action="append",
+                   help="read the examples from FILE (written by --save-data; repeatable) instead of generating")
     p.add_argument("--save-data", metavar="FILE", help="also write the generated examples to FILE (JSON lines)")
     p.add_argument("--baseline", action="store_true", help="also report the metrics of the base model without the adapter")
     p.add_argument("--threads", type=int, default=2, help="torch threads (default 2)")
@@ -94,9 +95,11 @@ def _run(args, domain_dir: Path) -> int:
 
     templates = load_templates(domain_dir)  # a missing or bad file is reported before any work
     if args.data:
-        dataset = datamod.load(args.data)
-        print(f"data: read {len(dataset.train)} training and {len(dataset.heldout)} held-out examples from {args.data}",
-              file=sys.stderr)  # fmt: skip
+        dataset, leaked = datamod.drop_leaks(datamod.merge([datamod.load(f) for f in args.data]), domain_dir)
+        if leaked:
+            print(f"data: dropped {leaked} instructions that leak protected ones", file=sys.stderr)
+        print(f"data: read {len(dataset.train)} training and {len(dataset.heldout)} held-out examples from "
+              f"{', '.join(args.data)}", file=sys.stderr)  # fmt: skip
     else:
         dataset = datamod.generate(domain_dir, args.examples, args.heldout, args.seed)
         if args.save_data:
@@ -121,8 +124,8 @@ def _run(args, domain_dir: Path) -> int:
         "training": {**dataclasses.asdict(result), "batch": config.batch, "lr": config.lr, "warmup": config.warmup,
                      "planned_steps": config.steps, "max_minutes": config.max_minutes, "threads": config.threads},  # fmt: skip
         "data": {"templates": _relative(dataset.templates, domain_dir), "train_examples": len(dataset.train), "heldout_examples": len(dataset.heldout),
-                 "train_seeds_from": datamod.TRAIN_SEED + args.seed * 100000,
-                 "heldout_seeds_from": datamod.HELDOUT_SEED + args.seed * 100000,
+                 "train_seeds": sorted({e.seed for e in dataset.train}),
+                 "heldout_seeds": sorted({e.seed for e in dataset.heldout}),
                  "families": [f.name for f in load_templates(domain_dir).families],
                  **dataclasses.asdict(stats),
                  # every training instruction, so a later benchmark file can be checked against them

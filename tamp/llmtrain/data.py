@@ -216,12 +216,14 @@ def generate(domain_dir: str | Path, n_train: int, n_heldout: int, seed: int = 0
         while made < wanted and attempt < 4 * wanted + 20:
             scene_seed = first_seed + seed * 100000 + attempt
             attempt += 1
-            path = rng.choice(scenes)
-            problem = load_problem(path, domain, seed=scene_seed)
-            families = [f for f in templates.families if f.fits_scene(path.stem) and (f.heldout or not heldout)]
-            if not families:
+            # A family first, then a scene it fits: every family gets its share of the data.
+            family = rng.choice([f for f in templates.families if f.heldout or not heldout])
+            fitting = [p for p in scenes if family.fits_scene(p.stem)]
+            if not fitting:
                 continue
-            instance = instantiate(rng.choice(families), problem, templates.classes, rng, heldout)
+            path = rng.choice(fitting)
+            problem = load_problem(path, domain, seed=scene_seed)
+            instance = instantiate(family, problem, templates.classes, rng, heldout)
             if instance is None:
                 continue
             if find_leaks([instance.instruction], protected, names):
@@ -281,5 +283,34 @@ def load(path: str | Path) -> Dataset:
     return Dataset([e for e in examples if not e.heldout], [e for e in examples if e.heldout], stats, head.get("templates", ""))
 
 
-__all__ = ["load", "save", "Dataset", "DataStats", "Example", "HELDOUT_SEED", "TRAIN_SEED", "examples_of", "generate", "goal_target",
+def drop_leaks(dataset: Dataset, domain_dir: str | Path) -> tuple[Dataset, int]:
+    """``dataset`` without the instances whose instruction leaks a protected one as of now (a data
+    file may predate a benchmark file), and how many instructions were dropped."""
+    templates = load_templates(domain_dir)
+    protected = protected_instructions(domain_dir)
+    names = object_names(Path(domain_dir), templates)
+    texts = {e.instruction for e in [*dataset.train, *dataset.heldout]}
+    leaked = {leak.text for leak in find_leaks(texts, protected, names)}
+    if not leaked:
+        return dataset, 0
+    keep = lambda examples: [e for e in examples if e.instruction not in leaked]  # noqa: E731
+    stats = dataclasses.replace(dataset.stats, dropped_leak=dataset.stats.dropped_leak + len(leaked))
+    return Dataset(keep(dataset.train), keep(dataset.heldout), stats, dataset.templates), len(leaked)
+
+
+def merge(datasets: list[Dataset]) -> Dataset:
+    """One dataset of several (e.g. runs with different ``seed``), counts added."""
+    stats = DataStats()
+    for d in datasets:
+        for name in ("instances", "heldout_instances", "dropped_unsolved", "dropped_trivial", "dropped_leak"):
+            setattr(stats, name, getattr(stats, name) + getattr(d.stats, name))
+        stats.seconds = round(stats.seconds + d.stats.seconds, 1)
+        for mine, theirs in ((stats.by_family, d.stats.by_family), (stats.by_kind, d.stats.by_kind)):
+            for k, v in theirs.items():
+                mine[k] = mine.get(k, 0) + v
+    return Dataset([e for d in datasets for e in d.train], [e for d in datasets for e in d.heldout], stats,
+                   datasets[0].templates if datasets else "")  # fmt: skip
+
+
+__all__ = ["drop_leaks", "load", "merge", "save", "Dataset", "DataStats", "Example", "HELDOUT_SEED", "TRAIN_SEED", "examples_of", "generate", "goal_target",
            "plan_target", "step_relations", "with_goal"]  # fmt: skip

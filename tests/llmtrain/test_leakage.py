@@ -81,7 +81,8 @@ def test_committed_adapter_was_trained_on_no_protected_instruction(name):
     if not manifest.exists():
         pytest.skip(f"{name} has no trained adapter")
     data = json.loads(manifest.read_text())["data"]
-    assert data["train_seeds_from"] >= 1000 and data["heldout_seeds_from"] >= 1000  # benchmark seeds are 0-9
+    assert min(data["train_seeds"]) >= 1000 and min(data["heldout_seeds"]) >= 1000  # benchmark seeds are 0-9
+    assert not set(data["train_seeds"]) & set(data["heldout_seeds"])
     texts = data["train_instructions"]
     assert len(texts) >= 20
     names = object_names(domain_dir, load_templates(domain_dir))
