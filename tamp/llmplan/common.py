@@ -17,6 +17,7 @@ from tamp.errors import TampError
 from tamp.llm.base import Generation, LanguageModel, ScoreResult
 from tamp.model import Problem
 from tamp.plan import Plan, Step
+from tamp.progress import tick
 from tamp.llmplan.decoding import option_values
 from tamp.llmplan.parsing import Rejection, Vocabulary
 from tamp.llmplan.state import Node, Symbolic, objects_of
@@ -84,6 +85,7 @@ class LLMAccount:
         start = time.perf_counter()
         self.calls += 1
         self.score_calls += 1
+        tick(f"LLM call {self.calls} (scoring {len(options)} options)")
         try:
             result = self.model.score(prompt, options)
         except Exception as exc:  # a backend failure ends the planner's LLM use, not the process
@@ -100,6 +102,7 @@ class LLMAccount:
         start = time.perf_counter()
         self.calls += 1
         self.generate_calls += 1
+        tick(f"LLM call {self.calls} (generating)")
         try:
             result = self.model.generate(prompt, **kwargs)
         except Exception as exc:
