@@ -161,7 +161,10 @@ def _summary(result: Plan) -> str:
     stats = result.stats
     llm = stats.get("llm")
     if llm:  # an LLM planner: its calls, tokens and rejections instead of search nodes
-        work = (f"{llm['calls']} LLM calls, {llm['prompt_tokens'] + llm['completion_tokens']} tokens, "
+        model = llm.get("model") or llm.get("backend", "?")
+        if llm.get("adapter"):
+            model += f" + adapter {Path(llm['adapter']).parent.parent.name}/{Path(llm['adapter']).name}"
+        work = (f"{model}, {llm['calls']} LLM calls, {llm['prompt_tokens'] + llm['completion_tokens']} tokens, "
                 f"{llm['rejected']} rejected proposals")  # fmt: skip
         times = [("LLM", llm["seconds"])]
     else:
