@@ -454,6 +454,7 @@ class CollisionWorld:
         }
         self._pair_names = [(mv.names[a], self._env.names[b]) for a, b in env_pairs]
         self._pair_names += [(mv.names[a], mv.names[b]) for a, b in self_pairs]
+        self._radii: np.ndarray | None = None  # pair_radii, made on first use
 
     def _gripping_links(self) -> set[str]:
         """The tcp's link and the links below it with no joint between (hand, fingers)."""
@@ -690,6 +691,67 @@ class CollisionWorld:
                 return 0.0
             best = min(best, d)
         return best
+
+    # -------------------------------------------------------------- clearance (edge certificates)
+
+    def pair_radii(self) -> np.ndarray:
+        """(P, dof) per checked pair (pair-id order) and arm joint, a bound on how far the
+        pair's two sides can move relative to each other per radian of that joint.
+
+        A moving part's points move at most ``RobotModel.joint_radii`` per radian of each joint
+        (link parts: their hull vertices; a held part: the corners of its bounding box). An
+        environment pair moves with its part; a self pair only with the joints that move one side
+        and not the other (a joint upstream of both moves them rigidly together), by at most
+        the sum of the two sides' radii. So if a pair's clearance at ``q`` (:meth:`clearance_bounds`,
+        :meth:`pair_clearance`) exceeds ``pair_radii() @ |q' - q|``, the pair is apart at every
+        configuration of the box between ``q`` and ``q'``, the straight edge included.
+        """
+        if self._radii is None:
+            mv, robot, links = self._moving, self.robot, self._geometry.links
+            corners = np.array(np.meshgrid([-1.0, 1.0], [-1.0, 1.0], [-1.0, 1.0])).reshape(3, -1).T
+            radii, upstream = [], []
+            for i, frame in enumerate(mv.frame):
+                if i < len(links):  # a link part: its hull's vertices, in the link frame
+                    v = robot.hull(links[i], links[:i].count(links[i]))[0] @ mv.local[i][:3, :3].T + mv.local[i][:3, 3]
+                else:  # a held part: the corners of its (unpadded) box, in the tcp frame
+                    v = mv.centre[i] + (corners * (mv.half[i] - self.padding)) @ mv.rot[i].T
+                radii.append(robot.joint_radii(robot.links[frame], v))
+                upstream.append(robot.upstream_joints(robot.links[frame]))
+            radii, upstream = np.array(radii), np.array(upstream)
+            env = radii[self._env_a]
+            sa, sb = self._self_a, self._self_b
+            own = ~(upstream[sa] & upstream[sb])
+            self._radii = np.vstack([env, (radii[sa] + radii[sb]) * own]).reshape(-1, len(robot.arm_joints))
+        return self._radii
+
+    def clearance_bounds(self, Q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Lower bounds on every pair's clearance at each configuration, and the parts' poses.
+
+        Returns ``(bounds (N, P), world (N, M, 4, 4))``. A pair's clearance is its exact distance
+        less the distance at which it counts as in contact (``padding``, or ``2 * self_padding``
+        for self pairs); the bound is the gap between the pair's bounding boxes, which hold the
+        padded solids (0 where they overlap).
+        """
+        Q = np.asarray(Q, dtype=float).reshape(-1, len(self.robot.arm_joints))
+        world, _, _, lo, hi = self._boxes(self.robot.fk_batch(Q))
+        env, ea, eb = self._env, self._env_a, self._env_b
+        gap = np.maximum(0.0, np.maximum(env.lo[eb].T[:, None] - hi[:, :, ea], lo[:, :, ea] - env.hi[eb].T[:, None]))
+        sa, sb = self._self_a, self._self_b
+        self_gap = np.maximum(0.0, np.maximum(lo[:, :, sb] - hi[:, :, sa], lo[:, :, sa] - hi[:, :, sb]))
+        bounds = np.concatenate([np.sqrt((gap**2).sum(axis=0)), np.sqrt((self_gap**2).sum(axis=0))], axis=1)
+        return bounds, world
+
+    def pair_clearance(self, world: np.ndarray, pair: int) -> float:
+        """The exact clearance of pair ``pair`` (see :meth:`clearance_bounds`) with the moving
+        parts at ``world`` (M, 4, 4); 0.0 when the solids touch or overlap, negative when
+        closer than the padding."""
+        a, b, b_env = self._table[pair]
+        mv = self._moving
+        solid_a, surface_a = _posed(mv.exact[a], world[a]), _posed(mv.meshes[a], world[a])
+        if b_env:
+            return _gap(solid_a, surface_a, self._env.objects[b], self._request) - self.padding
+        solid_b, surface_b = _posed(mv.exact[b], world[b]), _posed(mv.meshes[b], world[b])
+        return _gap(solid_a, surface_a, solid_b, self._request, surface_b) - 2 * self.self_padding
 
     def body_contacts(self, name: str) -> list[str]:
         """Scene bodies that body ``name`` interpenetrates (touching within 1e-4 m is not contact).

@@ -377,11 +377,12 @@ def _ompl_solve(
         # ropeShortcutPath pulls the path tight through points *along* its segments
         # (measured on the motion benchmark: ~40 % shorter paths than vertex-only
         # shortcutting in about the same time, and ~6x faster than simplifyMax, whose
-        # B-spline smoothing and repair passes cost many more checks).
+        # B-spline smoothing and repair passes cost many more checks). A second
+        # reduceVertices after the rope pass made blocked queries ~12 % slower (median CPU
+        # 16.3 -> 14.4 ms without it) for paths ~3 % shorter (2.57 vs 2.64 rad): dropped.
         simplifier = og.PathSimplifier(si)
         simplifier.reduceVertices(path)
         simplifier.ropeShortcutPath(path)
-        simplifier.reduceVertices(path)
     waypoints = np.array([[st[j] for j in range(dof)] for st in path.getStates()], dtype=float)
     return waypoints, status_name, solve_seconds
 
@@ -471,7 +472,9 @@ def plan_motion(
         # OMPL's path ends at the goal up to rounding: pin the ends exactly.
         waypoints[0], waypoints[-1] = start_q, goal_q
         path = interpolate(waypoints, resolution)
-        if _states_valid(densify(path, edge_step)[1:-1], valid, valid_batch):
+        # One batch, not coarse states first: the search checked every edge at search_step,
+        # so this check rarely fails and a second call would only add its fixed cost.
+        if _all_valid(densify(path, edge_step)[1:-1], valid, valid_batch).all():
             return result(path, "solved", f"{planner} path with {len(waypoints)} vertices")
     return result(None, "no-path", f"{planner}'s path failed the final check of its edges (is `valid` deterministic?)")
 

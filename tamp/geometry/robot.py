@@ -689,6 +689,59 @@ class RobotModel:
         """(6, 7) geometric Jacobian of the tcp at ``q``: rows (vx, vy, vz, wx, wy, wz), world frame."""
         return self.jacobian_batch(np.asarray(q, dtype=float)[None])[0][0]
 
+    def upstream_joints(self, link: str) -> np.ndarray:
+        """(dof,) booleans: the arm joints on the chain from the root to ``link`` (those that move it)."""
+        out = np.zeros(len(self.arm_joints), dtype=bool)
+        for i in self._chain(self.link_index[link]):
+            if self._frames[i].qi >= 0:
+                out[self._frames[i].qi] = True
+        return out
+
+    def joint_radii(self, link: str, points: np.ndarray) -> np.ndarray:
+        """(dof,) per arm joint, a bound on the distance from that joint's axis of ``points``
+        (P x 3, in ``link``'s frame) at every configuration; 0 for joints that do not move them.
+
+        Turning joint ``i`` alone by ``dq`` moves a point at distance ``r`` from its axis along
+        an arc of length ``r |dq|``. Changing the joints one at a time, and since the bound holds
+        at every configuration, every point moves at most ``sum_i radii_i |q'_i - q_i|`` (the
+        triangle inequality) between ``q`` and ``q'``, and so does every point of the points'
+        convex hull (distance to a line and to a point are convex: the maximum is at a point).
+        The bound itself: in joint ``i``'s frame the next moving joint's origin ``o`` is fixed, so
+        the distance of ``o`` from the axis is exact; beyond it, the distance of a point from
+        ``o`` is at most the sum of the lengths of the (fixed) translations between the moving
+        joints' origins down the chain plus the point's distance from the last one's origin
+        (rotations preserve lengths). Points rigid with joint ``i``'s frame are measured exactly.
+        """
+        points = np.asarray(points, dtype=float).reshape(-1, 3)
+        chain = self._chain(self.link_index[link])
+        out = np.zeros(len(self.arm_joints))
+        for k, i in enumerate(chain):
+            frame = self._frames[i]
+            if frame.qi >= 0:
+                out[frame.qi] = self._axis_distance_bound(frame.axis, chain[k + 1 :], points)
+        return out
+
+    def _axis_distance_bound(self, axis: np.ndarray, after: list[int], points: np.ndarray) -> float:
+        """Bound on the distance from ``axis`` (through the frame origin) of ``points`` carried by
+        the frames ``after`` (indices, down the chain); see :meth:`joint_radii`."""
+        fixed = np.eye(4)
+        for k, i in enumerate(after):
+            fixed = fixed @ self._frames[i].origin
+            if self._frames[i].qi >= 0:  # a joint turns about this origin: fixed in our frame
+                o = fixed[:3, 3]
+                return float(np.linalg.norm(o - (o @ axis) * axis)) + self._origin_distance_bound(after[k + 1 :], points)
+        x = points @ fixed[:3, :3].T + fixed[:3, 3]
+        return float(np.linalg.norm(x - np.outer(x @ axis, axis), axis=1).max())
+
+    def _origin_distance_bound(self, after: list[int], points: np.ndarray) -> float:
+        """Bound on the distance from the frame origin of ``points`` carried by the frames ``after``."""
+        fixed = np.eye(4)
+        for k, i in enumerate(after):
+            fixed = fixed @ self._frames[i].origin
+            if self._frames[i].qi >= 0:
+                return float(np.linalg.norm(fixed[:3, 3])) + self._origin_distance_bound(after[k + 1 :], points)
+        return float(np.linalg.norm(points @ fixed[:3, :3].T + fixed[:3, 3], axis=1).max())
+
     def reach(self) -> tuple[np.ndarray, float]:
         """A point fixed in the world and an upper bound on the tcp's distance from it.
 
