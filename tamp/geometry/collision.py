@@ -36,10 +36,18 @@ Speed. The broadphase is numpy, over every configuration of a batch at once: one
 call, world AABBs of every robot part tested against the static environment's and each
 other's, then (for batches) a separating-axis test of oriented boxes on the survivors. Only
 the pairs left reach FCL's narrowphase, and a part's FCL transform is set only when a pair
-needs it. On the benchmark scene (``benchmarks/geometry_collision.py``) that runs about 45,000
+needs it. On the benchmark scene (``benchmarks/geometry_collision.py``) that ran about 45,000
 checks/s batched; the same pairs through FCL's ``DynamicAABBTreeCollisionManager`` (robot
 manager against environment manager, each candidate a Python callback, self pairs pairwise)
 ran about 15,000/s. The environment's manager serves :meth:`CollisionWorld.body_contacts`.
+
+Self pairs two joints apart or fewer (the Panda's wrist: link5 against link7, hand and fingers)
+have oriented boxes that overlap almost everywhere; for them a table over those joints
+(:func:`self_pair_tables`, built once per robot model, ~1 s for the Panda) bounds the distance
+from below per 0.1 rad cell, and a pair its table proves apart skips the narrowphase (within
+the joint limits only; outside them nothing is skipped). On the motion benchmark's paths that
+cut ``check_batch``'s cost per state by ~40 % (13.5 -> 7.7 us batched, 270 -> 180 us for a
+call of 10 states).
 """
 
 from __future__ import annotations
@@ -143,6 +151,100 @@ def robot_geometry(robot: RobotModel, padding: float = 0.0) -> _RobotGeometry:
             np.array(local), np.array(centre), np.array(half), np.array(rot),
         )
     return per_model[padding]
+
+
+#: Cell width (rad) of the self-pair clearance tables (:func:`self_pair_tables`).
+SELF_TABLE_STEP = 0.1
+#: The tables are first computed on cells this many times wider per joint; fine cells are
+#: computed only inside coarse ones with a bound below COARSE_KEEP (m).
+COARSE_CELLS = 4
+COARSE_KEEP = 0.01
+
+
+@dataclass(frozen=True, eq=False)
+class _SelfTable:
+    """Lower bounds on one link-part pair's distance over a grid of the joints between them."""
+
+    joints: tuple[int, int]  # the (one or two) arm joints the pair's relative pose depends on
+    lower: np.ndarray  # (2,) grid origin (the joints' lower limits)
+    width: np.ndarray  # (2,) cell widths
+    shape: tuple[int, int]  # cells per joint
+    bound: np.ndarray  # (cells,) row-major: the distance lower bound anywhere in the cell
+
+
+_SELF_TABLES: "weakref.WeakKeyDictionary[RobotModel, dict[tuple[int, int], _SelfTable]]" = weakref.WeakKeyDictionary()
+
+
+def self_pair_tables(robot: RobotModel, radii: np.ndarray, pairs: list[tuple[int, int]]) -> dict[tuple[int, int], _SelfTable]:
+    """Per link-part pair (indices into the robot geometry's parts) whose relative pose depends
+    on at most two arm joints, a table of distance lower bounds over those joints' limits.
+
+    ``radii`` (len(pairs), dof) are the pairs' relative motion radii (see
+    :meth:`CollisionWorld.pair_radii`): a pair's distance depends only on the joints with a
+    non-zero radius (the others move both parts rigidly), and changes by at most
+    ``radii . |dq|``. So in a cell of widths ``w`` around a centre ``c`` the distance is at least
+    ``d(c) - radii . w / 2``. ``d(c)`` is bounded from below by the parts' separation along
+    GJK's witness direction ``n``: ``min(n . B) - max(n . A)`` over the hull vertices, which
+    holds for any unit ``n`` (so GJK's own rounding cannot make it unsound) and equals the
+    distance when GJK converged. Built once per robot model (a few thousand FCL calls).
+    """
+    cache = _SELF_TABLES.setdefault(robot, {})
+    g = robot_geometry(robot, 0.0)
+    for (a, b), r in zip(pairs, radii):
+        joints = np.flatnonzero(r > 0)
+        if (a, b) in cache or not 1 <= len(joints) <= 2:
+            continue
+        j = (int(joints[0]), int(joints[-1]))
+        lower = robot.lower[list(j)]
+        span = robot.upper[list(j)] - lower
+        shape = (math.ceil(span[0] / SELF_TABLE_STEP), math.ceil(span[1] / SELF_TABLE_STEP) if len(joints) == 2 else 1)
+        width = span / np.array(shape)
+        if len(joints) == 1:
+            width[1] = math.inf  # one joint: a single column (the second index is always 0)
+        cells = np.stack(np.meshgrid(np.arange(shape[0]), np.arange(shape[1]), indexing="ij")).reshape(2, -1)
+        # Coarse cells (COARSE_CELLS x COARSE_CELLS fine ones) first: a fine cell inside a coarse
+        # one proven well apart takes its bound (a bound on a cell holds on its parts).
+        coarse = cells // np.array([[COARSE_CELLS], [COARSE_CELLS if len(joints) == 2 else 1]])
+        c_index, c_inverse = np.unique(coarse, axis=1, return_inverse=True)
+        c_width = width * np.array([COARSE_CELLS, COARSE_CELLS if len(joints) == 2 else 1])
+        bound = _cell_bounds(robot, g, a, b, r, j, len(joints), lower, c_width, c_index)[c_inverse.ravel()]
+        fine = np.flatnonzero(bound <= COARSE_KEEP)
+        bound[fine] = _cell_bounds(robot, g, a, b, r, j, len(joints), lower, width, cells[:, fine])
+        cache[(a, b)] = _SelfTable(j, lower, width, shape, bound)
+    return {pair: cache[pair] for pair in pairs if pair in cache}
+
+
+def _cell_bounds(
+    robot: RobotModel, g: _RobotGeometry, a: int, b: int, r: np.ndarray, j: tuple[int, int], n_joints: int,
+    lower: np.ndarray, width: np.ndarray, cells: np.ndarray,
+) -> np.ndarray:
+    """Lower bounds on parts ``a`` and ``b``'s distance in grid cells ``cells`` (2, C) of
+    ``width`` from ``lower`` over joints ``j`` (see :func:`self_pair_tables`)."""
+    q = np.tile((robot.lower + robot.upper) / 2, (cells.shape[1], 1))  # other joints: any value
+    q[:, j[0]] = lower[0] + width[0] * (cells[0] + 0.5)
+    if n_joints == 2:
+        q[:, j[1]] = lower[1] + width[1] * (cells[1] + 0.5)
+    frames = robot.fk_batch(q)
+    ta, tb = frames[:, g.frames[a]] @ g.local[a], frames[:, g.frames[b]] @ g.local[b]
+    oa, ob = fcl.CollisionObject(g.exact[a], fcl.Transform()), fcl.CollisionObject(g.exact[b], fcl.Transform())
+    request = fcl.DistanceRequest(enable_nearest_points=True)
+    direction = np.zeros((len(q), 3))
+    for n in range(len(q)):
+        _posed(oa, ta[n])
+        _posed(ob, tb[n])
+        result = fcl.DistanceResult()
+        if fcl.distance(oa, ob, request, result) > 0:
+            direction[n] = result.nearest_points[1] - result.nearest_points[0]
+    norm = np.linalg.norm(direction, axis=1)
+    unit = direction / np.where(norm > 0, norm, 1.0)[:, None]
+    va = robot.hull(g.links[a], g.links[:a].count(g.links[a]))[0]
+    vb = robot.hull(g.links[b], g.links[:b].count(g.links[b]))[0]
+    # Support of each hull along the unit direction: (rotation^T n) . v + translation . n.
+    sa = np.einsum("nij,ni->nj", ta[:, :3, :3], unit) @ va.T + np.einsum("ni,ni->n", ta[:, :3, 3], unit)[:, None]
+    sb = np.einsum("nij,ni->nj", tb[:, :3, :3], unit) @ vb.T + np.einsum("ni,ni->n", tb[:, :3, 3], unit)[:, None]
+    gap = np.where(norm > 0, np.maximum(sb.min(axis=1) - sa.max(axis=1), 0.0), 0.0)  # touching: no bound
+    joints = [j[0]] if n_joints == 1 else list(j)
+    return gap - float(r[joints] @ (width[:n_joints] / 2))
 
 
 def _shape_boxes(shape: Shape) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -455,6 +557,45 @@ class CollisionWorld:
         self._pair_names = [(mv.names[a], self._env.names[b]) for a, b in env_pairs]
         self._pair_names += [(mv.names[a], mv.names[b]) for a, b in self_pairs]
         self._radii: np.ndarray | None = None  # pair_radii, made on first use
+        self._self_lookup()
+
+    def _self_lookup(self) -> None:
+        """Index arrays into :func:`self_pair_tables` per self pair (link parts only), so the
+        broadphase can drop a self pair wherever its table proves it apart."""
+        n_links, nE = len(self._geometry.links), len(self._env_a)
+        pairs = [(int(a), int(b)) for a, b in zip(self._self_a, self._self_b) if b < n_links]
+        tables = self_pair_tables(self.robot, self.pair_radii()[nE : nE + len(pairs)], pairs) if pairs else {}
+        n = len(self._self_a)
+        self._st_has = np.zeros(n, dtype=bool)
+        self._st_joint = np.zeros((2, n), dtype=np.int64)
+        self._st_lower = np.zeros((2, n))
+        self._st_width = np.ones((2, n))
+        self._st_shape = np.ones((2, n), dtype=np.int64)
+        self._st_offset = np.zeros(n, dtype=np.int64)
+        bounds = [np.zeros(1)]  # entry 0: a dummy, so out-of-table lookups index something
+        for s, pair in enumerate(pairs):
+            if pair not in tables:
+                continue
+            t = tables[pair]
+            self._st_has[s] = True
+            self._st_joint[:, s], self._st_lower[:, s], self._st_width[:, s] = t.joints, t.lower, t.width
+            self._st_shape[:, s] = t.shape
+            self._st_offset[s] = sum(len(b) for b in bounds)
+            bounds.append(t.bound)
+        self._st_bound = np.concatenate(bounds)
+
+    def _self_apart(self, Q: np.ndarray, n: np.ndarray, k: np.ndarray) -> np.ndarray:
+        """(K,) True where self pair ``k`` (self-pair index) is proven apart at configuration
+        ``Q[n]`` by its table: within the table's joint range and the cell's lower bound above the
+        contact distance. Outside the joint limits nothing is proven."""
+        has = self._st_has[k]
+        if not has.any():
+            return has
+        j, lower, width, shape = self._st_joint[:, k], self._st_lower[:, k], self._st_width[:, k], self._st_shape[:, k]
+        cell = np.floor((Q[n, j] - lower) / width).astype(np.int64)  # (2, K); one-joint tables: 0
+        inside = has & ((cell >= 0) & (cell < shape)).all(axis=0)
+        index = np.where(inside, self._st_offset[k] + cell[0] * shape[1] + cell[1], 0)
+        return inside & (self._st_bound[index] > 2 * self.self_padding + 1e-9)
 
     def _gripping_links(self) -> set[str]:
         """The tcp's link and the links below it with no joint between (hand, fingers)."""
@@ -510,7 +651,7 @@ class CollisionWorld:
         centre_t = centre.transpose(2, 0, 1)
         return world, centre, box_rot, centre_t - extent, centre_t + extent
 
-    def _broadphase(self, frames: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def _broadphase(self, frames: np.ndarray, Q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """World transforms of the moving parts and the candidate (configuration, pair id) rows.
 
         AABB overlap over every pair of every configuration first, then (when there are
@@ -530,6 +671,8 @@ class CollisionWorld:
         # Self pairs.
         sa, sb = self._self_a, self._self_b
         n_self, k_self = np.nonzero(((lo[:, :, sa] <= hi[:, :, sb]) & (lo[:, :, sb] <= hi[:, :, sa])).all(axis=0))
+        keep = ~self._self_apart(Q, n_self, k_self)
+        n_self, k_self = n_self[keep], k_self[keep]
         if len(n_env) + len(n_self) >= self.SAT_MIN_PAIRS:
             keep = ~_separated(centre[n_env, a], rot[n_env, a], mv.half[a], env.centre[b], env.rot[b], env.half[b])
             n_env, k_env = n_env[keep], k_env[keep]
@@ -619,9 +762,10 @@ class CollisionWorld:
         lo, hi = centre - extent, centre + extent
         env_hit = ((lo[:, None] <= env.hi) & (env.lo <= hi[:, None])).all(axis=2) & self._env_allowed
         sa, sb = self._self_a, self._self_b
-        self_hit = ((lo[sa] <= hi[sb]) & (lo[sb] <= hi[sa])).all(axis=1)
+        self_hit = np.flatnonzero(((lo[sa] <= hi[sb]) & (lo[sb] <= hi[sa])).all(axis=1))
+        self_hit = self_hit[~self._self_apart(np.asarray(q, dtype=float)[None], np.zeros_like(self_hit), self_hit)]
         ids = self._env_id[env_hit].tolist()  # row-major: the pair table's order
-        ids += (np.flatnonzero(self_hit) + len(self._env_a)).tolist()
+        ids += (self_hit + len(self._env_a)).tolist()
         return world, ids
 
     def _contact(self, pair: int) -> Contact:
@@ -651,7 +795,7 @@ class CollisionWorld:
         free = np.ones(len(Q), dtype=bool)
         if len(Q) == 0:
             return free
-        world, rows, ids = self._broadphase(self.robot.fk_batch(Q))
+        world, rows, ids = self._broadphase(self.robot.fk_batch(Q), Q)
         if len(rows) == 0:
             return free
         starts = np.flatnonzero(np.r_[True, rows[1:] != rows[:-1]])

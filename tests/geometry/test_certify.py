@@ -114,3 +114,45 @@ def test_first_invalid_edge_names_the_blocked_edge(world, panda_model):
     assert certifier.first_invalid_edge(path) == 1
     assert certifier.first_invalid_edge(path[:2]) is None
     assert certifier.edges_free(home[None])
+
+
+# ---------------------------------------------------------------------- self-pair tables
+
+
+@pytest.fixture(scope="module")
+def bare_world(panda_model) -> CollisionWorld:
+    """No scene bodies, no padding: a self pair's clearance is the hulls' distance."""
+    return CollisionWorld(panda_model, Scene())
+
+
+def test_self_pair_tables_bound_the_exact_distance(bare_world, panda_model):
+    w, robot = bare_world, panda_model
+    tabled = np.flatnonzero(w._st_has)
+    assert len(tabled) >= 8  # the Panda's pairs two joints apart (and the hand's one apart)
+    rng = np.random.default_rng(4)
+    q = robot.sample(rng, 400)
+    _, poses = w.clearance_bounds(q)
+    n_env, tight = len(w._env_a), 0.0
+    for k in tabled.tolist():
+        j, lower, width, shape = w._st_joint[:, k], w._st_lower[:, k], w._st_width[:, k], w._st_shape[:, k]
+        cell = np.floor((q[:, j] - lower) / width).astype(int)
+        bound = w._st_bound[w._st_offset[k] + cell[:, 0] * shape[1] + cell[:, 1]]
+        exact = np.array([w.pair_clearance(p, n_env + k) for p in poses])
+        assert np.all(bound <= exact + 1e-9), w._pair_names[n_env + k]
+        tight = max(tight, float(np.max(bound / np.maximum(exact, 1e-9))))
+    assert tight > 0.5  # and the bound is not vacuous
+
+
+def test_self_pair_tables_do_not_change_a_verdict(panda_model, table_scene):
+    """check_batch with the tables equals check_batch without them, self-collisions included."""
+    with_tables = CollisionWorld(panda_model, table_scene)
+    without = CollisionWorld(panda_model, table_scene)
+    without._st_has[:] = False
+    rng = np.random.default_rng(5)
+    q = panda_model.sample(rng, 3000)
+    q[:1000, 5:] = rng.uniform(panda_model.lower[5:], panda_model.upper[5:], size=(1000, 2))
+    verdict = with_tables.check_batch(q)
+    np.testing.assert_array_equal(verdict, without.check_batch(q))
+    assert [with_tables.valid(x) for x in q[:300]] == verdict[:300].tolist()
+    assert not verdict.all() and verdict.any()
+    assert with_tables._self_apart(q, np.arange(len(q)), np.full(len(q), int(np.flatnonzero(with_tables._st_has)[0]))).any()
