@@ -64,15 +64,44 @@ _TERMINAL_NAMES = {
 }
 
 
+def parser_cache_file(grammar: str) -> str | bool:
+    """Where the built parser is cached: a file in a folder only this user can write
+    (``$XDG_CACHE_HOME/tamp/lark``, else ``~/.cache/tamp/lark``), named by the grammar's and
+    lark's versions; ``False`` (no cache) when no such folder can be had.
+
+    Lark's own ``cache=True`` keeps the pickle at a predictable path in the shared temp
+    folder and unpickles it before checking its hash, so another local user could plant
+    code there (lark-parser/lark PR #1628). A folder that is ours and closed to others
+    cannot be planted in."""
+    import hashlib
+    import os
+    import sys
+
+    root = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "tamp" / "lark"
+    try:
+        root.mkdir(mode=0o700, parents=True, exist_ok=True)
+        for folder in (root, root.parent):
+            info = folder.stat()
+            if info.st_uid != os.getuid() or info.st_mode & 0o022:  # not ours, or others may write
+                return False
+        if root.stat().st_mode & 0o077:
+            root.chmod(0o700)
+    except OSError:
+        return False
+    key = hashlib.sha256(f"{grammar}\0{lark.__version__}\0{sys.version_info[:2]}".encode()).hexdigest()[:24]
+    return str(root / f"pddl-{key}.lark")
+
+
 @cache
 def _parser() -> Lark:
+    grammar = GRAMMAR.read_text()
     return Lark(
-        GRAMMAR.read_text(),
+        grammar,
         parser="lalr",
         start=["start", "gd", "effect", "scene"],
         propagate_positions=True,
         maybe_placeholders=False,
-        cache=True,  # a pickled parser in the temp folder: ~5 ms to load instead of ~50 ms to build
+        cache=parser_cache_file(grammar),  # ~5 ms to load instead of ~50 ms to build
     )
 
 

@@ -72,6 +72,10 @@ class ReplayModel(LanguageModel):
             elif mode == "replay":
                 raise TampError(f"{self.path}: holds answers of {len(pairs)} backends/models; "
                                 "pass backend= and model= to choose")  # fmt: skip
+        # the inner model's LoRA adapter; when replaying, the one its model id names
+        # (``...+adapter:<folder>:<sha>``), so planners prompt as they did when recording
+        recorded = (self.model_id or "").partition("+adapter:")[2]
+        self.adapter = getattr(inner, "adapter", None) if inner is not None else (recorded or None)
         self.stats.extra.update(hits=0, misses=0, recorded=0)
 
     def _read(self) -> dict[str, dict]:

@@ -191,7 +191,8 @@ class Run:
         self.symbolic = Symbolic(problem)
         self.fewshot = load_fewshot(problem, examples)
         self.llm = LLMAccount(resolve_backend(backend, **_adapter_option(problem, backend, adapter)))
-        if getattr(self.llm.model, "adapter", None) and examples is None:
+        self.adapted = bool(getattr(self.llm.model, "adapter", None))
+        if self.adapted and examples is None:
             self.fewshot = FewShot(self.fewshot.header, [], self.fewshot.source)
         self.objects = objects_of(problem)
         self.scene = getattr(problem, "initial_scene", None)

@@ -107,7 +107,7 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
                 rest = [a for a in rest if consistent((*hyp.atoms, a))]
             sep = ", " if hyp.atoms else ""
             options = [sep + texts[a] for a in rest]
-            closing = hyp.atoms and True
+            closing = bool(hyp.atoms)  # a set has at least one atom
             if closing:
                 options.append("]")
             if not options:
@@ -128,9 +128,11 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
         for h in sorted(grown, reverse=True):
             unique.setdefault(frozenset(h.atoms), h)
         live = list(unique.values())[: max(1, beam)]
-        best_done = max((h.score for h in finished), default=-math.inf)
-        if not live or (len(finished) >= top and all(h.score < best_done for h in live) and normalize == "sum"):
-            break  # summed log-probabilities only fall: no live hypothesis can still win
+        if not live:
+            break
+        done = sorted((h.score for h in finished), reverse=True)
+        if normalize == "sum" and len(done) >= top and live[0].score <= done[top - 1]:
+            break  # summed log-probabilities only fall: no open set can enter the best `top`
     out: dict[frozenset, float] = {}
     for h in sorted(finished, reverse=True):
         out.setdefault(frozenset(h.atoms), h.score)

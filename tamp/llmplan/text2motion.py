@@ -154,7 +154,9 @@ def text2motion(
         for node in frontier:
             if run.out_of_time():
                 break
-            proposals = _propose(run, node, top_k, proposal, normalize, temperature, extra["predicted_goals"])
+            # an adapted model learned next skills from the instruction alone (tamp train-llm's prompts)
+            shown_goals = None if run.adapted else extra["predicted_goals"]
+            proposals = _propose(run, node, top_k, proposal, normalize, temperature, shown_goals)
             accepted = 0
             if feasibility is not None:
                 proposals = _learned_geo(run, node, proposals, feasibility)
