@@ -583,6 +583,14 @@ class CollisionWorld:
             self._st_offset[s] = sum(len(b) for b in bounds)
             bounds.append(t.bound)
         self._st_bound = np.concatenate(bounds)
+        # Self pairs some configuration within the limits may bring into contact: the others
+        # are left out of a batch whose configurations are all within the limits.
+        never = np.zeros(n, dtype=bool)
+        for s in np.flatnonzero(self._st_has).tolist():
+            size = int(self._st_shape[0, s] * self._st_shape[1, s])
+            cells = self._st_bound[self._st_offset[s] : self._st_offset[s] + size]
+            never[s] = bool((cells > 2 * self.self_padding + 1e-9).all())
+        self._self_live = np.flatnonzero(~never)
 
     def _self_apart(self, Q: np.ndarray, n: np.ndarray, k: np.ndarray) -> np.ndarray:
         """(K,) True where self pair ``k`` (self-pair index) is proven apart at configuration
@@ -669,8 +677,11 @@ class CollisionWorld:
         n_env, a, b = np.nonzero(env_hit)
         k_env = self._env_id[a, b]
         # Self pairs.
-        sa, sb = self._self_a, self._self_b
+        live = self._self_live if self.robot.within_limits_all(Q) else slice(None)
+        sa, sb = self._self_a[live], self._self_b[live]
         n_self, k_self = np.nonzero(((lo[:, :, sa] <= hi[:, :, sb]) & (lo[:, :, sb] <= hi[:, :, sa])).all(axis=0))
+        k_self = np.arange(len(self._self_a))[live][k_self]
+        sa, sb = self._self_a, self._self_b
         keep = ~self._self_apart(Q, n_self, k_self)
         n_self, k_self = n_self[keep], k_self[keep]
         if len(n_env) + len(n_self) >= self.SAT_MIN_PAIRS:
@@ -798,10 +809,10 @@ class CollisionWorld:
         world, rows, ids = self._broadphase(self.robot.fk_batch(Q), Q)
         if len(rows) == 0:
             return free
-        starts = np.flatnonzero(np.r_[True, rows[1:] != rows[:-1]])
-        ends = np.r_[starts[1:], len(rows)]
+        # Runs of equal rows (np.r_ would cost more than the rest of this for a small batch).
+        starts = (np.flatnonzero(rows[1:] != rows[:-1]) + 1).tolist()
         id_list = ids.tolist()
-        for n, s, e in zip(rows[starts].tolist(), starts.tolist(), ends.tolist()):
+        for n, s, e in zip(rows[[0, *starts]].tolist(), [0, *starts], [*starts, len(rows)]):
             free[n] = not self._narrowphase(world[n], id_list[s:e], first_only=True)
         return free
 

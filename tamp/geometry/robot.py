@@ -608,6 +608,10 @@ class RobotModel:
         size = (len(self.lower),) if n is None else (n, len(self.lower))
         return rng.uniform(self.lower, self.upper, size=size)
 
+    def within_limits_all(self, Q: np.ndarray) -> bool:
+        """True when every row of ``Q`` (N x dof) is within the joint limits (no tolerance)."""
+        return bool((Q >= self.lower).all() and (Q <= self.upper).all())
+
     def within_limits(self, q: np.ndarray, tol: float = 1e-9) -> bool:
         q = np.asarray(q, dtype=float)
         return bool(np.all(q >= self.lower - tol) and np.all(q <= self.upper + tol))
