@@ -654,8 +654,9 @@ class CollisionWorld:
             world, box_rot = carrier, rot
         else:
             world, box_rot = carrier @ mv.local, rot @ mv.rot
-        centre = np.einsum("nmij,mj->nmi", rot, mv.centre) + carrier[..., :3, 3]
-        extent = np.einsum("nmij,mj->inm", np.abs(box_rot), mv.half)
+        # matmul, not einsum: at a few configurations numpy's call overhead is the cost.
+        centre = (rot @ mv.centre[:, :, None])[..., 0] + carrier[..., :3, 3]
+        extent = (np.abs(box_rot) @ mv.half[:, :, None])[..., 0].transpose(2, 0, 1)
         centre_t = centre.transpose(2, 0, 1)
         return world, centre, box_rot, centre_t - extent, centre_t + extent
 
