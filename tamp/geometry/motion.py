@@ -300,7 +300,11 @@ class _BatchMotionValidator(ob.MotionValidator):
         a = np.fromiter((s1[j] for j in range(self._dof)), dtype=float, count=self._dof)
         b = np.fromiter((s2[j] for j in range(self._dof)), dtype=float, count=self._dof)
         del s1, s2
-        return _states_valid(densify(np.stack([a, b]), self._step)[1:], _no_single, self._valid_batch)
+        # densify(np.stack([a, b]), step)[1:] written out: this runs for every edge the planner
+        # and the simplifier ask about, where numpy's per-call overhead is most of the cost.
+        n = max(1, math.ceil(float(np.abs(b - a).max()) / self._step - 1e-9))
+        states = a + (np.arange(1, n + 1) / n)[:, None] * (b - a)
+        return _states_valid(states, _no_single, self._valid_batch)
 
 
 def _no_single(q: np.ndarray) -> bool:
