@@ -25,14 +25,15 @@ discrete guarantee at ``min_step``, only where the robot is that close to contac
 the discrete check finds in collision makes its edge invalid. Far from obstacles an edge costs
 a few box tests; next to one it degrades to the discrete check.
 
-Cost (measured 2026-12-15 on the motion benchmark's 47 blocked queries, their returned paths):
-63 ms a path with FCL's exact distances, 15 ms with box bounds only (``exact=False``), against
-5.3 ms for ``check_batch`` at 0.005 rad. The bounds are loose for this scene: the Panda's
-joint radii sum to ~4 m/rad at the hand, so a 0.05 rad segment needs ~10 cm of clearance,
-while the wrist's self pairs (link5-link7, link3-link5) sit a few cm apart with overlapping
-boxes and the rack is near; and a triangle-BVH distance costs ~100 us. So ``plan_motion`` keeps
-the discrete check; this is the sound continuous alternative, and the place to plug in
-tighter bounds (per-link sphere covers, support-function bounds on GJK's witness direction).
+Cost (measured 2026-12-15 on the returned paths of the motion benchmark's 47 blocked queries):
+13.6 ms a path with FCL's exact distances, 5.9 ms with box and self-pair-table bounds only
+(``exact=False``), against 2.7 ms for ``check_batch`` at 0.005 rad (before the self-pair
+tables: 63, 15 and 5.3 ms). The bounds are loose for this scene: the Panda's joint radii sum
+to ~4 m/rad at the hand, so a 0.05 rad segment needs ~10 cm of clearance, the hand and wrist
+work next to the rack, and a triangle-BVH distance costs ~100 us. So ``plan_motion`` keeps the
+discrete check; this is the sound continuous alternative, and the place to plug in tighter
+bounds (per-link sphere covers, support-function bounds on GJK's witness direction as the
+self-pair tables use).
 """
 
 from __future__ import annotations

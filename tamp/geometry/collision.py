@@ -886,7 +886,8 @@ class CollisionWorld:
         Returns ``(bounds (N, P), world (N, M, 4, 4))``. A pair's clearance is its exact distance
         less the distance at which it counts as in contact (``padding``, or ``2 * self_padding``
         for self pairs); the bound is the gap between the pair's bounding boxes, which hold the
-        padded solids (0 where they overlap).
+        padded solids (0 where they overlap), or for a self pair with a table
+        (:func:`self_pair_tables`) its cell's bound when that is larger.
         """
         Q = np.asarray(Q, dtype=float).reshape(-1, len(self.robot.arm_joints))
         world, _, _, lo, hi = self._boxes(self.robot.fk_batch(Q))
@@ -894,8 +895,16 @@ class CollisionWorld:
         gap = np.maximum(0.0, np.maximum(env.lo[eb].T[:, None] - hi[:, :, ea], lo[:, :, ea] - env.hi[eb].T[:, None]))
         sa, sb = self._self_a, self._self_b
         self_gap = np.maximum(0.0, np.maximum(lo[:, :, sb] - hi[:, :, sa], lo[:, :, sa] - hi[:, :, sb]))
-        bounds = np.concatenate([np.sqrt((gap**2).sum(axis=0)), np.sqrt((self_gap**2).sum(axis=0))], axis=1)
-        return bounds, world
+        self_bound = np.sqrt((self_gap**2).sum(axis=0))  # (N, S)
+        # The self-pair tables' bounds where they are better (the wrist's boxes overlap).
+        n, k = np.nonzero(np.broadcast_to(self._st_has, self_bound.shape))
+        if len(k):
+            j, lower, width, shape = self._st_joint[:, k], self._st_lower[:, k], self._st_width[:, k], self._st_shape[:, k]
+            cell = np.floor((Q[n, j] - lower) / width).astype(np.int64)
+            inside = ((cell >= 0) & (cell < shape)).all(axis=0)
+            table = self._st_bound[np.where(inside, self._st_offset[k] + cell[0] * shape[1] + cell[1], 0)]
+            self_bound[n, k] = np.maximum(self_bound[n, k], np.where(inside, table - 2 * self.self_padding, 0.0))
+        return np.concatenate([np.sqrt((gap**2).sum(axis=0)), self_bound], axis=1), world
 
     def pair_clearance(self, world: np.ndarray, pair: int) -> float:
         """The exact clearance of pair ``pair`` (see :meth:`clearance_bounds`) with the moving
