@@ -43,7 +43,7 @@ ran about 15,000/s. The environment's manager serves :meth:`CollisionWorld.body_
 
 Self pairs two joints apart or fewer (the Panda's wrist: link5 against link7, hand and fingers)
 have oriented boxes that overlap almost everywhere; for them a table over those joints
-(:func:`self_pair_tables`, built once per robot model, ~1 s for the Panda) bounds the distance
+(:func:`self_pair_tables`, built once per robot model, ~0.3 s for the Panda) bounds the distance
 from below per 0.1 rad cell, and a pair its table proves apart skips the narrowphase (within
 the joint limits only; outside them nothing is skipped). On the motion benchmark's paths that
 cut ``check_batch``'s cost per state by ~40 % (13.5 -> 7.7 us batched, 270 -> 180 us for a
