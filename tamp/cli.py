@@ -127,8 +127,8 @@ def _plan(args) -> int:
     if args.planner not in PLANNERS:  # before loading files: a typo is the first thing to report
         raise PLANNERS.unknown(args.planner)
     domain = load_domain(Path(args.domain))
-    problem = load_problem(Path(args.problem), domain, seed=args.seed)
-    options = {"time_limit": args.time_limit, "node_limit": args.node_limit, "seed": args.seed}
+    problem = load_problem(Path(args.problem), domain, seed=args.seed)  # the planners default to this seed
+    options = {"time_limit": args.time_limit, "node_limit": args.node_limit}
     if args.heuristic:
         options["heuristic"] = args.heuristic
     with shown(f"planning ({args.planner})"):  # a line on a terminal's stderr only for long runs

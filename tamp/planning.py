@@ -57,7 +57,7 @@ def finish(problem: Problem, symbolic: Plan, seed: int | None, time_limit: float
         return symbolic
     from tamp.verify.planner import plan_with_geometry  # geometry loads only when a scene needs it
 
-    return plan_with_geometry(problem, symbolic, seed=0 if seed is None else seed, time_limit=time_limit or 30.0)
+    return plan_with_geometry(problem, symbolic, seed=problem.planning_seed(seed), time_limit=time_limit or 30.0)
 
 
 def to_plan(task: GroundTask, result: SearchResult, planner: str, grounding_seconds: float) -> Plan:

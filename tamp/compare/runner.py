@@ -253,8 +253,7 @@ def run_job(job: Job) -> dict:
         import tamp  # tamp.plan registers the LLM planners on first use
 
         problem = job_problem(job)
-        name, options = planner_spec(job.planner)
-        options["seed"] = job.seed
+        name, options = planner_spec(job.planner)  # the seed is the problem's (job_problem loaded it with job.seed)
         if job.time_limit is not None:
             options["time_limit"] = job.time_limit
         start = time.perf_counter()

@@ -56,7 +56,8 @@ def load_problem(
 
     When the problem has a scene, ``problem.scene`` is its :class:`SceneSpec` and
     ``problem.initial_scene`` the instance sampled with ``seed`` (``None``: the spec's
-    default seed, so loading is reproducible). Without an ``:init`` section, ``problem.init``
+    default seed, so loading is reproducible); ``problem.seed`` keeps it, and planners use it
+    unless given their own (:meth:`Problem.planning_seed`). Without an ``:init`` section, ``problem.init``
     is computed from that instance by the predicate classifiers; a written ``:init`` is
     kept as it is (:func:`tamp.geometry.initial_state.check_init_matches_scene` compares).
     """
@@ -65,6 +66,7 @@ def load_problem(
     text, file = read_source(path_or_text)
     problem = parse_problem(text, domain, file)
     problem.source = text
+    problem.seed = seed
     if problem.scene is not None:
         problem.scene.source = text
     elif problem.scene_file is not None:

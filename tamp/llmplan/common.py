@@ -185,7 +185,7 @@ class Run:
         self.start = time.perf_counter()
         self.problem = problem
         self.planner = planner
-        self.seed = 0 if seed is None else int(seed)
+        self.seed = problem.planning_seed(seed)
         self.time_limit = time_limit
         self.vocab = Vocabulary(problem)
         self.symbolic = Symbolic(problem)

@@ -58,7 +58,7 @@ def decode_plans(run: Run, width: int, max_steps: int, normalize: str) -> list[t
 def hierarchical(
     problem: Problem,
     backend: str | LanguageModel = "local",
-    seed: int | None = 0,
+    seed: int | None = None,
     time_limit: float | None = 120.0,
     max_steps: int = 12,
     top_k: int = 3,

@@ -28,7 +28,7 @@ from tamp.llmplan.decoding import check_normalize, predict_goal_sets
 def llmp(
     problem: Problem,
     backend: str | LanguageModel = "local",
-    seed: int | None = 0,
+    seed: int | None = None,
     time_limit: float | None = 120.0,
     normalize: str = "pmi",
     beam: int = 2,

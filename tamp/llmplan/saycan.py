@@ -39,7 +39,7 @@ from tamp.llmplan.state import Node
 def saycan(
     problem: Problem,
     backend: str | LanguageModel = "local",
-    seed: int | None = 0,
+    seed: int | None = None,
     time_limit: float | None = 120.0,
     max_steps: int = 12,
     affordance: Callable | None = None,

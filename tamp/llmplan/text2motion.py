@@ -95,7 +95,7 @@ def _learned_geo(run: Run, node: Node, proposals: list, feasibility: Callable) -
 def text2motion(
     problem: Problem,
     backend: str | LanguageModel = "local",
-    seed: int | None = 0,
+    seed: int | None = None,
     time_limit: float | None = 120.0,
     max_steps: int = 10,
     top_k: int = 3,

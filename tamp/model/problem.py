@@ -43,6 +43,16 @@ class Problem:
     scene: SceneSpec | None = field(default=None, repr=False)
     scene_file: str | None = None
     initial_scene: Scene | None = field(default=None, repr=False)
+    seed: int | None = None  # the seed load_problem sampled the scene with; planners default to it
+
+    def planning_seed(self, seed: int | None = None) -> int:
+        """The seed a planner uses: ``seed`` when given, else the problem's own, else 0.
+
+        One seed per run: the one that sampled the scene also seeds geometric sampling and
+        LLM decoding, so ``load_problem(..., seed=s)`` then ``plan(problem)`` is one run."""
+        if seed is not None:
+            return int(seed)
+        return 0 if self.seed is None else int(self.seed)
 
     def all_objects(self) -> dict[str, str]:
         """Domain constants and problem objects, name -> type."""

@@ -63,6 +63,7 @@ def unverified(problem, seed=None, time_limit=None):
 
 
 def even_seeds(problem, seed=None, time_limit=None):
+    seed = problem.planning_seed(seed)  # the runner loads the problem with the job's seed and passes no other
     return tamp.plan(problem, "bfs", seed=seed) if seed % 2 == 0 else _misread(problem, seed)
 
 
