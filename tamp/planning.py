@@ -7,9 +7,9 @@ geometric planners plug into the same call.
 from __future__ import annotations
 
 import inspect
-import time
 from typing import Callable, Iterator
 
+from tamp.deadline import Deadline
 from tamp.errors import TampError
 from tamp.grounding import GroundTask, ground
 from tamp.model import Problem
@@ -31,7 +31,14 @@ for _name in LLM_PLANNERS:
 
 
 def plan(problem: Problem, planner: str = "bfs", **options) -> Plan:
-    """Plan with the planner registered as ``planner``; options go to that planner."""
+    """Plan with the planner registered as ``planner``; options go to that planner.
+
+    ``time_limit`` (seconds) bounds the whole call: it becomes one :class:`~tamp.deadline.Deadline`
+    here, which grounding, search, geometric verification and LLM calls share. ``seed``
+    defaults to the seed the problem was loaded with (:attr:`Problem.seed`).
+    """
+    if options.get("time_limit") is not None:
+        options["time_limit"] = Deadline.of(options["time_limit"])
     fn = PLANNERS.get(planner)
     try:
         inspect.signature(fn).bind(problem, **options)
@@ -51,13 +58,18 @@ def geometric(problem: Problem) -> bool:
     return getattr(problem, "initial_scene", None) is not None
 
 
-def finish(problem: Problem, symbolic: Plan, seed: int | None, time_limit: float | None) -> Plan:
-    """For a geometric problem, the first candidate plan that passes verification; else ``symbolic``."""
+def finish(problem: Problem, symbolic: Plan, seed: int | None, deadline: Deadline) -> Plan:
+    """For a geometric problem, the first candidate plan that passes verification; else ``symbolic``.
+
+    Verification gets what the search left of ``deadline``; an unbounded call gets
+    :class:`~tamp.verify.context.VerifyOptions`' own verification budget."""
     if not geometric(problem):
         return symbolic
-    from tamp.verify.planner import plan_with_geometry  # geometry loads only when a scene needs it
+    from tamp.verify.context import VerifyOptions  # geometry loads only when a scene needs it
+    from tamp.verify.planner import plan_with_geometry
 
-    return plan_with_geometry(problem, symbolic, seed=problem.planning_seed(seed), time_limit=time_limit or 30.0)
+    budget = deadline if deadline.bounded else deadline.child(VerifyOptions.time_limit)
+    return plan_with_geometry(problem, symbolic, seed=problem.planning_seed(seed), time_limit=budget)
 
 
 def to_plan(task: GroundTask, result: SearchResult, planner: str, grounding_seconds: float) -> Plan:
@@ -71,56 +83,57 @@ def to_plan(task: GroundTask, result: SearchResult, planner: str, grounding_seco
     return Plan(steps, planner, result.solved, result.status, result.reason, stats)
 
 
-def _timed_ground(problem: Problem) -> tuple[GroundTask, float, float]:
-    """The task, the grounding time and the clock start (limits count grounding too)."""
-    start = time.perf_counter()
+def _timed_ground(problem: Problem, time_limit: Deadline | float | None) -> tuple[GroundTask, float, Deadline]:
+    """The task, the grounding time and the call's deadline (limits count grounding too)."""
+    deadline = Deadline.of(time_limit)
+    before = deadline.elapsed()
     task = ground(problem)
-    return task, time.perf_counter() - start, start
+    return task, deadline.elapsed() - before, deadline
 
 
 @register_planner("bfs")
 def bfs_planner(
-    problem: Problem, time_limit: float | None = None, node_limit: int | None = None, seed: int | None = None
+    problem: Problem, time_limit: Deadline | float | None = None, node_limit: int | None = None, seed: int | None = None
 ) -> Plan:
     """Breadth-first search: a plan with the fewest skills (the fewest that pass geometric
     verification, for a problem with a scene; ``seed`` seeds the geometric sampling)."""
-    task, spent, start = _timed_ground(problem)
-    return finish(problem, to_plan(task, bfs(task, time_limit, node_limit, start), "bfs", spent), seed, time_limit)
+    task, spent, deadline = _timed_ground(problem, time_limit)
+    return finish(problem, to_plan(task, bfs(task, deadline, node_limit), "bfs", spent), seed, deadline)
 
 
 @register_planner("gbfs")
 def gbfs_planner(
     problem: Problem,
     heuristic: str = "hff",
-    time_limit: float | None = None,
+    time_limit: Deadline | float | None = None,
     node_limit: int | None = None,
     seed: int | None = None,
 ) -> Plan:
     """Greedy best-first search (fast, plans not optimal)."""
-    task, spent, start = _timed_ground(problem)
-    result = gbfs(task, heuristic, time_limit=time_limit, node_limit=node_limit, start=start)
-    return finish(problem, to_plan(task, result, "gbfs", spent), seed, time_limit)
+    task, spent, deadline = _timed_ground(problem, time_limit)
+    result = gbfs(task, heuristic, time_limit=deadline, node_limit=node_limit)
+    return finish(problem, to_plan(task, result, "gbfs", spent), seed, deadline)
 
 
 @register_planner("astar")
 def astar_planner(
     problem: Problem,
     heuristic: str = "hmax",
-    time_limit: float | None = None,
+    time_limit: Deadline | float | None = None,
     node_limit: int | None = None,
     seed: int | None = None,
 ) -> Plan:
     """A*; optimal with the admissible ``hmax`` (the default) or ``blind``."""
-    task, spent, start = _timed_ground(problem)
-    result = astar(task, heuristic, time_limit=time_limit, node_limit=node_limit, start=start)
-    return finish(problem, to_plan(task, result, "astar", spent), seed, time_limit)
+    task, spent, deadline = _timed_ground(problem, time_limit)
+    result = astar(task, heuristic, time_limit=deadline, node_limit=node_limit)
+    return finish(problem, to_plan(task, result, "astar", spent), seed, deadline)
 
 
 def enumerate_plans(
     problem: Problem,
     max_length: int | None = None,
     allow_loops: bool = False,
-    time_limit: float | None = None,
+    time_limit: Deadline | float | None = None,
     node_limit: int | None = None,
 ) -> Iterator[list[Step]]:
     """Distinct plans (step lists) in nondecreasing length; see :mod:`tamp.search.enumerate`."""

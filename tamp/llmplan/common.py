@@ -13,6 +13,7 @@ import math
 import time
 from dataclasses import dataclass, field
 
+from tamp.deadline import Deadline
 from tamp.errors import TampError
 from tamp.llm.base import Generation, LanguageModel, ScoreResult
 from tamp.model import Problem
@@ -174,7 +175,7 @@ def learned_score(run: "Run", fn, node: Node, step: Step) -> float:
 class Run:
     """One LLM planning run: problem, vocabulary, symbolic model, geometry, clock, accounting."""
 
-    def __init__(self, problem: Problem, planner: str, backend, seed: int | None, time_limit: float | None,
+    def __init__(self, problem: Problem, planner: str, backend, seed: int | None, time_limit: Deadline | float | None,
                  examples=None, verify_options=None, adapter: str | bool | None = None):  # fmt: skip
         """``adapter``: for the ``local`` backend, the LoRA adapter to load: a path, ``False``
         for none, or ``None`` (the default) for the domain's own (``<domain>/llm/adapter``)
@@ -182,11 +183,11 @@ class Run:
         without few-shot examples, so it gets none unless ``examples`` are given."""
         from tamp.llmplan.prompts import FewShot, load_fewshot
 
-        self.start = time.perf_counter()
+        self.deadline = Deadline.of(time_limit)  # the call's one clock: LLM calls and verification share it
+        self.start = self.deadline.start
         self.problem = problem
         self.planner = planner
         self.seed = problem.planning_seed(seed)
-        self.time_limit = time_limit
         self.vocab = Vocabulary(problem)
         self.symbolic = Symbolic(problem)
         self.fewshot = load_fewshot(problem, examples)
@@ -204,15 +205,14 @@ class Run:
             from tamp.verify.context import GeometryContext, VerifyOptions
 
             options = verify_options or VerifyOptions()
-            options.time_limit = min(float(time_limit), options.time_limit) if time_limit else options.time_limit
-            self.ctx = GeometryContext(self.scene, options, self.seed)
+            self.ctx = GeometryContext(self.scene, options, self.seed, self.deadline.child(options.time_limit))
 
     # -- clock --------------------------------------------------------------------------
     def elapsed(self) -> float:
         return time.perf_counter() - self.start
 
     def out_of_time(self) -> bool:
-        return self.time_limit is not None and self.elapsed() > self.time_limit
+        return self.deadline.expired()
 
     # -- state ----------------------------------------------------------------------------
     def root(self) -> Node:
@@ -247,11 +247,8 @@ class Run:
             return None
         from tamp.verify.verifier import Verification, verify
 
-        now = time.perf_counter()
-        deadline = now + self.ctx.options.time_limit  # each verification gets its own budget
-        if self.time_limit:
-            deadline = max(min(deadline, self.start + float(self.time_limit)), now + 2.0)
-        self.ctx.deadline = deadline
+        # Each verification gets VerifyOptions.time_limit at most, and never more than the call has left.
+        self.ctx.deadline = self.deadline.child(self.ctx.options.time_limit)
         self.verifications += 1
         if scene is None:
             scene, cache = self.scene, self.cache

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 
+from tamp.deadline import Deadline
 from tamp.llm.base import LanguageModel
 from tamp.model import Problem
 from tamp.plan import Plan, Step
@@ -59,7 +60,7 @@ def hierarchical(
     problem: Problem,
     backend: str | LanguageModel = "local",
     seed: int | None = None,
-    time_limit: float | None = 120.0,
+    time_limit: Deadline | float | None = 120.0,
     max_steps: int = 12,
     top_k: int = 3,
     normalize: str = "mean",

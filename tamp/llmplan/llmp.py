@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from tamp.deadline import Deadline
 from tamp.llm.base import LanguageModel
 from tamp.model import Problem
 from tamp.model.formulas import And, Atom
@@ -29,7 +30,7 @@ def llmp(
     problem: Problem,
     backend: str | LanguageModel = "local",
     seed: int | None = None,
-    time_limit: float | None = 120.0,
+    time_limit: Deadline | float | None = 120.0,
     normalize: str = "pmi",
     beam: int = 2,
     top_k: int = 3,
@@ -46,12 +47,11 @@ def llmp(
              "normalize": normalize, "decoding": "structured"}  # fmt: skip
     why = "no goal set was decoded" + (f" ({run.llm.errors[-1]})" if run.llm.errors else "")
     for i, goal in enumerate(decoded.sets):
-        remaining = None if time_limit is None else float(time_limit) - run.elapsed()
-        if remaining is not None and remaining <= 0:
-            why = f"time limit of {time_limit:g} s reached after {i} of {len(decoded.sets)} predicted goal sets"
+        if run.out_of_time():
+            why = f"{run.deadline.describe()} reached after {i} of {len(decoded.sets)} predicted goal sets"
             break
         # the remaining sets share what is left: a wrong set cannot use up the whole budget
-        share = None if remaining is None else remaining / (len(decoded.sets) - i)
+        share = run.deadline.child(fraction=1 / (len(decoded.sets) - i))
         target = replace(problem, goal=And(tuple(Atom(a[0], tuple(a[1:])) for a in sorted(goal))))
         found = PLANNERS.get("bfs")(target, time_limit=share, seed=run.seed)
         extra.setdefault("attempts", []).append({"goal": predicted[i], "status": found.status, "reason": found.reason})

@@ -24,6 +24,7 @@ import math
 from typing import Callable
 
 from tamp.errors import TampError
+from tamp.deadline import Deadline
 from tamp.llm.base import LanguageModel
 from tamp.model import Problem
 from tamp.plan import Plan, Step
@@ -40,7 +41,7 @@ def saycan(
     problem: Problem,
     backend: str | LanguageModel = "local",
     seed: int | None = None,
-    time_limit: float | None = 120.0,
+    time_limit: Deadline | float | None = 120.0,
     max_steps: int = 12,
     affordance: Callable | None = None,
     normalize: str = "mean",
@@ -60,7 +61,7 @@ def saycan(
     why = ""
     for _ in range(max_steps):
         if run.out_of_time():
-            why = f"time limit of {time_limit:g} s reached"
+            why = f"{run.deadline.describe()} reached"
             break
         options = [*run.symbolic.applicable(node.symbolic), Step(DONE)]
         texts = [run.vocab.surface(s.skill, s.args) for s in options]

@@ -26,6 +26,7 @@ import math
 from typing import Callable
 
 from tamp.errors import TampError
+from tamp.deadline import Deadline
 from tamp.llm.base import LanguageModel
 from tamp.model import Problem
 from tamp.plan import Plan, Step
@@ -96,7 +97,7 @@ def text2motion(
     problem: Problem,
     backend: str | LanguageModel = "local",
     seed: int | None = None,
-    time_limit: float | None = 120.0,
+    time_limit: Deadline | float | None = 120.0,
     max_steps: int = 10,
     top_k: int = 3,
     beam: int = 1,
@@ -148,7 +149,7 @@ def text2motion(
     failed_candidate = None
     for depth in range(max_steps):
         if run.out_of_time():
-            why = f"time limit of {time_limit:g} s reached"
+            why = f"{run.deadline.describe()} reached"
             break
         children: list[Node] = []
         for node in frontier:

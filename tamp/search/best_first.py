@@ -5,6 +5,7 @@ from __future__ import annotations
 import heapq
 import math
 
+from tamp.deadline import Deadline
 from tamp.grounding.task import GroundTask
 from tamp.search.heuristics import HEURISTICS
 from tamp.search.limits import Limits
@@ -15,16 +16,15 @@ def best_first(
     task: GroundTask,
     heuristic: str = "hff",
     g_weight: float = 1.0,
-    time_limit: float | None = None,
+    time_limit: Deadline | float | None = None,
     node_limit: int | None = None,
-    start: float | None = None,
 ) -> SearchResult:
     """Best-first search on ``g_weight * g + h``: 0 gives GBFS, 1 gives A*.
 
     Ties go to the lower h, then to the earlier generated node, so runs are repeatable.
     A node is re-opened when a cheaper path to it is found.
     """
-    limits, stats = Limits(time_limit, node_limit, start), SearchStats()
+    limits, stats = Limits(time_limit, node_limit), SearchStats()
     if task.unreachable:
         return limits.fail(stats, UNREACHABLE, task.unreachable)
     h = HEURISTICS.get(heuristic)(task)

@@ -9,16 +9,15 @@ from __future__ import annotations
 
 import numpy as np
 
+from tamp.deadline import Deadline
 from tamp.grounding.task import GroundTask
 from tamp.search.limits import Limits
 from tamp.search.result import EXHAUSTED, UNREACHABLE, SearchResult, SearchStats
 from tamp.search.vector import StateSet, VectorTask
 
 
-def bfs(
-    task: GroundTask, time_limit: float | None = None, node_limit: int | None = None, start: float | None = None
-) -> SearchResult:
-    limits, stats = Limits(time_limit, node_limit, start), SearchStats()
+def bfs(task: GroundTask, time_limit: Deadline | float | None = None, node_limit: int | None = None) -> SearchResult:
+    limits, stats = Limits(time_limit, node_limit), SearchStats()
     if task.unreachable:
         return limits.fail(stats, UNREACHABLE, task.unreachable)
     if task.is_goal(task.init):

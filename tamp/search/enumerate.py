@@ -10,9 +10,9 @@ from __future__ import annotations
 
 import heapq
 import math
-import time
 from typing import Iterator
 
+from tamp.deadline import Deadline
 from tamp.grounding.task import GroundTask
 from tamp.search.heuristics import hmax
 
@@ -21,7 +21,7 @@ def enumerate_plans(
     task: GroundTask,
     max_length: int | None = None,
     allow_loops: bool = False,
-    time_limit: float | None = None,
+    time_limit: Deadline | float | None = None,
     node_limit: int | None = None,
 ) -> Iterator[list[int]]:
     """Yield operator-index sequences, each a plan, shortest first; ties in a fixed order.
@@ -39,7 +39,7 @@ def enumerate_plans(
             cache[state] = h(state)
         return cache[state]
 
-    deadline = None if time_limit is None else time.perf_counter() + time_limit
+    deadline = Deadline.of(time_limit)
     # A node is (state, op, parent node); paths share prefixes.
     root = (task.init, -1, None)
     counter = 0
@@ -56,7 +56,7 @@ def enumerate_plans(
         expanded += 1
         if node_limit is not None and expanded > node_limit:
             return
-        if deadline is not None and expanded % 128 == 0 and time.perf_counter() > deadline:
+        if expanded % 128 == 0 and deadline.expired():
             return
         on_path = None if allow_loops else _states(node)
         for op, succ in task.successors(state):

@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from tamp.deadline import Deadline
 from tamp.geometry.collision import CollisionWorld
 from tamp.geometry.ik import solve_ik
 from tamp.geometry.motion import MotionResult, cartesian_path, plan_motion
@@ -25,7 +25,7 @@ class VerifyOptions:
     resolution: float = 0.05  # joint-space waypoint spacing (rad)
     approach: float = 0.10  # pre-grasp / pre-place height above the grasp (m)
     ik_restarts: int = 8
-    time_limit: float = 30.0  # for the whole verification (s)
+    time_limit: float = 30.0  # for the whole verification (s) when the caller's deadline is unbounded or later
 
 
 @dataclass
@@ -43,26 +43,32 @@ class BudgetExceeded(Exception):
 
 @dataclass
 class GeometryContext:
-    """Per-verification state: one robot model and collision world, a seeded rng, statistics."""
+    """Per-verification state: one robot model and collision world, a seeded rng, statistics.
+
+    ``deadline``: the planning call's (or a child of it); without one, ``options.time_limit``
+    from now. The owner may replace it with another child of the same call's deadline
+    (an LLM planner gives each verification its own sub-budget)."""
 
     scene: Scene
     options: VerifyOptions = field(default_factory=VerifyOptions)
     seed: int | None = 0
+    deadline: Deadline | None = None
 
     def __post_init__(self) -> None:
         self.robot = RobotModel.load(self.scene.robot.urdf, self.scene.robot.base)
         self.world = CollisionWorld(self.robot, self.scene)
         self.rng = np.random.default_rng(self.seed)
         self.stats = GeometryStats()
-        self.deadline = time.perf_counter() + self.options.time_limit
+        if self.deadline is None:
+            self.deadline = Deadline.after(self.options.time_limit)
         # tcp targets IK found no solution for, even ignoring collisions (the robot's base
         # never moves, so that holds for the whole verification): asked again on every
         # backtracking round, each a full set of restarts.
         self._unreachable: set[bytes] = set()
 
     def check_budget(self) -> None:
-        if time.perf_counter() > self.deadline:
-            raise BudgetExceeded(f"verification budget of {self.options.time_limit:g} s used up")
+        if self.deadline.expired():
+            raise BudgetExceeded(f"verification budget ({self.deadline.describe()}) used up")
 
     # -- collision --------------------------------------------------------------
     def use(self, scene: Scene) -> CollisionWorld:
@@ -85,6 +91,7 @@ class GeometryContext:
 
     def ik(self, scene: Scene, target: np.ndarray, seed_q) -> np.ndarray | None:
         """A collision-free IK solution for the tcp ``target`` in ``scene``, or None."""
+        self.check_budget()  # a skill's check makes several IK calls before its first motion
         self.stats.ik_calls += 1
         key = self._target_key(target)
         if key in self._unreachable:
@@ -113,7 +120,7 @@ class GeometryContext:
             self.robot.lower,
             self.robot.upper,
             planner=self.options.motion_planner,
-            time_limit=self.options.motion_time_limit,
+            time_limit=self.deadline.cap(self.options.motion_time_limit),  # never past the call's deadline
             resolution=self.options.resolution,
             seed=int(self.rng.integers(1 << 31)),
             explain=self.explain,

@@ -10,10 +10,10 @@ so every later candidate with that prefix is skipped without a look.
 from __future__ import annotations
 
 import itertools
-from dataclasses import replace
 import time
 from typing import Iterable
 
+from tamp.deadline import Deadline
 from tamp.model import Problem
 from tamp.plan import Plan, Step
 from tamp.planning import enumerate_plans
@@ -28,16 +28,19 @@ def plan_with_geometry(
     symbolic: Plan,
     *,
     seed: int | None = 0,
-    time_limit: float = 30.0,
+    time_limit: Deadline | float = 30.0,
     max_candidates: int | None = None,
     max_length: int | None = None,
     options: VerifyOptions | None = None,
 ) -> Plan:
-    """The shortest (in enumeration order) symbolic plan that passes geometric verification."""
+    """The shortest (in enumeration order) symbolic plan that passes geometric verification.
+
+    ``time_limit``: seconds, or the planning call's deadline (what the search left of it);
+    candidate enumeration and every verification share it."""
     start = time.perf_counter()
+    deadline = Deadline.of(time_limit)
     scene = problem.initial_scene
-    options = replace(options or VerifyOptions(), time_limit=time_limit)
-    ctx = GeometryContext(scene, options, seed)
+    ctx = GeometryContext(scene, options or VerifyOptions(), seed, deadline)
     if not symbolic.solved:
         return _with_geometry_stats(symbolic, ctx, 0, start, None)
     cache: PrefixCache = {}
@@ -46,7 +49,7 @@ def plan_with_geometry(
     last: Verification | None = None
     limit = max_length if max_length is not None else len(symbolic) + 6
     candidates: Iterable[list[Step]] = itertools.chain(
-        [symbolic.steps], enumerate_plans(problem, max_length=limit, allow_loops=True, time_limit=time_limit)
+        [symbolic.steps], enumerate_plans(problem, max_length=limit, allow_loops=True, time_limit=deadline)
     )
     seen: set[tuple[Step, ...]] = set()
     for steps in candidates:
@@ -54,7 +57,7 @@ def plan_with_geometry(
         if key in seen or any(key[:k] in dead for k in range(1, len(key) + 1)):
             continue
         seen.add(key)
-        if time.perf_counter() - start > time_limit or (max_candidates is not None and tried >= max_candidates):
+        if deadline.expired() or (max_candidates is not None and tried >= max_candidates):
             break
         tried += 1
         tick(f"verifying candidate {tried} ({len(steps)} steps)")
@@ -63,15 +66,14 @@ def plan_with_geometry(
             plan = Plan(list(steps), symbolic.planner, True, "solved", "", dict(symbolic.stats))
             plan.geometry = replay_data(ctx, last)
             return _with_geometry_stats(plan, ctx, tried, start, last)
-        if last.reason.startswith("verification budget"):
+        if last.exhausted:  # out of time: the failure proves nothing about the prefix
             break
         dead.add(key[: last.failed_step + 1])
     reason = "no symbolic plan passed geometric verification"
     if last is not None:
         reason += f" ({tried} tried; the last failed at {last.message()})"
-    elapsed = time.perf_counter() - start
-    if elapsed > time_limit:
-        reason += f"; time limit of {time_limit:g} s reached"
+    if deadline.expired():
+        reason += f"; {deadline.describe()} reached"
     failed = Plan([], symbolic.planner, False, "geometry-failed", reason, dict(symbolic.stats))
     return _with_geometry_stats(failed, ctx, tried, start, last)
 

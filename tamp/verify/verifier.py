@@ -32,7 +32,9 @@ class VerifiedStep:
 
 @dataclass
 class Verification:
-    """The outcome: all steps verified, or the step that failed, its skill and the reason."""
+    """The outcome: all steps verified, or the step that failed, its skill and the reason.
+
+    ``exhausted``: the time budget ran out, so the failure says nothing about the plan."""
 
     ok: bool
     steps: list[VerifiedStep] = field(default_factory=list)
@@ -41,6 +43,7 @@ class Verification:
     reason: str = ""
     seconds: float = 0.0
     samples: int = 0
+    exhausted: bool = False
 
     def message(self) -> str:
         if self.ok:
@@ -124,7 +127,7 @@ def verify(ctx: GeometryContext, scene: Scene, steps: list[Step], cache: PrefixC
                 return None if rest is None else [*prefix, *rest]
         return None
 
-    budget_reason = ""
+    budget_reason = ""  # set when the time budget ran out
     try:
         found = from_cache() or search(0, scene, [])
     except BudgetExceeded as exc:
@@ -138,4 +141,4 @@ def verify(ctx: GeometryContext, scene: Scene, steps: list[Step], cache: PrefixC
         return Verification(True, found, seconds=seconds, samples=ctx.stats.samples)
     k = deepest[0]
     reason = budget_reason or (reasons[k].most_common(1)[0][0] if reasons[k] else "no feasible parameters")
-    return Verification(False, [], k, str(steps[k]), reason, seconds, ctx.stats.samples)
+    return Verification(False, [], k, str(steps[k]), reason, seconds, ctx.stats.samples, exhausted=bool(budget_reason))
