@@ -159,23 +159,22 @@ def _plan(args) -> int:
 def _summary(result: Plan) -> str:
     """``; planner P: STATUS, <work>, search S s, geometry G s, LLM L s`` (the parts that ran)."""
     stats = result.stats
-    llm = stats.get("llm")
-    if llm:  # an LLM planner: its calls, tokens and rejections instead of search nodes
-        model = llm.get("model") or llm.get("backend", "?")
-        if llm.get("adapter"):
-            model += f" + adapter {Path(llm['adapter']).parent.parent.name}/{Path(llm['adapter']).name}"
-        work = (f"{model}, {llm['calls']} LLM calls, {llm['prompt_tokens'] + llm['completion_tokens']} tokens, "
-                f"{llm['rejected']} rejected proposals")  # fmt: skip
-        times = [("LLM", llm["seconds"])]
+    llm, search, geometry = stats.llm, stats.search, stats.geometry
+    times: list[tuple[str, float]] = []
+    if llm is not None:  # an LLM planner: its calls, tokens and rejections instead of search nodes
+        model = llm.model or llm.backend or "?"
+        if llm.adapter:
+            model += f" + adapter {Path(llm.adapter).parent.parent.name}/{Path(llm.adapter).name}"
+        work = f"{model}, {llm.calls} LLM calls, {llm.tokens} tokens, {llm.rejected} rejected proposals"
+        times.append(("LLM", llm.seconds))
     else:
-        work = f"expanded {stats.get('expanded', 0)}"
-        times = [("search", stats.get("seconds", 0.0))]
-    geometry = stats.get("geometry")
-    if geometry:
-        times.append(("geometry", geometry.get("seconds", 0.0)))
-        work += f", {geometry.get('candidates_verified', 0)} verified"
-    if llm and "seconds_total" in llm:
-        times.append(("total", llm["seconds_total"]))
+        work = f"expanded {search.expanded if search is not None else 0}"
+        times.append(("search", search.seconds if search is not None else 0.0))
+    if geometry is not None:
+        times.append(("geometry", geometry.seconds))
+        work += f", {geometry.candidates_verified} verified"
+    if llm is not None:
+        times.append(("total", llm.seconds_total))
     shown_times = ", ".join(f"{name} {seconds:.3f} s" for name, seconds in times)
     return f"; planner {result.planner}: {result.status}, {work}, {shown_times}"
 

@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 from typing import Iterator
 
 from tamp.errors import SourcePos, TampError
+from tamp.stats import PlanStats
 
 
 @dataclass(frozen=True)
@@ -30,8 +31,12 @@ class Plan:
     solved: bool
     status: str
     reason: str = ""
-    stats: dict = field(default_factory=dict)
+    stats: PlanStats = field(default_factory=PlanStats)
     geometry: dict | None = None  # for geometric problems: everything needed to replay the plan
+
+    def __post_init__(self) -> None:
+        # A plugin planner may report its statistics as a plain dict: typed here, once.
+        self.stats = PlanStats.from_mapping(self.stats)
 
     def __len__(self) -> int:
         return len(self.steps)
@@ -54,7 +59,7 @@ class Plan:
             "plan": [str(s) for s in self.steps],
             "length": len(self.steps),
             "reason": self.reason,
-            "stats": self.stats,
+            "stats": self.stats.to_dict(),
             **({"geometry": self.geometry} if self.geometry is not None else {}),
         }
 

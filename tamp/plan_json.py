@@ -107,7 +107,7 @@ def plan_document(
         "reason": plan.reason,
         "plan": [str(s) for s in plan.steps],
         "length": len(plan.steps),
-        "stats": plan.stats,
+        "stats": plan.stats.to_dict(),
         "geometry": geometry,
     }
     return to_json(document)

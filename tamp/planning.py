@@ -18,6 +18,7 @@ from tamp.registry import Registry
 from tamp.search import astar, bfs, gbfs
 from tamp.search import enumerate_plans as _enumerate
 from tamp.search.result import SearchResult
+from tamp.stats import GroundingStats, PlanStats
 
 PlannerFn = Callable[..., Plan]
 PLANNERS: Registry[PlannerFn] = Registry("planner")
@@ -73,12 +74,8 @@ def finish(problem: Problem, symbolic: Plan, seed: int | None, deadline: Deadlin
 
 
 def to_plan(task: GroundTask, result: SearchResult, planner: str, grounding_seconds: float) -> Plan:
-    stats = result.stats.to_dict()
-    stats["grounding"] = {
-        "facts": task.stats.facts,
-        "operators": task.stats.operators,
-        "seconds": round(grounding_seconds, 6),
-    }
+    grounding = GroundingStats(task.stats.facts, task.stats.operators, round(grounding_seconds, 6))
+    stats = PlanStats(search=result.stats, grounding=grounding)
     steps = steps_of(task, result.ops) if result.ops is not None else []
     return Plan(steps, planner, result.solved, result.status, result.reason, stats)
 

@@ -12,9 +12,9 @@ itself, never trusting the planner's own ``solved`` alone (:func:`judge`, :class
 - ``subgoals``: the fraction of the goal's top-level conjuncts that hold there (a ``forall``
   counts each instance, a disjunctive goal its best disjunct); for a plan without verified
   geometry, in the state ``tamp.validate`` simulates up to the first inapplicable step;
-- ``length``, ``seconds`` (wall time of the call), ``llm_calls`` (``stats["llm"]["calls"]``),
-  ``llm_tokens`` (``stats["llm"]``'s ``tokens``, or prompt + completion tokens),
-  ``geo_samples`` / ``geo_motion_plans`` (``stats["geometry"]``).
+- ``length``, ``seconds`` (wall time of the call), ``llm_calls`` (``stats.llm.calls``),
+  ``llm_tokens`` (``stats.llm.tokens``: prompt + completion tokens),
+  ``geo_samples`` / ``geo_motion_plans`` (``stats.geometry``).
 
 A planner that raises (an unknown planner, a crash) gives a failed run with ``error`` set.
 """
@@ -260,19 +260,13 @@ def run_job(job: Job) -> dict:
         plan = tamp.plan(problem, name, **options)
         run.seconds = round(time.perf_counter() - start, 4)
         run.solved, run.status, run.length = bool(plan.solved), plan.status, len(plan.steps)
-        stats = plan.stats or {}
-        llm = stats.get("llm") or {}
-        run.llm_calls = int(llm.get("calls", 0) or 0)
-        run.llm_load_seconds = float(llm.get("load_seconds", 0.0) or 0.0)
-        run.llm_rejected_form = sum(int(llm.get("rejected_by_kind", {}).get(k, 0)) for k in FORM_REJECTIONS)
-        run.llm_rejected_precondition = int(llm.get("rejected_by_kind", {}).get("precondition", 0))
-        tokens = llm.get("tokens")
-        if tokens is None:
-            tokens = int(llm.get("prompt_tokens", 0) or 0) + int(llm.get("completion_tokens", 0) or 0)
-        run.llm_tokens = int(sum(tokens.values()) if isinstance(tokens, dict) else tokens)
-        geo = stats.get("geometry") or {}
-        run.geo_samples = int(geo.get("samples", 0) or 0)
-        run.geo_motion_plans = int(geo.get("motion_plans", 0) or 0)
+        llm, geo = plan.stats.llm, plan.stats.geometry
+        if llm is not None:
+            run.llm_calls, run.llm_load_seconds, run.llm_tokens = llm.calls, llm.load_seconds, llm.tokens
+            run.llm_rejected_form = sum(llm.rejected_by_kind.get(k, 0) for k in FORM_REJECTIONS)
+            run.llm_rejected_precondition = llm.rejected_by_kind.get("precondition", 0)
+        if geo is not None:
+            run.geo_samples, run.geo_motion_plans = geo.samples, geo.motion_plans
         verdict, completion = judge(problem, plan)
         run.success, run.verdict, run.subgoals = verdict is Verdict.SUCCESS, verdict.value, round(completion, 4)
     except Exception as exc:  # noqa: BLE001 -- a planner failure is a failed run, never a traceback

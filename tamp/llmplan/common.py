@@ -2,8 +2,8 @@
 
 Every plan an LLM planner returns as solved has passed full geometric verification (from
 the initial scene, with the run's prefix cache) and ``tamp.validate`` against the
-problem's formal goal. ``plan.stats["llm"]`` reports calls, tokens, seconds and every
-rejected proposal with its reason; ``plan.stats["geometry"]`` and ``plan.geometry`` are
+problem's formal goal. ``plan.stats.llm`` (:class:`tamp.stats.LLMUsage`) reports calls, tokens,
+seconds and every rejected proposal with its reason; ``plan.stats.geometry`` and ``plan.geometry`` are
 filled as :mod:`tamp.verify.planner` fills them.
 """
 
@@ -19,6 +19,7 @@ from tamp.llm.base import Generation, LanguageModel, ScoreResult
 from tamp.model import Problem
 from tamp.plan import Plan, Step
 from tamp.progress import tick
+from tamp.stats import LLMUsage
 from tamp.llmplan.decoding import option_values
 from tamp.llmplan.parsing import Rejection, Vocabulary
 from tamp.llmplan.state import Node, Symbolic, objects_of
@@ -121,24 +122,30 @@ class LLMAccount:
         if len(self.rejections) < MAX_REJECTIONS:
             self.rejections.append({**rejection.to_dict(), **({"where": where} if where else {})})
 
+    def usage(self, seconds_total: float = 0.0, details: dict | None = None) -> LLMUsage:
+        """What this run used, as ``plan.stats.llm``."""
+        return LLMUsage(
+            backend=getattr(self.model, "name", "") or type(self.model).__name__,
+            model=getattr(self.model, "model_id", None),
+            adapter=getattr(self.model, "adapter", None),
+            load_seconds=round(float(self.model.stats.extra.get("load_seconds", 0.0)), 4),
+            calls=self.calls,
+            score_calls=self.score_calls,
+            generate_calls=self.generate_calls,
+            prompt_tokens=self.prompt_tokens,
+            completion_tokens=self.completion_tokens,
+            seconds=round(self.seconds, 4),
+            seconds_total=round(seconds_total, 4),
+            rejected=self.rejected,
+            rejected_by_kind=dict(self.rejected_by_kind),
+            score_methods=dict(self.score_methods),
+            rejections=list(self.rejections),
+            errors=list(self.errors),
+            details=dict(details or {}),
+        )
+
     def to_dict(self) -> dict:
-        return {
-            "backend": getattr(self.model, "name", "") or type(self.model).__name__,
-            "model": getattr(self.model, "model_id", None),
-            "adapter": getattr(self.model, "adapter", None),
-            "load_seconds": round(float(self.model.stats.extra.get("load_seconds", 0.0)), 4),
-            "calls": self.calls,
-            "score_calls": self.score_calls,
-            "generate_calls": self.generate_calls,
-            "prompt_tokens": self.prompt_tokens,
-            "completion_tokens": self.completion_tokens,
-            "seconds": round(self.seconds, 4),
-            "rejected": self.rejected,
-            "rejected_by_kind": dict(self.rejected_by_kind),
-            "score_methods": dict(self.score_methods),
-            "rejections": list(self.rejections),
-            "errors": list(self.errors),
-        }
+        return self.usage().to_dict()
 
 
 def softmax(values: list[float]) -> list[float]:
@@ -317,11 +324,9 @@ class Run:
             plan.reason = (why_not + "; " if why_not else "") + f"geometric verification failed at {verification.message()}"
         if not plan.solved:
             plan.steps = list(steps)  # the attempted plan, for inspection (not solved)
-        plan.stats["llm"] = self.llm.to_dict()
-        plan.stats["llm"]["seconds_total"] = round(self.elapsed(), 4)
-        if extra:
-            plan.stats["llm"].update(extra)
+        plan.stats.llm = self.llm.usage(self.elapsed(), extra)
         if self.ctx is not None:
+            from tamp.verify.planner import geometry_stats
             from tamp.verify.replay import replay_data
 
             if plan.solved and reuse:
@@ -330,23 +335,10 @@ class Run:
                 plan.geometry = replay_data(self.ctx, verification)
             elif plan.solved:  # the empty plan of a goal that already holds
                 plan.geometry = None
-            stats = self.ctx.stats
             if reuse:  # the search's own verification: its counts, not this run's (unused) context
-                plan.stats["geometry"] = dict(verified.stats.get("geometry", {}))
+                plan.stats.geometry = verified.stats.geometry
                 return plan
-            plan.stats["geometry"] = {
-                "candidates_verified": self.verifications,
-                "seconds": round(self.elapsed() - self.llm.seconds, 4),
-                "samples": stats.samples,
-                "ik_calls": stats.ik_calls,
-                "motion_plans": stats.motion_plans,
-                "cartesian_paths": stats.cartesian_paths,
-            }
             last = verification if (verification is not None and not verification.ok) else self.last_failure
-            if last is not None and not plan.solved:
-                plan.stats["geometry"]["last_failure"] = {
-                    "step": (last.failed_step or 0) + 1,
-                    "skill": last.skill,
-                    "reason": last.reason,
-                }
+            plan.stats.geometry = geometry_stats(self.ctx, self.verifications, self.elapsed() - self.llm.seconds,
+                                                 None if plan.solved else last)  # fmt: skip
         return plan

@@ -2,29 +2,15 @@
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
+
+from tamp.stats import SearchStats  # defined with the other plan statistics; imported from here too
 
 SOLVED = "solved"
 UNREACHABLE = "unreachable"  # the goal is unreachable even in the delete relaxation
 EXHAUSTED = "exhausted"  # every reachable state was expanded
 TIME_LIMIT = "time-limit"
 NODE_LIMIT = "node-limit"
-
-
-@dataclass
-class SearchStats:
-    expanded: int = 0
-    generated: int = 0
-    evaluated: int = 0
-    seconds: float = 0.0
-    peak_memory_bytes: int = 0
-
-    @property
-    def expanded_per_second(self) -> float:
-        return self.expanded / self.seconds if self.seconds > 0 else 0.0
-
-    def to_dict(self) -> dict:
-        return {**asdict(self), "expanded_per_second": round(self.expanded_per_second, 1)}
 
 
 @dataclass

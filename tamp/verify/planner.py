@@ -10,6 +10,7 @@ so every later candidate with that prefix is skipped without a look.
 from __future__ import annotations
 
 import itertools
+from dataclasses import replace
 import time
 from typing import Iterable
 
@@ -18,6 +19,7 @@ from tamp.model import Problem
 from tamp.plan import Plan, Step
 from tamp.planning import enumerate_plans
 from tamp.progress import tick
+from tamp.stats import StepFailure, VerificationStats
 from tamp.verify.context import GeometryContext, VerifyOptions
 from tamp.verify.replay import replay_data
 from tamp.verify.verifier import PrefixCache, Verification, verify
@@ -63,7 +65,7 @@ def plan_with_geometry(
         tick(f"verifying candidate {tried} ({len(steps)} steps)")
         last = verify(ctx, scene, steps, cache)
         if last.ok:
-            plan = Plan(list(steps), symbolic.planner, True, "solved", "", dict(symbolic.stats))
+            plan = Plan(list(steps), symbolic.planner, True, "solved", "", replace(symbolic.stats))
             plan.geometry = replay_data(ctx, last)
             return _with_geometry_stats(plan, ctx, tried, start, last)
         if last.exhausted:  # out of time: the failure proves nothing about the prefix
@@ -74,23 +76,20 @@ def plan_with_geometry(
         reason += f" ({tried} tried; the last failed at {last.message()})"
     if deadline.expired():
         reason += f"; {deadline.describe()} reached"
-    failed = Plan([], symbolic.planner, False, "geometry-failed", reason, dict(symbolic.stats))
+    failed = Plan([], symbolic.planner, False, "geometry-failed", reason, replace(symbolic.stats))
     return _with_geometry_stats(failed, ctx, tried, start, last)
 
 
-def _with_geometry_stats(plan: Plan, ctx: GeometryContext, tried: int, start: float, last) -> Plan:
-    plan.stats["geometry"] = {
-        "candidates_verified": tried,
-        "seconds": round(time.perf_counter() - start, 4),
-        "samples": ctx.stats.samples,
-        "ik_calls": ctx.stats.ik_calls,
-        "motion_plans": ctx.stats.motion_plans,
-        "cartesian_paths": ctx.stats.cartesian_paths,
-    }
-    if last is not None and not last.ok:
-        plan.stats["geometry"]["last_failure"] = {
-            "step": last.failed_step + 1,
-            "skill": last.skill,
-            "reason": last.reason,
-        }
+def _with_geometry_stats(plan: Plan, ctx: GeometryContext, tried: int, start: float, last: Verification | None) -> Plan:
+    plan.stats.geometry = geometry_stats(ctx, tried, time.perf_counter() - start, last)
     return plan
+
+
+def geometry_stats(ctx: GeometryContext, tried: int, seconds: float, last: Verification | None) -> VerificationStats:
+    """The plan's verification statistics from ``ctx``'s counters (``last``: the last verification)."""
+    counts = ctx.stats
+    failure = None
+    if last is not None and not last.ok:
+        failure = StepFailure((last.failed_step or 0) + 1, last.skill, last.reason)
+    return VerificationStats(tried, round(seconds, 4), counts.samples, counts.ik_calls, counts.motion_plans,
+                             counts.cartesian_paths, failure)  # fmt: skip
