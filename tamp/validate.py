@@ -55,7 +55,9 @@ def _show(atom: tuple[str, ...]) -> str:
     return "(" + " ".join(atom) + ")"
 
 
-class _Evaluator:
+class Evaluator:
+    """Truth of formulas (with a variable binding) in a state of ground atom tuples, for a problem's objects."""
+
     def __init__(self, problem: Problem) -> None:
         self.problem = problem
 
@@ -120,7 +122,7 @@ def simulate(problem: Problem, steps: list[Step] | Plan | str) -> tuple[list[Sta
         steps = steps.steps
     elif isinstance(steps, str):
         steps = parse_plan(steps)
-    ev = _Evaluator(problem)
+    ev = Evaluator(problem)
     state: State = frozenset((a.predicate, *a.args) for a in problem.init)
     states = [state]
     objects = problem.all_objects()

@@ -144,9 +144,9 @@ def _completion(ev, node, state, binding) -> float:
 
 def goal_scores(problem, state) -> tuple[bool, float]:
     """(goal holds, sub-goal completion) in ``state`` (a set of ground atom tuples)."""
-    from tamp.validate import _Evaluator
+    from tamp.validate import Evaluator
 
-    ev = _Evaluator(problem)
+    ev = Evaluator(problem)
     state = frozenset(state)
     return bool(ev.holds(problem.goal, state, {})), _completion(ev, problem.goal, state, {})
 
