@@ -92,37 +92,38 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
     """Goal sets over ``vocabulary`` (ground atoms; ``surface(atom)`` is how the prompt writes
     one), decoded after ``prompt``, which ends where the goal list opens (``...: [``).
     ``consistent(atoms)``: whether a set of atoms can hold together (options that would make
-    the set impossible are never offered)."""
+    the set impossible are never offered).
+
+    Every option is an atom with what follows it: ``'on(red, rack)',`` (more atoms follow)
+    or ``'on(red, rack)']]`` (the set and the list end). The tokenizer merges a closing quote
+    with the punctuation after it, so an option that stopped at the quote would end in a
+    token the model never sees there; after the comma, the space of the next atom always
+    starts a new token, so option boundaries are token boundaries of the whole answer."""
     texts = {a: _quoted(surface(a)) for a in vocabulary}
     live = [_Hypothesis(0.0, ())]
     finished: list[_Hypothesis] = []
     calls = 0
-    for depth in range(max_atoms + 1):
+    for depth in range(max_atoms):
         grown: list[_Hypothesis] = []
         for hyp in live:
             chosen = set(hyp.atoms)
-            written = "[" + ", ".join(texts[a] for a in hyp.atoms)
-            rest = [a for a in vocabulary if a not in chosen] if depth < max_atoms else []
+            written = "[" + " ".join(texts[a] + "," for a in hyp.atoms)
+            rest = [a for a in vocabulary if a not in chosen]
             if consistent is not None:
                 rest = [a for a in rest if consistent((*hyp.atoms, a))]
-            sep = ", " if hyp.atoms else ""
-            options = [sep + texts[a] for a in rest]
-            closing = bool(hyp.atoms)  # a set has at least one atom
-            if closing:
-                options.append("]")
-            if not options:
+            if not rest:
                 continue
+            sep = " " if hyp.atoms else ""
+            more = depth + 1 < max_atoms
+            options = [sep + texts[a] + "]]" for a in rest] + ([sep + texts[a] + "," for a in rest] if more else [])
             values = option_values(account, prompt + written, options, normalize,
                                    None if null_prompt is None else null_prompt + written)  # fmt: skip
             calls += 1
-            ranked = sorted(range(len(options)), key=lambda i: -values[i])[: max(1, beam)]
-            for i in ranked:
+            for i in sorted(range(len(options)), key=lambda j: -values[j])[: max(1, beam)]:
                 if not math.isfinite(values[i]):
                     continue
-                if closing and i == len(options) - 1:
-                    finished.append(_Hypothesis(hyp.score + values[i], hyp.atoms))
-                else:
-                    grown.append(_Hypothesis(hyp.score + values[i], (*hyp.atoms, rest[i])))
+                atoms = (*hyp.atoms, rest[i % len(rest)])
+                (finished if i < len(rest) else grown).append(_Hypothesis(hyp.score + values[i], atoms))
         # keep the best partial sets; identical sets reached in another order are one hypothesis
         unique: dict[frozenset, _Hypothesis] = {}
         for h in sorted(grown, reverse=True):

@@ -109,7 +109,22 @@ def test_decoding_follows_the_model_and_respects_consistency(model):
     decoded = decode_goal_sets(LLMAccount(model), prompt, None, atoms, lambda a: f"{a[0]}({', '.join(a[1:])})",
                                normalize="sum", beam=2, top=2, consistent=lambda s: len(s) < 2)  # fmt: skip
     assert all(len(s) == 1 for s in decoded.sets)
-    values = option_values(LLMAccount(model), prompt + "[", ["'on(red, rack)'", "'on(red, table)'"], "sum")
+    values = option_values(LLMAccount(model), prompt + "[", ["'on(red, rack)']]", "'on(red, table)']]"], "sum")
     best = atoms[0] if values[0] >= values[1] else atoms[1]
     assert decoded.sets[0] == frozenset([best])
     assert all(math.isfinite(s) for s in decoded.scores)
+    assert decoded.scores[0] == pytest.approx(max(values), abs=1e-4)  # a one-atom set: its closing option's score
+
+
+def test_options_end_on_token_boundaries_of_the_whole_answer(model):
+    """An atom option ends with the comma or the brackets after it: the full answer's
+    log-probability is then exactly the sum of the options' (a quote-ending option would
+    end in a token that the whole answer never has)."""
+    from tamp.llmplan.common import LLMAccount
+
+    account = LLMAccount(model)
+    prompt = "Goal predicate set: ["
+    whole = option_values(account, prompt, ["['on(blue, rack)', 'on(red, rack)']]"], "sum")[0]
+    first = option_values(account, prompt, ["['on(blue, rack)',"], "sum")[0]
+    second = option_values(account, prompt + "['on(blue, rack)',", [" 'on(red, rack)']]"], "sum")[0]
+    assert first + second == pytest.approx(whole, abs=1e-3)
