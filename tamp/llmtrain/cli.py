@@ -37,6 +37,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--save-data", metavar="FILE", help="also write the generated examples to FILE (JSON lines)")
     p.add_argument("--baseline", action="store_true", help="also report the metrics of the base model without the adapter")
     p.add_argument("--threads", type=int, default=2, help="torch threads (default 2)")
+    p.add_argument("--evaluate-only", action="store_true",
+                   help="no training: measure the adapter in --out on the held-out data and update its training.json")
 
 
 def register(subparsers) -> argparse.ArgumentParser:
@@ -104,15 +106,17 @@ def _run(args, domain_dir: Path) -> int:
         dataset = datamod.generate(domain_dir, args.examples, args.heldout, args.seed)
         if args.save_data:
             datamod.save(dataset, args.save_data)
-    from tamp.llm.local import MODEL_ID, LocalModel, cached_folder
-    from tamp.llmtrain.evaluate import evaluate
+    from tamp.llm.local import MODEL_ID, cached_folder
     from tamp.llmtrain.train import TrainConfig, base_model, save_adapter, train
+
+    out = Path(args.out) if args.out else domain_dir / "llm" / "adapter"
+    if args.evaluate_only:
+        return _evaluate_only(args, out, dataset)
 
     config = TrainConfig(steps=args.steps, batch=args.batch, lr=args.lr, rank=args.rank, alpha=2 * args.rank,
                          seed=args.seed, max_minutes=args.max_minutes, threads=args.threads)  # fmt: skip
     tokenizer, model = base_model(cached_folder())
     peft_model, result = train(model, tokenizer, dataset.train, config)
-    out = Path(args.out) if args.out else domain_dir / "llm" / "adapter"
     save_adapter(peft_model, out, MODEL_ID)
     del peft_model, model
     stats = dataset.stats
@@ -123,10 +127,11 @@ def _run(args, domain_dir: Path) -> int:
                     "target_modules": list(out_modules(out))},  # fmt: skip
         "training": {**dataclasses.asdict(result), "batch": config.batch, "lr": config.lr, "warmup": config.warmup,
                      "planned_steps": config.steps, "max_minutes": config.max_minutes, "threads": config.threads},  # fmt: skip
-        "data": {"templates": _relative(dataset.templates, domain_dir), "train_examples": len(dataset.train), "heldout_examples": len(dataset.heldout),
+        "data": {"templates": _relative(dataset.templates, domain_dir), "train_examples": len(dataset.train),
+                 "heldout_examples": len(dataset.heldout),
                  "train_seeds": sorted({e.seed for e in dataset.train}),
                  "heldout_seeds": sorted({e.seed for e in dataset.heldout}),
-                 "families": [f.name for f in load_templates(domain_dir).families],
+                 "families": [f.name for f in templates.families],
                  **dataclasses.asdict(stats),
                  # every training instruction, so a later benchmark file can be checked against them
                  "train_instructions": sorted({e.instruction for e in dataset.train})},  # fmt: skip
@@ -136,22 +141,45 @@ def _run(args, domain_dir: Path) -> int:
         "git_commit": _git_commit(domain_dir),
         "versions": _versions(),
     }
-    adapted = LocalModel(adapter=out, threads=args.threads)
-    metrics = evaluate(adapted, dataset.heldout)
-    manifest["model_id"] = adapted.model_id
-    manifest["eval_dtype"] = adapted.dtype
-    manifest["heldout_metrics"] = dataclasses.asdict(metrics)
-    _print_metrics("adapter", metrics)
-    if args.baseline:
-        base = LocalModel(adapter="none", threads=args.threads)
-        base_metrics = evaluate(base, dataset.heldout)
-        manifest["baseline_metrics"] = dataclasses.asdict(base_metrics)
-        _print_metrics("base model", base_metrics)
+    _measure(args, out, dataset, manifest)
     (out / "training.json").write_text(json.dumps(manifest, indent=2) + "\n")
     size = sum(f.stat().st_size for f in out.iterdir() if f.is_file())
     print(f"saved {out} ({size / 1e6:.1f} MB): {result.steps} steps in {result.seconds:.0f} s"
           f"{' (time cap reached)' if result.capped else ''}, {len(dataset.train)} training examples "
           f"from {stats.instances} instructions")  # fmt: skip
+    return EXIT_OK
+
+
+def _measure(args, out: Path, dataset, manifest: dict) -> None:
+    """Held-out metrics of the adapter in ``out`` (and of the base model with ``--baseline``) into ``manifest``."""
+    from tamp.llm.local import LocalModel
+    from tamp.llmtrain.evaluate import METHOD, evaluate
+
+    adapted = LocalModel(adapter=out, threads=args.threads)
+    metrics = evaluate(adapted, dataset.heldout)
+    manifest["model_id"] = adapted.model_id
+    manifest["eval_dtype"] = adapted.dtype
+    manifest["eval_method"] = METHOD
+    manifest["heldout_metrics"] = dataclasses.asdict(metrics)
+    _print_metrics("adapter", metrics)
+    if args.baseline:
+        base_metrics = evaluate(LocalModel(adapter="none", threads=args.threads), dataset.heldout)
+        manifest["baseline_metrics"] = dataclasses.asdict(base_metrics)
+        _print_metrics("base model", base_metrics)
+
+
+def _evaluate_only(args, out: Path, dataset) -> int:
+    from tamp.errors import TampError
+
+    file = out / "training.json"
+    try:
+        manifest = json.loads(file.read_text()) if file.exists() else {}
+    except ValueError as exc:
+        raise TampError(f"{file}: not JSON ({exc})") from None
+    _measure(args, out, dataset, manifest)
+    manifest["evaluated"] = datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")
+    file.write_text(json.dumps(manifest, indent=2) + "\n")
+    print(f"updated {file}")
     return EXIT_OK
 
 

@@ -1,8 +1,12 @@
 """Held-out metrics, scored the way the LLM planners score: options against each other.
 
-- Goal-set exact match: greedy decoding over the candidate atoms, ``['atom'`` first, then
-  ``, 'atom'`` or ``]`` to close the set, by mean token log-probability; a match is the
-  decoded set equal to the gold disjunct.
+- Goal-set exact match: greedy decoding over the candidate atoms, by summed token
+  log-probability; a match is the decoded set equal to the gold disjunct. Every option
+  carries the delimiter after its atom: ``'atom',`` (more follow) or ``'atom']]`` (the
+  last), ``[`` before the first atom and a space before the others. The tokenizer writes
+  ``)',`` and ``']]`` as single tokens, so an option that stops right after the closing
+  quote would end in a lone ``'`` token, which training never shows there (it costs ~7 nats),
+  and a bare ``]`` would split the trained ``']]`` token.
 - Next-skill accuracy: the gold continuation has the highest mean log-probability among the
   applicable skills and ``'done()'``.
 """
@@ -17,6 +21,8 @@ from tamp.llm.base import LanguageModel
 from tamp.llmtrain.data import Example
 
 MAX_ATOMS = 8
+METHOD = ("goal sets: greedy over atoms with their delimiter ('a', / 'a']]), summed log-probability; "
+          "next skill: argmax of mean log-probability over the applicable skills and done")
 
 
 @dataclass
@@ -29,11 +35,12 @@ class Metrics:
     seconds: float = 0.0
 
 
-def _best(model: LanguageModel, prompt: str, options: list[str]) -> str:
+def _best(model: LanguageModel, prompt: str, options: list[str], normalize: str = "mean") -> str:
     result = model.score(prompt, options)
     best, best_value = options[0], -math.inf
     for s in result.scores:
-        value = s.mean_logprob if s.mean_logprob is not None and math.isfinite(s.mean_logprob) else -math.inf
+        value = s.mean_logprob if normalize == "mean" else s.logprob
+        value = value if value is not None and math.isfinite(value) else -math.inf
         if value > best_value:
             best, best_value = s.option, value
     return best
@@ -45,18 +52,21 @@ def decode_goal_set(model: LanguageModel, prompt: str, candidates: list[str]) ->
     text = prompt
     while len(chosen) < MAX_ATOMS:
         rest = [a for a in candidates if a not in chosen]
-        if not chosen:
-            options = {f"[{a!r}": a for a in rest}
-        else:
-            options = {f", {a!r}": a for a in rest}
-            options["]"] = None
-        if not options:
+        if not rest:
             break
-        pick = _best(model, text, list(options))
-        if options[pick] is None:
-            break
-        chosen.append(options[pick])
+        lead = " " if chosen else "["
+        last = len(chosen) + 1 == MAX_ATOMS or len(rest) == 1
+        options: dict[str, tuple[str, bool]] = {}
+        for a in rest:
+            options[f"{lead}{a!r}]]"] = (a, True)
+            if not last:
+                options[f"{lead}{a!r},"] = (a, False)
+        pick = _best(model, text, list(options), normalize="sum")
+        atom, closes = options[pick]
+        chosen.append(atom)
         text += pick
+        if closes:
+            break
     return chosen
 
 
@@ -91,4 +101,4 @@ def evaluate(model: LanguageModel, examples: list[Example]) -> Metrics:
     return metrics
 
 
-__all__ = ["Metrics", "decode_goal_set", "evaluate"]
+__all__ = ["METHOD", "Metrics", "decode_goal_set", "evaluate"]

@@ -63,16 +63,18 @@ def similarity(a: str, b: str) -> tuple[float, float]:
 def find_leaks(texts, protected, names: set[str]) -> list[Leak]:
     """Every text that equals or nearly equals a protected instruction."""
     guarded = [(p, normalise(p, names)) for p in protected]
-    leaks, seen = [], set()
+    leaks: list[Leak] = []
+    found: dict[str, list[tuple[str, float, float]]] = {}  # normalised text -> its matches (computed once)
     for text in texts:
         norm = normalise(text, names)
-        if norm in seen:
-            continue
-        seen.add(norm)
-        for original, p in guarded:
-            ratio, jaccard = similarity(norm, p)
-            if ratio >= RATIO or jaccard >= JACCARD:
-                leaks.append(Leak(text, original, round(ratio, 3), round(jaccard, 3)))
+        if norm not in found:
+            found[norm] = []
+            for original, p in guarded:
+                ratio, jaccard = similarity(norm, p)
+                if ratio >= RATIO or jaccard >= JACCARD:
+                    found[norm].append((original, round(ratio, 3), round(jaccard, 3)))
+        # every text is reported: texts that differ only in object names leak alike
+        leaks.extend(Leak(text, *match) for match in found[norm])
     return leaks
 
 

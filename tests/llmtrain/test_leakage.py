@@ -65,10 +65,12 @@ def test_the_check_catches_copies_and_near_copies():
     caught = find_leaks(["put two boxes of primary colours on the rack",  # exact after normalising
                          "Put two boxes of primary colors on the rack.",  # spelling variant
                          "Move the red and the green box from the rack to the table.",  # other objects
+                         "Move the cyan and the blue box from the rack to the table.",  # the same once masked
                          "Put the {x} box on the rack."], protected, names)  # fmt: skip
     assert [l.text for l in caught] == ["put two boxes of primary colours on the rack",
                                         "Put two boxes of primary colors on the rack.",
-                                        "Move the red and the green box from the rack to the table."]
+                                        "Move the red and the green box from the rack to the table.",
+                                        "Move the cyan and the blue box from the rack to the table."]
 
 
 @pytest.mark.parametrize("name", DOMAINS)
