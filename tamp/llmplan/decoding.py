@@ -141,7 +141,7 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
     return GoalDecoding(sets, [out[s] for s in sets], calls)
 
 
-def predict_goal_sets(run, normalize: str = "pmi", beam: int = 2, top: int = 3, max_atoms: int = 6) -> GoalDecoding:
+def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, max_atoms: int = 6) -> GoalDecoding:
     """Goal sets for ``run``'s instruction, structured-decoded over its ground task's facts.
 
     Only sets that some reachable state satisfies are decoded (when the state space is

@@ -31,7 +31,7 @@ def llmp(
     backend: str | LanguageModel = "local",
     seed: int | None = None,
     time_limit: Deadline | float | None = 120.0,
-    normalize: str = "pmi",
+    normalize: str = "sum",
     beam: int = 2,
     top_k: int = 3,
     examples=None,
