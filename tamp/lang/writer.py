@@ -17,6 +17,7 @@ from tamp.geometry.scene_spec import (
     format_number,
 )
 from tamp.model import Domain, Problem
+from tamp.model.writers import WRITERS
 
 
 def _typed(items: dict[str, str]) -> str:
@@ -27,6 +28,7 @@ def _quote(text: str) -> str:
     return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
+@WRITERS.register("domain")
 def domain_to_pddl(domain: Domain) -> str:
     lines = [f"(define (domain {domain.name})"]
     if domain.requirements:
@@ -54,6 +56,7 @@ def domain_to_pddl(domain: Domain) -> str:
     return "\n".join(lines) + "\n"
 
 
+@WRITERS.register("problem")
 def problem_to_pddl(problem: Problem) -> str:
     lines = [f"(define (problem {problem.name})", f"  (:domain {problem.domain.name})"]
     if problem.instruction:

@@ -116,6 +116,6 @@ class Domain:
         return self.skills[name.lower()]
 
     def to_pddl(self) -> str:
-        from tamp.lang.writer import domain_to_pddl
+        from tamp.model.writers import WRITERS
 
-        return domain_to_pddl(self)
+        return WRITERS.get("domain")(self)

@@ -63,6 +63,6 @@ class Problem:
         return [o for o, t in self.all_objects().items() if self.domain.is_subtype(t, type_name)]
 
     def to_pddl(self) -> str:
-        from tamp.lang.writer import problem_to_pddl
+        from tamp.model.writers import WRITERS
 
-        return problem_to_pddl(self)
+        return WRITERS.get("problem")(self)
