@@ -65,3 +65,7 @@ class LanguageModel(ABC):
 
 BACKENDS: Registry[type[LanguageModel]] = Registry("language-model backend")
 register_backend = BACKENDS.register
+# Each backend module registers itself when imported; the first use of a name imports it.
+BACKENDS.register_lazy("local", "tamp.llm.local")
+BACKENDS.register_lazy("openai", "tamp.llm.openai")
+BACKENDS.register_lazy("replay", "tamp.llm.replay")

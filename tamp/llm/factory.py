@@ -4,16 +4,15 @@ The name defaults to ``TAMP_LLM_BACKEND``, else ``local``. Each backend reads it
 options from the environment when they are not given: ``local`` (``TAMP_LLM_MODEL``,
 ``TAMP_LLM_THREADS``, ``TAMP_LLM_CACHE``, ``TAMP_LLM_DTYPE``), ``openai`` (``OPENAI_BASE_URL``,
 ``OPENAI_API_KEY``, ``TAMP_LLM_MODEL``), ``replay`` (``path`` / ``TAMP_LLM_REPLAY``,
-``inner``, ``mode``). Importing this module registers the three backends.
+``inner``, ``mode``). A backend's module is imported on first use of its name
+(:data:`tamp.llm.base.BACKENDS` declares them), so the replay backend can build its inner
+backend here without an import cycle.
 """
 
 from __future__ import annotations
 
 import os
 
-from tamp.llm import local as _local  # noqa: F401  (registers "local")
-from tamp.llm import openai as _openai  # noqa: F401  (registers "openai")
-from tamp.llm import replay as _replay  # noqa: F401  (registers "replay")
 from tamp.llm.base import BACKENDS, LanguageModel
 
 _ENV = {"base_url": "OPENAI_BASE_URL", "api_key": "OPENAI_API_KEY", "model": "TAMP_LLM_MODEL",
