@@ -12,6 +12,7 @@ from tamp.model import Domain, Parameter, Predicate, Problem, Skill
 from tamp.plan import Plan, Step, parse_plan
 from tamp.planning import PLANNERS, enumerate_plans, plan, register_planner
 from tamp.validate import ValidationResult, validate
+from tamp.version import __version__
 
 __all__ = [
     "PLANNERS",
@@ -39,4 +40,3 @@ __all__ = [
     "register_planner",
     "validate",
 ]
-__version__ = "0.1.0"

@@ -3,66 +3,26 @@
 :func:`plan_document` records the plan with everything needed to rerun or replay it
 without tamp: domain and problem (names, files, hashes), seed, goal, planner, statistics
 and, for a geometric problem, the replay data of :func:`tamp.verify.replay.replay_data`
-with every file path relative to a named root. :func:`to_json` converts any value to
-plain JSON types, so a new skill parameter (an array, a pose) cannot break the writer.
+with every file path relative to a named root. :func:`~tamp.jsonable.to_json` converts any
+value to plain JSON types, so a new skill parameter (an array, a pose) cannot break the writer.
 """
 
 from __future__ import annotations
 
-import dataclasses
-import enum
 import hashlib
 import json
-import math
 import os
 from importlib import resources
 from pathlib import Path
 from typing import Any, Mapping
 
+from tamp.jsonable import to_json
 from tamp.model import Problem
 from tamp.plan import Plan
+from tamp.version import __version__
 
 SCHEMA_VERSION = 2  # 1 was the unversioned Plan.to_dict() form; bump on any incompatible change
 DEFAULT_SCENE_SEED = 0  # the scene a problem gets without --seed (tamp.geometry.scene_spec.DEFAULT_SEED)
-
-
-def to_json(value: Any) -> Any:
-    """``value`` as JSON types: arrays and numpy scalars, poses, dataclasses, paths, enums, sets.
-
-    Non-finite floats become the strings ``"NaN"``, ``"Infinity"`` and ``"-Infinity"``
-    (strict JSON has no such numbers); anything else unknown becomes its ``str``.
-    """
-    if value is None or isinstance(value, (bool, str)):
-        return value
-    if isinstance(value, int):
-        return int(value)
-    if isinstance(value, float):
-        return _number(value)
-    if hasattr(value, "tolist") and callable(value.tolist):  # numpy arrays and scalars
-        return to_json(value.tolist())
-    if hasattr(value, "to_list") and callable(value.to_list):  # Pose: x y z qx qy qz qw
-        return to_json(value.to_list())
-    if dataclasses.is_dataclass(value) and not isinstance(value, type):
-        return {f.name: to_json(getattr(value, f.name)) for f in dataclasses.fields(value)}
-    if isinstance(value, Mapping):
-        return {str(k): to_json(v) for k, v in value.items()}
-    if isinstance(value, (set, frozenset)):
-        return sorted((to_json(v) for v in value), key=repr)  # sets have no order: make the file stable
-    if isinstance(value, (list, tuple)):
-        return [to_json(v) for v in value]
-    if isinstance(value, os.PathLike):
-        return os.fspath(value)
-    if isinstance(value, enum.Enum):
-        return to_json(value.value)
-    if isinstance(value, bytes):
-        return value.hex()
-    return str(value)
-
-
-def _number(value: float) -> float | str:
-    if math.isfinite(value):
-        return value
-    return "NaN" if math.isnan(value) else ("Infinity" if value > 0 else "-Infinity")
 
 
 def file_record(file: str | os.PathLike | None, name: str) -> dict:
@@ -83,8 +43,6 @@ def plan_document(
     planner_options: Mapping[str, Any] | None = None,
 ) -> dict:
     """The plan JSON of ``plan`` for ``problem``, as ``schema/plan.schema.json`` describes it."""
-    from tamp import __version__
-
     domain_file = domain_file if domain_file is not None else problem.domain.file
     problem_file = problem_file if problem_file is not None else problem.file
     geometry = plan.geometry

@@ -24,7 +24,7 @@ from skills.base import Segment
 from tamp.geometry.robot import FINGER_OPENING, TCP_LINK, TCP_OFFSET, RobotModel
 from tamp.geometry.scene import Body, Box, Compound, Cylinder, Grasp, Mesh, Robot, Scene, Shape, Sphere
 from tamp.geometry.transforms import Pose
-from tamp.plan_json import to_json
+from tamp.jsonable import to_json
 from tamp.verify.context import GeometryContext
 from tamp.verify.verifier import Verification, VerifiedStep
 
