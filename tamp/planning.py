@@ -7,17 +7,17 @@ geometric planners plug into the same call.
 from __future__ import annotations
 
 import inspect
-from typing import Callable, Iterator
+from typing import Callable
 
 from tamp.deadline import Deadline
 from tamp.errors import TampError
 from tamp.grounding import GroundTask, ground
 from tamp.model import Problem
-from tamp.plan import Plan, Step
+from tamp.plan import Plan
 from tamp.registry import Registry
 from tamp.search import astar, bfs, gbfs
-from tamp.search import enumerate_plans as _enumerate
 from tamp.search.result import SearchResult
+from tamp.search.steps import enumerate_plans, steps_of  # noqa: F401  (tamp.enumerate_plans)
 from tamp.stats import GroundingStats, PlanStats
 
 PlannerFn = Callable[..., Plan]
@@ -48,10 +48,6 @@ def plan(problem: Problem, planner: str = "bfs", **options) -> Plan:
         bad = ", ".join(sorted(set(options) - set(allowed))) or "?"
         raise TampError(f"unknown option {bad} for planner {planner} (options: {', '.join(allowed)})") from None
     return fn(problem, **options)
-
-
-def steps_of(task: GroundTask, ops: list[int]) -> list[Step]:
-    return [Step(task.ops[i].name, task.ops[i].args) for i in ops]
 
 
 def geometric(problem: Problem) -> bool:
@@ -124,21 +120,3 @@ def astar_planner(
     task, spent, deadline = _timed_ground(problem, time_limit)
     result = astar(task, heuristic, time_limit=deadline, node_limit=node_limit)
     return finish(problem, to_plan(task, result, "astar", spent), seed, deadline)
-
-
-def enumerate_plans(
-    problem: Problem,
-    max_length: int | None = None,
-    allow_loops: bool = False,
-    time_limit: Deadline | float | None = None,
-    node_limit: int | None = None,
-) -> Iterator[list[Step]]:
-    """Distinct plans (step lists) in nondecreasing length; see :mod:`tamp.search.enumerate`."""
-    task = ground(problem)
-    seen: set[tuple[Step, ...]] = set()
-    for ops in _enumerate(task, max_length, allow_loops, time_limit, node_limit):
-        steps = steps_of(task, ops)
-        key = tuple(steps)
-        if key not in seen:  # split disjunctive preconditions give the same steps twice
-            seen.add(key)
-            yield steps

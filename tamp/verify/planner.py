@@ -17,7 +17,7 @@ from typing import Iterable
 from tamp.deadline import Deadline
 from tamp.model import Problem
 from tamp.plan import Plan, Step
-from tamp.planning import enumerate_plans
+from tamp.search.steps import enumerate_plans
 from tamp.progress import tick
 from tamp.stats import StepFailure, VerificationStats
 from tamp.verify.context import GeometryContext, VerifyOptions
