@@ -21,14 +21,12 @@ from tamp.search.steps import enumerate_plans, steps_of  # noqa: F401  (tamp.enu
 from tamp.stats import GroundingStats, PlanStats
 
 PlannerFn = Callable[..., Plan]
-PLANNERS: Registry[PlannerFn] = Registry("planner")
+# Plugin planners (the LLM planners) are declared as "tamp.planners" entry points in their
+# package's metadata: known by name (for --help, errors and did-you-mean) without importing
+# them, registered by importing their module on first use. The engine names none of them.
+PLANNER_ENTRY_POINTS = "tamp.planners"
+PLANNERS: Registry[PlannerFn] = Registry("planner", entry_points=PLANNER_ENTRY_POINTS)
 register_planner = PLANNERS.register
-# The one list of planners tamp.llmplan registers when imported: known by name here (for
-# --help, errors and did-you-mean) without loading the language-model stack. A new LLM
-# planner is added by appending its name.
-LLM_PLANNERS: tuple[str, ...] = ("saycan", "text2motion", "hierarchical", "llmp")
-for _name in LLM_PLANNERS:
-    PLANNERS.register_lazy(_name, "tamp.llmplan")
 
 
 def plan(problem: Problem, planner: str = "bfs", **options) -> Plan:

@@ -13,10 +13,27 @@ T = TypeVar("T")
 class Registry(Generic[T]):
     """A plugin registry: ``@registry.register("name")`` adds, ``registry.get("name")`` finds."""
 
-    def __init__(self, kind: str) -> None:
+    def __init__(self, kind: str, entry_points: str | None = None) -> None:
+        """``entry_points``: an entry-point group (``tamp.planners``) whose names are known
+        without importing anything, each registered by importing its module on first use.
+        A plugin package declares its names there (``setup.cfg``), so the engine names none."""
         self.kind = kind
         self._items: dict[str, T] = {}
         self._lazy: dict[str, str] = {}  # name -> module whose import registers it
+        self._group = entry_points  # read on the first miss or listing, not at import: metadata scans cost ~40 ms
+
+    def _discover(self) -> None:
+        if self._group is None:
+            return
+        group, self._group = self._group, None
+        from importlib.metadata import distributions
+
+        # Every distribution on the path, not entry_points()'s first per name: a stale
+        # tamp.egg-info in a source checkout would otherwise hide the installed metadata.
+        for dist in distributions():
+            for ep in dist.entry_points:
+                if ep.group == group and ep.name.lower() not in self._items:
+                    self.register_lazy(ep.name, ep.module)
 
     def register_lazy(self, name: str, module: str) -> None:
         """Know ``name`` now, register it by importing ``module`` on first :meth:`get`
@@ -35,6 +52,8 @@ class Registry(Generic[T]):
 
     def get(self, name: str) -> T:
         key = name.lower()
+        if key not in self._items:
+            self._discover()
         if key not in self._items and key in self._lazy:
             try:
                 importlib.import_module(self._lazy[key])
@@ -53,6 +72,8 @@ class Registry(Generic[T]):
         return TampError(f"unknown {self.kind} {name!r}{did_you_mean(name.lower(), self.names())}; {self.kind}s: {known}")
 
     def __contains__(self, name: str) -> bool:
+        if name.lower() not in self._items:
+            self._discover()
         return name.lower() in self._items or name.lower() in self._lazy
 
     def __iter__(self) -> Iterator[str]:
@@ -60,4 +81,5 @@ class Registry(Generic[T]):
 
     def names(self) -> list[str]:
         """Registered and lazily registered names, sorted."""
+        self._discover()
         return sorted({*self._items, *self._lazy})

@@ -111,16 +111,22 @@ def test_help_and_errors_list_every_registered_planner():
 
 
 def test_lazily_registered_planners_are_the_ones_their_module_registers():
-    """Every name known without importing tamp.llmplan is registered by importing it."""
+    """The plugin planners are the package's "tamp.planners" entry points: known without
+    importing tamp.llmplan, registered by importing it, and named nowhere in the engine."""
     code = (
-        "import tamp\n"
-        "from tamp.planning import PLANNERS, LLM_PLANNERS\n"
-        "before = set(PLANNERS._items)\n"
+        "import sys, tamp\n"
+        "from importlib.metadata import distributions\n"
+        "from tamp.planning import PLANNERS, PLANNER_ENTRY_POINTS\n"
+        "declared = sorted({ep.name for d in distributions() for ep in d.entry_points if ep.group == PLANNER_ENTRY_POINTS})\n"
+        "known, before = PLANNERS.names(), set(PLANNERS._items)\n"
+        "cold = 'tamp.llmplan' not in sys.modules\n"
         "import tamp.llmplan\n"
-        "print(sorted(set(PLANNERS._items) - before) == sorted(LLM_PLANNERS), set(LLM_PLANNERS) <= set(PLANNERS._items))\n"
+        "print(len(declared) >= 4, set(declared) <= set(known), cold, sorted(set(PLANNERS._items) - before) == declared)\n"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
-    assert out.stdout.split() == ["True", "True"], out.stdout + out.stderr
+    assert out.stdout.split() == ["True"] * 4, out.stdout + out.stderr
+    engine = (ROOT / "tamp" / "planning.py").read_text()
+    assert not any(name in engine for name in ("saycan", "text2motion", "hierarchical", "llmp"))
 
 
 def test_summary_reports_search_and_geometry_time_separately():
