@@ -9,7 +9,7 @@ from tamp.errors import SourcePos, TampError
 from tamp.grounding import GroundTask, ground
 from tamp.lang import check_domain, check_problem, load_domain, load_problem, parse_effect, parse_formula
 from tamp.model import Domain, Parameter, Predicate, Problem, Skill
-from tamp.plan import Plan, Step, parse_plan
+from tamp.plan import Plan, PlanStatus, Step, parse_plan
 from tamp.planning import PLANNERS, enumerate_plans, plan, register_planner
 from tamp.validate import ValidationResult, validate
 from tamp.version import __version__
@@ -20,6 +20,7 @@ __all__ = [
     "GroundTask",
     "Parameter",
     "Plan",
+    "PlanStatus",
     "Predicate",
     "Problem",
     "Skill",

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
+from enum import StrEnum
 from typing import Iterator
 
 from tamp.errors import SourcePos, TampError
@@ -22,6 +23,19 @@ class Step:
         return "(" + " ".join((self.skill, *self.args)) + ")"
 
 
+class PlanStatus(StrEnum):
+    """How a planning call ended. A ``str``, so ``plan.status == "solved"`` and JSON keep working."""
+
+    SOLVED = "solved"
+    UNREACHABLE = "unreachable"  # the goal is unreachable even in the delete relaxation
+    EXHAUSTED = "exhausted"  # every reachable state was expanded
+    TIME_LIMIT = "time-limit"
+    NODE_LIMIT = "node-limit"
+    GEOMETRY_FAILED = "geometry-failed"  # no candidate plan passed geometric verification
+    GOAL_NOT_REACHED = "goal-not-reached"  # an LLM planner's plan misses the formal goal
+    FAILED = "failed"
+
+
 @dataclass
 class Plan:
     """The result of :func:`tamp.plan`: the steps (when solved), status and statistics."""
@@ -29,14 +43,17 @@ class Plan:
     steps: list[Step]
     planner: str
     solved: bool
-    status: str
+    status: PlanStatus | str
     reason: str = ""
     stats: PlanStats = field(default_factory=PlanStats)
     geometry: dict | None = None  # for geometric problems: everything needed to replay the plan
 
     def __post_init__(self) -> None:
-        # A plugin planner may report its statistics as a plain dict: typed here, once.
+        # A plugin planner may report its statistics as a plain dict and its status as a
+        # string: typed here, once (a status of its own stays a string).
         self.stats = PlanStats.from_mapping(self.stats)
+        if self.status in PlanStatus._value2member_map_:
+            self.status = PlanStatus(self.status)
 
     def __len__(self) -> int:
         return len(self.steps)

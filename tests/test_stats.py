@@ -48,3 +48,14 @@ def test_the_dict_form_reads_back_and_a_plugin_dict_is_kept():
     assert PlanStats.from_mapping(stats.to_dict()) == stats
     plugin = tamp.Plan([], "mine", False, "failed", stats={"h_init": 3.0, "expanded": 7})
     assert plugin.stats.search is None and plugin.stats.to_dict() == {"h_init": 3.0, "expanded": 7}
+
+
+def test_statuses_are_an_enum_that_reads_as_text():
+    domain = tamp.load_domain(BLOCKS / "domain.pddl")
+    problem = tamp.load_problem(BLOCKS / "problems" / "stack3.pddl", domain)
+    plan = tamp.plan(problem, "bfs")
+    assert plan.status is tamp.PlanStatus.SOLVED and plan.status == "solved"
+    assert tamp.plan(problem, "bfs", node_limit=1).status is tamp.PlanStatus.NODE_LIMIT
+    assert json.loads(json.dumps(plan.to_dict()))["status"] == "solved"
+    assert tamp.Plan([], "mine", False, "exhausted").status is tamp.PlanStatus.EXHAUSTED
+    assert tamp.Plan([], "mine", False, "gave-up").status == "gave-up"  # a plugin's own status stays text

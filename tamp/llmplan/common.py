@@ -17,7 +17,7 @@ from tamp.deadline import Deadline
 from tamp.errors import TampError
 from tamp.llm.base import Generation, LanguageModel, ScoreResult
 from tamp.model import Problem
-from tamp.plan import Plan, Step
+from tamp.plan import Plan, PlanStatus, Step
 from tamp.progress import tick
 from tamp.stats import LLMUsage
 from tamp.llmplan.decoding import option_values
@@ -306,7 +306,7 @@ class Run:
         from tamp.validate import validate
 
         steps = [s for s in steps if s.skill != "done"]
-        plan = Plan(list(steps), self.planner, False, "failed", why_not)
+        plan = Plan(list(steps), self.planner, False, PlanStatus.FAILED, why_not)
         verification = None
         valid = validate(self.problem, plan)
         reuse = (verified is not None and verified.solved and list(verified.steps) == steps
@@ -315,12 +315,12 @@ class Run:
             verification = self.verify(steps)
         geo_ok = self.ctx is None or not steps or reuse or (verification is not None and verification.ok)
         if valid.valid and geo_ok:
-            plan.solved, plan.status, plan.reason = True, "solved", ""
+            plan.solved, plan.status, plan.reason = True, PlanStatus.SOLVED, ""
         elif not valid.valid:
-            plan.status = "goal-not-reached"
+            plan.status = PlanStatus.GOAL_NOT_REACHED
             plan.reason = (why_not + "; " if why_not else "") + f"the plan does not reach the goal: {valid.reason}"
         else:
-            plan.status = "geometry-failed"
+            plan.status = PlanStatus.GEOMETRY_FAILED
             plan.reason = (why_not + "; " if why_not else "") + f"geometric verification failed at {verification.message()}"
         if not plan.solved:
             plan.steps = list(steps)  # the attempted plan, for inspection (not solved)

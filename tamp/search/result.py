@@ -4,18 +4,19 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from tamp.plan import PlanStatus
 from tamp.stats import SearchStats  # defined with the other plan statistics; imported from here too
 
-SOLVED = "solved"
-UNREACHABLE = "unreachable"  # the goal is unreachable even in the delete relaxation
-EXHAUSTED = "exhausted"  # every reachable state was expanded
-TIME_LIMIT = "time-limit"
-NODE_LIMIT = "node-limit"
+SOLVED = PlanStatus.SOLVED
+UNREACHABLE = PlanStatus.UNREACHABLE
+EXHAUSTED = PlanStatus.EXHAUSTED
+TIME_LIMIT = PlanStatus.TIME_LIMIT
+NODE_LIMIT = PlanStatus.NODE_LIMIT
 
 
 @dataclass
 class SearchResult:
-    status: str
+    status: PlanStatus
     ops: list[int] | None = None
     stats: SearchStats = field(default_factory=SearchStats)
     reason: str = ""

@@ -16,7 +16,7 @@ from typing import Iterable
 
 from tamp.deadline import Deadline
 from tamp.model import Problem
-from tamp.plan import Plan, Step
+from tamp.plan import Plan, PlanStatus, Step
 from tamp.search.steps import enumerate_plans
 from tamp.progress import tick
 from tamp.stats import StepFailure, VerificationStats
@@ -65,7 +65,7 @@ def plan_with_geometry(
         tick(f"verifying candidate {tried} ({len(steps)} steps)")
         last = verify(ctx, scene, steps, cache)
         if last.ok:
-            plan = Plan(list(steps), symbolic.planner, True, "solved", "", replace(symbolic.stats))
+            plan = Plan(list(steps), symbolic.planner, True, PlanStatus.SOLVED, "", replace(symbolic.stats))
             plan.geometry = replay_data(ctx, last)
             return _with_geometry_stats(plan, ctx, tried, start, last)
         if last.exhausted:  # out of time: the failure proves nothing about the prefix
@@ -76,7 +76,7 @@ def plan_with_geometry(
         reason += f" ({tried} tried; the last failed at {last.message()})"
     if deadline.expired():
         reason += f"; {deadline.describe()} reached"
-    failed = Plan([], symbolic.planner, False, "geometry-failed", reason, replace(symbolic.stats))
+    failed = Plan([], symbolic.planner, False, PlanStatus.GEOMETRY_FAILED, reason, replace(symbolic.stats))
     return _with_geometry_stats(failed, ctx, tried, start, last)
 
 
