@@ -66,6 +66,24 @@ def test_geometric_plan_returns_within_its_time_limit(limit):
     assert wall < limit + SLACK, f"{wall:.2f} s for a {limit} s limit"
 
 
+def test_search_and_verification_share_one_limit(monkeypatch):
+    """Grounding made 0.7 s slower: verification gets what is left of 1 s, not another 1 s."""
+    import tamp.planning as planning
+
+    real = planning.ground
+
+    def slow_ground(problem):
+        time.sleep(0.7)
+        return real(problem)
+
+    monkeypatch.setattr(planning, "ground", slow_ground)
+    problem = impossible_problem()
+    start = time.perf_counter()
+    plan = tamp.plan(problem, "bfs", time_limit=1.0)
+    wall = time.perf_counter() - start
+    assert not plan.solved and wall < 1.0 + SLACK, f"{wall:.2f} s for a 1 s limit"  # was 1.75 s
+
+
 def test_expired_deadline_flags_verification_exhausted():
     from tamp.plan import Step
     from tamp.verify.context import GeometryContext
