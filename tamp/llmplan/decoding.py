@@ -87,7 +87,7 @@ class GoalDecoding:
 
 
 def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: list[GroundAtom], surface,
-                     normalize: str = "mean", beam: int = 2, max_atoms: int = 6, top: int = 3,
+                     normalize: str = "sum", beam: int = 2, max_atoms: int = 6, top: int = 3,
                      consistent: Callable[[tuple], bool] | None = None) -> GoalDecoding:  # fmt: skip
     """Goal sets over ``vocabulary`` (ground atoms; ``surface(atom)`` is how the prompt writes
     one), decoded after ``prompt``, which ends where the goal list opens (``...: [``).

@@ -63,7 +63,7 @@ def hierarchical(
     time_limit: Deadline | float | None = 120.0,
     max_steps: int = 12,
     top_k: int = 3,
-    normalize: str = "mean",
+    normalize: str = "sum",
     examples=None,
     adapter: str | bool | None = None,
 ) -> Plan:

@@ -44,15 +44,15 @@ def saycan(
     time_limit: Deadline | float | None = 120.0,
     max_steps: int = 12,
     affordance: Callable | None = None,
-    normalize: str = "mean",
+    normalize: str = "sum",
     examples=None,
     adapter: str | bool | None = None,
 ) -> Plan:
     """SayCan: greedy skill selection by p_LLM x p_affordance (see the module docstring).
 
-    ``normalize``: ``"mean"`` (per-token mean log-probability: summed log-likelihoods
-    favour short options such as ``done()``), ``"sum"`` or ``"pmi"`` (see
-    :mod:`tamp.llmplan.decoding`).
+    ``normalize``: ``"sum"`` (summed log-probability, the default: best measured with the
+    trained adapter, ``benchmarks/llm_planning.py --normalize mean,sum,pmi``), ``"mean"``
+    (per-token mean) or ``"pmi"`` (see :mod:`tamp.llmplan.decoding`).
     """
     check_normalize(normalize)
     run = Run(problem, "saycan", backend, seed, time_limit, examples, adapter=adapter)

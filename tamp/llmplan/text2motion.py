@@ -102,7 +102,7 @@ def text2motion(
     top_k: int = 3,
     beam: int = 1,
     proposal: str = "score",
-    normalize: str = "mean",
+    normalize: str = "sum",
     temperature: float = 0.0,
     goal_beam: int = 2,
     goals: str | list | None = None,
