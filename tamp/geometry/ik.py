@@ -22,7 +22,7 @@ MAX_STEP = 0.4  # rad: the largest joint change per iteration (DLS overshoots wh
 STALL_ITERS = 25  # iterations without a 1 % error decrease before a run is abandoned
 
 
-def _log_rotation(r: np.ndarray) -> np.ndarray:
+def rotation_log(r: np.ndarray) -> np.ndarray:
     """(N, 3) rotation vectors (axis * angle) of (N, 3, 3) rotations, stable near 0 and pi."""
     trace = np.trace(r, axis1=1, axis2=2)
     cos = np.clip((trace - 1.0) / 2.0, -1.0, 1.0)
@@ -33,12 +33,12 @@ def _log_rotation(r: np.ndarray) -> np.ndarray:
     scale = np.where(sin > 1e-6, angle / np.maximum(2.0 * sin, 1e-12), 0.5)
     out = skew * scale[:, None]
     near_pi = (sin <= 1e-6) & (cos < 0)
-    if near_pi.any():  # axis from the diagonal of (R + I) / 2 = a a^T, signs from the off-diagonal
-        rp = r[near_pi]
-        diag = np.sqrt(np.clip((np.diagonal(rp, axis1=1, axis2=2) + 1.0) / 2.0, 0.0, None))
-        k = np.argmax(diag, axis=1)
-        col = (rp[np.arange(len(rp)), :, k] + rp[np.arange(len(rp)), k, :]) / 2.0
-        col[np.arange(len(rp)), k] = diag[np.arange(len(rp)), k] ** 2
+    if near_pi.any():
+        # The antisymmetric part vanishes near pi; there (R + I) / 2 = a a^T, so each column is
+        # the axis a scaled by one of its components: take the column of the largest diagonal.
+        kk = (r[near_pi] + np.eye(3)) / 2.0
+        k = np.argmax(np.diagonal(kk, axis1=1, axis2=2), axis=1)
+        col = kk[np.arange(len(kk)), :, k]
         axis = col / np.linalg.norm(col, axis=1, keepdims=True)
         out[near_pi] = axis * angle[near_pi, None]
     return out
@@ -52,7 +52,7 @@ def orientation_error(current: np.ndarray, target: np.ndarray, free_yaw: bool = 
     """
     rc, rt = current[:, :3, :3], target[..., :3, :3]
     if not free_yaw:
-        return _log_rotation(rt @ np.swapaxes(rc, 1, 2))
+        return rotation_log(rt @ np.swapaxes(rc, 1, 2))
     zc = rc[:, :, 2]
     zt = np.broadcast_to(rt[..., :, 2], zc.shape)
     axis = np.cross(zc, zt)
