@@ -99,7 +99,10 @@ def test_plan_without_scene_imports_no_heavy_module():
 
 
 def test_help_and_errors_list_every_registered_planner():
-    names = tamp.PLANNERS.names()
+    # the names a fresh process knows (other tests register planners in this one)
+    fresh = subprocess.run([sys.executable, "-c", "import tamp; print(','.join(tamp.PLANNERS.names()))"],
+                           capture_output=True, text=True, check=True)  # fmt: skip
+    names = fresh.stdout.strip().split(",")
     assert {"bfs", "gbfs", "astar", "saycan", "text2motion", "hierarchical"} <= set(names)
     help_text = " ".join(tamp_cli("plan", "--help").stdout.split())  # argparse wraps lines
     assert ", ".join(names) in help_text

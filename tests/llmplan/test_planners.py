@@ -165,7 +165,7 @@ def test_saycan_rules_out_a_learned_choice_that_fails_verification():
     # out, and the step goes to the one feasible option.
     problem = load("task4-out-of-reach.pddl")
     wrong = {"(pick red)", "(pick blue)"}
-    plan = tamp.plan(problem, "saycan", backend="local", seed=0, max_steps=1,
+    plan = tamp.plan(problem, "saycan", backend="local", seed=0, max_steps=1, normalize="mean", adapter=False,
                      affordance=lambda p, s, step: 1.0 if str(step) in wrong else 0.5)  # fmt: skip
     llm = plan.stats["llm"]
     assert [str(s) for s in plan.steps] == ["(pick hook)"]
