@@ -158,3 +158,8 @@ def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, 
         consistent = lambda atoms: space.satisfiable([index[a] for a in atoms])  # noqa: E731
     return decode_goal_sets(run.llm, prompt, null, list(task.facts), run.vocab.atom_surface, normalize=normalize,
                             beam=beam, max_atoms=max_atoms, top=top, consistent=consistent)  # fmt: skip
+
+
+def maximal(sets: list[frozenset]) -> list[frozenset]:
+    """``sets`` (in order) without those strictly contained in another of them."""
+    return [s for s in sets if not any(s < other for other in sets)]

@@ -7,8 +7,9 @@ far (:mod:`tamp.llmplan.decoding`). A plan's score is the sum of its steps' log-
 probabilities, so it can only fall as the plan grows and the search stops exactly once
 ``k`` finished plans beat every open one. No proposal can be malformed or symbolically
 inapplicable. The proposals are verified geometrically from the initial scene, best first;
-the first that verifies and reaches the problem's goal is returned, otherwise the one with
-the longest geometrically verified prefix, unsolved, with the reason.
+the first that verifies is returned (the formal goal then decides ``solved``, and never
+which proposal is chosen), otherwise the one with the longest geometrically verified
+prefix, unsolved, with the reason.
 """
 
 from __future__ import annotations
@@ -83,11 +84,8 @@ def hierarchical(
         verified = len(steps) if v is None or v.ok else (v.failed_step or 0)
         reason = "" if v is None or v.ok else f"geometric verification failed at {v.message()}"
         info["verified_prefix"] = verified
-        if verified == len(steps):
-            plan = run.finish(steps, "", extra)
-            if plan.solved:
-                return plan
-            reason = plan.reason
+        if verified == len(steps):  # the best-scored plan that is feasible is the answer
+            return run.finish(steps, "", extra)
         info["reason"] = reason
         if best is None or verified > best[0]:
             best = (verified, steps, reason)
@@ -95,5 +93,5 @@ def hierarchical(
         return run.finish([], "the language model proposed no plan" + (f" ({run.llm.errors[-1]})" if run.llm.errors else ""),
                           extra)  # fmt: skip
     verified, steps, reason = best
-    why = f"no proposed plan is feasible and reaches the goal; the best verified {verified} of {len(steps)} steps ({reason})"
+    why = f"no proposed plan is geometrically feasible; the best verified {verified} of {len(steps)} steps ({reason})"
     return run.finish(steps, why, extra)

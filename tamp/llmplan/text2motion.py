@@ -14,10 +14,12 @@
    from the initial scene; the verifier's prefix cache makes that an extension of the
    node's verified chain). Nodes are ranked by the accumulated log(S_llm x S_geo); the best
    ``beam`` survive. The successor scene is the verified scene after the step.
-3. **Termination.** A node is a candidate solution when one predicted goal set holds in its
-   scene, by the predicate classifiers (without a scene: in the symbolic state). The
-   candidate is verified in full and checked against the formal goal; a candidate that
-   fails the check is kept as the failure reason and the search goes on.
+3. **Termination.** The search ends at the best-scored node where one predicted goal set
+   holds in its scene, by the predicate classifiers (without a scene: in the symbolic
+   state). A predicted set contained in another predicted set is dropped first: reaching
+   it would end the search before the larger prediction holds. The returned plan is then
+   verified in full and checked against the formal goal, which decides ``solved`` and
+   never steers the search.
 """
 
 from __future__ import annotations
@@ -33,7 +35,7 @@ from tamp.plan import Plan, Step
 from tamp.planning import register_planner
 from tamp.llmplan import prompts
 from tamp.llmplan.common import Run, learned_score, softmax
-from tamp.llmplan.decoding import check_normalize, predict_goal_sets
+from tamp.llmplan.decoding import check_normalize, maximal, predict_goal_sets
 from tamp.llmplan.parsing import DONE, Rejection
 from tamp.llmplan.state import Node
 
@@ -132,7 +134,7 @@ def text2motion(
             run.llm.reject(r, "given goals")
         goals, decoding = parsed.items, "given"
     else:
-        goals, decoding = predict_goal_sets(run, normalize=normalize, beam=goal_beam, top=top_k).sets, "structured"
+        goals, decoding = maximal(predict_goal_sets(run, normalize=normalize, beam=goal_beam, top=top_k).sets), "structured"
     extra = {"goal_decoding": decoding, "normalize": normalize,
              "predicted_goals": [sorted(run.vocab.atom_surface(a) for a in g) for g in goals],
              "proposal": proposal, "top_k": top_k, "beam": beam,
@@ -141,12 +143,9 @@ def text2motion(
         return run.finish([], "no valid goal predicate set was predicted", extra)
     root = run.root()
     if goal_holds(run, root, goals) is not None:
-        plan = run.finish([], "", extra)
-        if plan.solved:
-            return plan
+        return run.finish([], "", extra)
     frontier = [root]
     why = f"step limit of {max_steps} reached"
-    failed_candidate = None
     for depth in range(max_steps):
         if run.out_of_time():
             why = f"{run.deadline.describe()} reached"
@@ -175,19 +174,9 @@ def text2motion(
             why = f"no feasible proposal at step {depth + 1}"
             break
         children.sort(key=lambda n: -n.score)
-        for child in children:
+        for child in children:  # the best-scored child where a predicted goal set holds ends the search
             if goal_holds(run, child, goals) is not None:
-                plan = run.finish(child.steps, "", extra)
-                if plan.solved:
-                    return plan
-                failed_candidate = plan
-        reached = {id(c) for c in children if goal_holds(run, c, goals) is not None}
-        frontier = [c for c in children if id(c) not in reached][:beam]
-        if not frontier:
-            why = "every predicted goal set was reached, but not the instruction's goal"
-            break
-    if failed_candidate is not None:
-        why += "; a predicted goal set was reached, but not the instruction's formal goal"
-        return run.finish(failed_candidate.steps, why, extra)
+                return run.finish(child.steps, "", extra)
+        frontier = children[:beam]
     best = frontier[0] if frontier else root
     return run.finish(best.steps, why, extra)
