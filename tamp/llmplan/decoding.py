@@ -160,6 +160,6 @@ def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, 
                             beam=beam, max_atoms=max_atoms, top=top, consistent=consistent)  # fmt: skip
 
 
-def maximal(sets: list[frozenset]) -> list[frozenset]:
-    """``sets`` (in order) without those strictly contained in another of them."""
-    return [s for s in sets if not any(s < other for other in sets)]
+def undominated(sets: list[frozenset]) -> list[frozenset]:
+    """``sets`` (best first) without those strictly contained in a better-ranked one."""
+    return [s for i, s in enumerate(sets) if not any(s < better for better in sets[:i])]

@@ -3,9 +3,9 @@
 The LLM proposes ``k`` complete plans by structured decoding: a beam search over the
 symbolic model in which every step is a choice among the ground skills whose preconditions
 hold (or ``done()``), scored by the model as the continuation of the plan list written so
-far (:mod:`tamp.llmplan.decoding`). A plan's score is the sum of its steps' log-softmax
-probabilities, so it can only fall as the plan grows and the search stops exactly once
-``k`` finished plans beat every open one. No proposal can be malformed or symbolically
+far (:mod:`tamp.llmplan.decoding`). Plans are ranked by their log-softmax probability per
+decision (steps and ``done()``), and the search stops once ``k`` finished plans beat every
+open one per step. No proposal can be malformed or symbolically
 inapplicable. The proposals are verified geometrically from the initial scene, best first;
 the first that verifies is returned (the formal goal then decides ``solved``, and never
 which proposal is chosen), otherwise the one with the longest geometrically verified
@@ -50,10 +50,16 @@ def decode_plans(run: Run, width: int, max_steps: int, normalize: str) -> list[t
                 else:
                     grown.append((score + values[i], run.symbolic.apply(state, applicable[i]), [*steps, applicable[i]]))
         live = sorted(grown, key=lambda h: -h[0])[:width]
-        finished.sort(key=lambda h: -h[0])
-        if not live or (len(finished) >= width and finished[width - 1][0] >= live[0][0]):
-            break  # scores only fall: no open plan can enter the best `width`
-    return finished[:width]
+        finished.sort(key=lambda h: -per_step(h))
+        if not live or (len(finished) >= width and per_step(finished[width - 1]) >= max(per_step(h) for h in live)):
+            break  # the open plans already score worse per step than the best `width` finished ones
+    return [(per_step(h), h[1]) for h in finished[:width]]
+
+
+def per_step(hypothesis) -> float:
+    """A plan's log-probability per decision (its steps and ``done()``): a total would favour
+    plans that stop early, since every step adds a factor below 1."""
+    return hypothesis[0] / (len(hypothesis[-1]) + 1)
 
 
 @register_planner("hierarchical")

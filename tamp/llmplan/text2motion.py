@@ -16,8 +16,8 @@
    ``beam`` survive. The successor scene is the verified scene after the step.
 3. **Termination.** The search ends at the best-scored node where one predicted goal set
    holds in its scene, by the predicate classifiers (without a scene: in the symbolic
-   state). A predicted set contained in another predicted set is dropped first: reaching
-   it would end the search before the larger prediction holds. The returned plan is then
+   state). A predicted set contained in a better-ranked predicted set is dropped first:
+   reaching it would end the search before the better prediction holds. The returned plan is then
    verified in full and checked against the formal goal, which decides ``solved`` and
    never steers the search.
 """
@@ -35,7 +35,7 @@ from tamp.plan import Plan, Step
 from tamp.planning import register_planner
 from tamp.llmplan import prompts
 from tamp.llmplan.common import Run, learned_score, softmax
-from tamp.llmplan.decoding import check_normalize, maximal, predict_goal_sets
+from tamp.llmplan.decoding import check_normalize, predict_goal_sets, undominated
 from tamp.llmplan.parsing import DONE, Rejection
 from tamp.llmplan.state import Node
 
@@ -134,7 +134,7 @@ def text2motion(
             run.llm.reject(r, "given goals")
         goals, decoding = parsed.items, "given"
     else:
-        goals, decoding = maximal(predict_goal_sets(run, normalize=normalize, beam=goal_beam, top=top_k).sets), "structured"
+        goals, decoding = undominated(predict_goal_sets(run, normalize=normalize, beam=goal_beam, top=top_k).sets), "structured"
     extra = {"goal_decoding": decoding, "normalize": normalize,
              "predicted_goals": [sorted(run.vocab.atom_surface(a) for a in g) for g in goals],
              "proposal": proposal, "top_k": top_k, "beam": beam,
