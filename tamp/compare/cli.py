@@ -19,7 +19,7 @@ import sys
 from pathlib import Path
 
 from tamp.cli_parser import EXIT_INPUT, EXIT_OK, Parser
-DEFAULT_PLANNERS = "bfs,saycan,text2motion,hierarchical"
+DEFAULT_PLANNERS = "bfs,saycan,text2motion,hierarchical,llmp"
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
