@@ -65,4 +65,4 @@ def test_text2motion_reaching_a_predicted_set_that_is_not_the_goal_is_not_solved
                      max_steps=2, time_limit=120, adapter=False)  # fmt: skip
     assert not plan.solved and plan.status == "goal-not-reached"
     assert [str(s) for s in plan.steps] == ["(pick red)", "(place red rack)"]  # the predicted set was reached
-    assert "formal goal" in plan.reason
+    assert "does not reach the goal" in plan.reason
