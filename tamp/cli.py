@@ -23,6 +23,16 @@ from tamp.cli_parser import EXIT_FAIL, EXIT_INPUT, EXIT_OK, Parser
 from tamp.progress import shown
 
 
+class _PlannersHelp(argparse.HelpFormatter):
+    """Fills ``{planners}`` in help texts only when help is shown: finding plugin planners
+    reads every installed package's metadata (~25 ms), which a plain ``tamp plan`` should
+    not pay."""
+
+    def _expand_help(self, action) -> str:
+        text = super()._expand_help(action)
+        return text.replace("{planners}", ", ".join(PLANNERS.names())) if "{planners}" in text else text
+
+
 def _build_parser() -> argparse.ArgumentParser:
     parser = Parser(prog="tamp", description="Symbolic-geometric task and motion planning.")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=Parser)
@@ -30,10 +40,10 @@ def _build_parser() -> argparse.ArgumentParser:
     check = sub.add_parser("check", help="parse and check domain and problem files")
     check.add_argument("files", nargs="+", metavar="FILE")
 
-    p = sub.add_parser("plan", help="plan for a problem")
+    p = sub.add_parser("plan", help="plan for a problem", formatter_class=_PlannersHelp)
     p.add_argument("domain", metavar="DOMAIN")
     p.add_argument("problem", metavar="PROBLEM")
-    p.add_argument("--planner", default="bfs", help=f"planner name: {', '.join(PLANNERS.names())} (default bfs)")
+    p.add_argument("--planner", default="bfs", help="planner name: {planners} (default bfs)")
     p.add_argument("--heuristic", choices=HEURISTICS.names(), help="heuristic for gbfs/astar")
     p.add_argument("--time-limit", type=float, metavar="SECONDS")
     p.add_argument("--node-limit", type=int, metavar="N")
