@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from tamp.deadline import Deadline
 from tamp.errors import TampError
@@ -68,79 +68,68 @@ def _adapter_option(problem: Problem, backend, adapter: str | bool | None) -> di
 
 @dataclass
 class LLMAccount:
-    """Wraps a backend: counts what this planning run used and keeps the rejections."""
+    """Wraps a backend: counts what this planning run used (``used``) and keeps the rejections."""
 
     model: LanguageModel
-    calls: int = 0
-    score_calls: int = 0
-    generate_calls: int = 0
-    prompt_tokens: int = 0
-    completion_tokens: int = 0
-    seconds: float = 0.0
-    errors: list[str] = field(default_factory=list)
-    rejections: list[dict] = field(default_factory=list)
-    rejected: int = 0
-    rejected_by_kind: dict[str, int] = field(default_factory=dict)
-    score_methods: dict[str, int] = field(default_factory=dict)  # "logprobs", or a server's "ranked-list" fallback
+    used: LLMUsage = field(default_factory=LLMUsage)
 
     def score(self, prompt: str, options: list[str]) -> ScoreResult | None:
+        used = self.used
         start = time.perf_counter()
-        self.calls += 1
-        self.score_calls += 1
-        tick(f"LLM call {self.calls} (scoring {len(options)} options)")
+        used.calls += 1
+        used.score_calls += 1
+        tick(f"LLM call {used.calls} (scoring {len(options)} options)")
         try:
             result = self.model.score(prompt, options)
         except Exception as exc:  # a backend failure ends the planner's LLM use, not the process
-            self.errors.append(f"score: {type(exc).__name__}: {exc}")
+            used.errors.append(f"score: {type(exc).__name__}: {exc}")
             return None
         finally:
-            self.seconds += time.perf_counter() - start
-        self.prompt_tokens += int(getattr(result, "prompt_tokens", 0) or 0)
-        method = getattr(result, "method", "logprobs")
-        self.score_methods[method] = self.score_methods.get(method, 0) + 1
+            used.seconds += time.perf_counter() - start
+        used.prompt_tokens += int(getattr(result, "prompt_tokens", 0) or 0)
+        method = getattr(result, "method", "logprobs")  # or a server's "ranked-list" fallback
+        used.score_methods[method] = used.score_methods.get(method, 0) + 1
         return result
 
     def generate(self, prompt: str, **kwargs) -> Generation | None:
+        used = self.used
         start = time.perf_counter()
-        self.calls += 1
-        self.generate_calls += 1
-        tick(f"LLM call {self.calls} (generating)")
+        used.calls += 1
+        used.generate_calls += 1
+        tick(f"LLM call {used.calls} (generating)")
         try:
             result = self.model.generate(prompt, **kwargs)
         except Exception as exc:
-            self.errors.append(f"generate: {type(exc).__name__}: {exc}")
+            used.errors.append(f"generate: {type(exc).__name__}: {exc}")
             return None
         finally:
-            self.seconds += time.perf_counter() - start
-        self.prompt_tokens += int(getattr(result, "prompt_tokens", 0) or 0)
-        self.completion_tokens += int(getattr(result, "completion_tokens", 0) or 0)
+            used.seconds += time.perf_counter() - start
+        used.prompt_tokens += int(getattr(result, "prompt_tokens", 0) or 0)
+        used.completion_tokens += int(getattr(result, "completion_tokens", 0) or 0)
         return result
 
     def reject(self, rejection: Rejection, where: str = "") -> None:
-        self.rejected += 1
-        self.rejected_by_kind[rejection.kind] = self.rejected_by_kind.get(rejection.kind, 0) + 1
-        if len(self.rejections) < MAX_REJECTIONS:
-            self.rejections.append({**rejection.to_dict(), **({"where": where} if where else {})})
+        used = self.used
+        used.rejected += 1
+        used.rejected_by_kind[rejection.kind] = used.rejected_by_kind.get(rejection.kind, 0) + 1
+        if len(used.rejections) < MAX_REJECTIONS:
+            used.rejections.append({**rejection.to_dict(), **({"where": where} if where else {})})
 
     def usage(self, seconds_total: float = 0.0, details: dict | None = None) -> LLMUsage:
-        """What this run used, as ``plan.stats.llm``."""
-        return LLMUsage(
+        """What this run used, as ``plan.stats.llm``: a copy of the counts with the model named."""
+        used = self.used
+        return replace(
+            used,
             backend=getattr(self.model, "name", "") or type(self.model).__name__,
             model=getattr(self.model, "model_id", None),
             adapter=getattr(self.model, "adapter", None),
             load_seconds=round(float(self.model.stats.extra.get("load_seconds", 0.0)), 4),
-            calls=self.calls,
-            score_calls=self.score_calls,
-            generate_calls=self.generate_calls,
-            prompt_tokens=self.prompt_tokens,
-            completion_tokens=self.completion_tokens,
-            seconds=round(self.seconds, 4),
+            seconds=round(used.seconds, 4),
             seconds_total=round(seconds_total, 4),
-            rejected=self.rejected,
-            rejected_by_kind=dict(self.rejected_by_kind),
-            score_methods=dict(self.score_methods),
-            rejections=list(self.rejections),
-            errors=list(self.errors),
+            rejected_by_kind=dict(used.rejected_by_kind),
+            score_methods=dict(used.score_methods),
+            rejections=list(used.rejections),
+            errors=list(used.errors),
             details=dict(details or {}),
         )
 
@@ -174,7 +163,7 @@ def learned_score(run: "Run", fn, node: Node, step: Step) -> float:
     try:
         value = float(fn(run.problem, node.scene, step))
     except Exception as exc:
-        run.llm.errors.append(f"learned feasibility: {type(exc).__name__}: {exc}")
+        run.llm.used.errors.append(f"learned feasibility: {type(exc).__name__}: {exc}")
         return 0.0
     return min(max(value, 0.0), 1.0) if math.isfinite(value) else 0.0
 
@@ -339,6 +328,6 @@ class Run:
                 plan.stats.geometry = verified.stats.geometry
                 return plan
             last = verification if (verification is not None and not verification.ok) else self.last_failure
-            plan.stats.geometry = geometry_stats(self.ctx, self.verifications, self.elapsed() - self.llm.seconds,
+            plan.stats.geometry = geometry_stats(self.ctx, self.verifications, self.elapsed() - self.llm.used.seconds,
                                                  None if plan.solved else last)  # fmt: skip
         return plan

@@ -96,7 +96,7 @@ def hierarchical(
         if best is None or verified > best[0]:
             best = (verified, steps, reason)
     if best is None:
-        return run.finish([], "the language model proposed no plan" + (f" ({run.llm.errors[-1]})" if run.llm.errors else ""),
+        return run.finish([], "the language model proposed no plan" + (f" ({run.llm.used.errors[-1]})" if run.llm.used.errors else ""),
                           extra)  # fmt: skip
     verified, steps, reason = best
     why = f"no proposed plan is geometrically feasible; the best verified {verified} of {len(steps)} steps ({reason})"

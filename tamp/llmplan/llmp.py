@@ -45,7 +45,7 @@ def llmp(
     predicted = [sorted(run.vocab.atom_surface(a) for a in g) for g in decoded.sets]
     extra = {"predicted_goals": predicted, "goal_scores": [round(s, 3) for s in decoded.scores],
              "normalize": normalize, "decoding": "structured"}  # fmt: skip
-    why = "no goal set was decoded" + (f" ({run.llm.errors[-1]})" if run.llm.errors else "")
+    why = "no goal set was decoded" + (f" ({run.llm.used.errors[-1]})" if run.llm.used.errors else "")
     for i, goal in enumerate(decoded.sets):
         if run.out_of_time():
             why = f"{run.deadline.describe()} reached after {i} of {len(decoded.sets)} predicted goal sets"

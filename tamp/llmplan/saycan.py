@@ -69,7 +69,7 @@ def saycan(
         scored = prompts.next_options(executed, texts[:-1], done=True)  # done() last
         values = run.option_values("plan", node, scored, normalize, executed=executed)
         if not any(math.isfinite(v) for v in values):
-            why = "the language model failed: " + (run.llm.errors[-1] if run.llm.errors else "?")
+            why = "the language model failed: " + (run.llm.used.errors[-1] if run.llm.used.errors else "?")
             break
         p_llm = softmax(values)
         order = sorted(range(len(options)), key=lambda i: -p_llm[i])

@@ -96,7 +96,7 @@ def test_decoded_goal_sets_are_well_formed_and_consistent(model, normalize):
         assert space.satisfiable([task.fact_index[a] for a in goal])
         for atom in goal:  # what the prompt shows parses back to the same atom
             assert run.vocab.parse_atom(run.vocab.atom_surface(atom)) == atom
-    assert run.llm.rejected == 0
+    assert run.llm.used.rejected == 0
 
 
 def test_decoding_follows_the_model_and_respects_consistency(model):
