@@ -24,6 +24,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("domain_dir", metavar="DOMAIN_DIR", help="a folder with domain.pddl, problems/*.pddl and llm/instructions.json")
     p.add_argument("--examples", type=int, default=230, metavar="N",
                    help="training instructions (each gives a goal-set, a whole-plan and one next-skill example per step; default 230)")
+    p.add_argument("--phrasings", type=int, default=2, metavar="K",
+                   help="per training instruction, also the goal-set and first next-skill examples of up to K other "
+                        "phrasings of its family (default 2)")
     p.add_argument("--heldout", type=int, default=40, metavar="N", help="held-out instructions for the metrics (default 40)")
     p.add_argument("--steps", type=int, default=250, metavar="N", help="optimisation steps (default 250)")
     p.add_argument("--batch", type=int, default=8, metavar="B", help="examples per step (default 8)")
@@ -103,7 +106,7 @@ def _run(args, domain_dir: Path) -> int:
         print(f"data: read {len(dataset.train)} training and {len(dataset.heldout)} held-out examples from "
               f"{', '.join(args.data)}", file=sys.stderr)  # fmt: skip
     else:
-        dataset = datamod.generate(domain_dir, args.examples, args.heldout, args.seed)
+        dataset = datamod.generate(domain_dir, args.examples, args.heldout, args.seed, phrasings=args.phrasings)
         if args.save_data:
             datamod.save(dataset, args.save_data)
     from tamp.llm.local import MODEL_ID, cached_folder
@@ -128,7 +131,7 @@ def _run(args, domain_dir: Path) -> int:
         "training": {**dataclasses.asdict(result), "batch": config.batch, "lr": config.lr, "warmup": config.warmup,
                      "planned_steps": config.steps, "max_minutes": config.max_minutes, "threads": config.threads},  # fmt: skip
         "data": {"templates": _relative(dataset.templates, domain_dir), "train_examples": len(dataset.train),
-                 "heldout_examples": len(dataset.heldout),
+                 "heldout_examples": len(dataset.heldout), "phrasings": args.phrasings,
                  "train_seeds": sorted({e.seed for e in dataset.train}),
                  "heldout_seeds": sorted({e.seed for e in dataset.heldout}),
                  "families": [f.name for f in templates.families],

@@ -32,7 +32,7 @@ from tamp.llmplan.state import Symbolic, objects_of, scene_atoms
 from tamp.model import Problem
 from tamp.plan import Plan, Step
 from tamp.llmtrain.leakage import find_leaks, protected_instructions
-from tamp.llmtrain.templates import Instance, Templates, instantiate, load_templates
+from tamp.llmtrain.templates import Instance, Templates, instantiate, load_templates, rephrase
 
 TRAIN_SEED = 1000
 HELDOUT_SEED = 5000
@@ -194,8 +194,14 @@ def object_names(domain_dir: Path, templates: Templates) -> set[str]:
     return {n.lower() for n in names}
 
 
-def generate(domain_dir: str | Path, n_train: int, n_heldout: int, seed: int = 0, log=sys.stderr) -> Dataset:
-    """``n_train`` training and ``n_heldout`` held-out instances' examples (see the module doc)."""
+def generate(domain_dir: str | Path, n_train: int, n_heldout: int, seed: int = 0, log=sys.stderr,
+             phrasings: int = 0) -> Dataset:
+    """``n_train`` training and ``n_heldout`` held-out instances' examples (see the module doc).
+
+    ``phrasings``: each training instance also gives the goal-set and first next-skill
+    examples of up to this many other phrasings of its family (same scene, binding and
+    verified plan), since goal translation is where the planners fail most and a planned
+    instance is the expensive part."""
     from tamp.planning import plan as run_planner
 
     domain_dir = Path(domain_dir)
@@ -241,6 +247,12 @@ def generate(domain_dir: str | Path, n_train: int, n_heldout: int, seed: int = 0
                 stats.dropped_trivial += 1
                 continue
             exs = examples_of(task_problem, result, instance, path.stem, scene_seed)
+            for other in [] if heldout else rephrase(family, instance, rng, phrasings):
+                if find_leaks([other.instruction], protected, names):
+                    stats.dropped_leak += 1
+                    continue
+                extra = examples_of(task_problem, result, other, path.stem, scene_seed)
+                exs += [e for e in extra if e.kind == "goals"] + [next(e for e in extra if e.kind == "next")]
             data[heldout].extend(exs)
             made += 1
             stats.by_family[instance.family] = stats.by_family.get(instance.family, 0) + 1

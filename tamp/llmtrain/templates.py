@@ -27,6 +27,8 @@ TEXT for each member of set S (``?`` the member, ``@`` the surface it is on init
 
 from __future__ import annotations
 
+import dataclasses
+
 import fnmatch
 import itertools
 import json
@@ -225,4 +227,13 @@ def instantiate(family: Family, problem: Problem, classes: dict[str, list[str]],
     return Instance(family.name, family.saycan, instruction, goal_text(family, problem, binding), objects, heldout)
 
 
-__all__ = ["FILE", "Family", "Instance", "Role", "Templates", "bindings", "goal_text", "instantiate", "load_templates"]
+def rephrase(family: Family, instance: Instance, rng: random.Random, k: int) -> list[Instance]:
+    """Up to ``k`` copies of ``instance`` in other training phrasings of its family (same
+    binding, so the same goal): cheap extra goal-set examples for an instance already planned."""
+    others = [t for t in family.phrasings if _FIELD.sub(lambda m: instance.binding[m.group(1)], t) != instance.instruction]
+    chosen = rng.sample(others, min(k, len(others)))
+    return [dataclasses.replace(instance, instruction=_FIELD.sub(lambda m: instance.binding[m.group(1)], t)) for t in chosen]
+
+
+__all__ = ["FILE", "Family", "Instance", "Role", "Templates", "bindings", "goal_text", "instantiate", "load_templates",
+           "rephrase"]

@@ -13,7 +13,7 @@ import pytest
 import tamp
 from tamp.errors import TampError
 from tamp.llmtrain.data import with_goal
-from tamp.llmtrain.templates import bindings, goal_text, instantiate, load_templates
+from tamp.llmtrain.templates import bindings, goal_text, instantiate, load_templates, rephrase
 
 ROOT = Path(__file__).resolve().parents[2]
 TABLE = ROOT / "domains" / "tableenv"
@@ -92,3 +92,19 @@ def test_cli_missing_or_bad_instruction_file_is_one_line_and_exit_2(tmp_path):
     assert r.returncode == 2 and "not valid JSON" in r.stderr and "Traceback" not in r.stderr
     r = _cli("train-llm", str(tmp_path / "missing"))
     assert r.returncode == 2 and "not a folder" in r.stderr
+
+
+def test_rephrasings_keep_the_binding_and_goal_and_use_only_training_phrasings():
+    t = load_templates(TABLE)
+    domain = tamp.load_domain(TABLE / "domain.pddl")
+    problem = tamp.load_problem(TABLE / "problems" / "task2-table-then-under.pddl", domain, seed=1000)
+    family = next(f for f in t.families if f.name == "table-then-under")
+    instance = instantiate(family, problem, t.classes, random.Random(3))
+    others = rephrase(family, instance, random.Random(4), 3)
+    assert len(others) == 3 and len({o.instruction for o in others} | {instance.instruction}) == 4
+    for other in others:
+        assert other.goal == instance.goal and other.binding == instance.binding and not other.heldout
+        assert instance.binding["y"] in other.instruction
+        heldout = {h.replace("{x}", instance.binding["x"]).replace("{y}", instance.binding["y"]) for h in family.heldout}
+        assert other.instruction not in heldout
+    assert len(rephrase(family, instance, random.Random(4), 100)) == len(family.phrasings) - 1
