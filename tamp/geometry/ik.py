@@ -13,35 +13,15 @@ from __future__ import annotations
 
 import numpy as np
 
+from tamp.geometry.dls import dls_delta
 from tamp.geometry.robot import RobotModel
+from tamp.geometry.transforms import rotation_log
 
-__all__ = ["orientation_error", "pose_error", "solve_ik"]
+__all__ = ["orientation_error", "pose_error", "rotation_log", "solve_ik"]
 
 DAMPING = 0.05  # lambda of the damped pseudo-inverse (rad, m): keeps steps bounded near singularities
 MAX_STEP = 0.4  # rad: the largest joint change per iteration (DLS overshoots when far off)
 STALL_ITERS = 25  # iterations without a 1 % error decrease before a run is abandoned
-
-
-def rotation_log(r: np.ndarray) -> np.ndarray:
-    """(N, 3) rotation vectors (axis * angle) of (N, 3, 3) rotations, stable near 0 and pi."""
-    trace = np.trace(r, axis1=1, axis2=2)
-    cos = np.clip((trace - 1.0) / 2.0, -1.0, 1.0)
-    angle = np.arccos(cos)
-    skew = np.stack([r[:, 2, 1] - r[:, 1, 2], r[:, 0, 2] - r[:, 2, 0], r[:, 1, 0] - r[:, 0, 1]], axis=1)
-    sin = np.sin(angle)
-    # Generic case: axis from the skew part; small angles: the first-order term skew / 2.
-    scale = np.where(sin > 1e-6, angle / np.maximum(2.0 * sin, 1e-12), 0.5)
-    out = skew * scale[:, None]
-    near_pi = (sin <= 1e-6) & (cos < 0)
-    if near_pi.any():
-        # The antisymmetric part vanishes near pi; there (R + I) / 2 = a a^T, so each column is
-        # the axis a scaled by one of its components: take the column of the largest diagonal.
-        kk = (r[near_pi] + np.eye(3)) / 2.0
-        k = np.argmax(np.diagonal(kk, axis1=1, axis2=2), axis=1)
-        col = kk[np.arange(len(kk)), :, k]
-        axis = col / np.linalg.norm(col, axis=1, keepdims=True)
-        out[near_pi] = axis * angle[near_pi, None]
-    return out
 
 
 def orientation_error(current: np.ndarray, target: np.ndarray, free_yaw: bool = False) -> np.ndarray:
@@ -81,10 +61,7 @@ def _dls_step(
         z = tcp[:, :3, 2]
         jac = jac.copy()
         jac[:, 3:] -= z[:, :, None] * np.einsum("ni,nij->nj", z, jac[:, 3:])[:, None, :]
-    jjt = jac @ np.swapaxes(jac, 1, 2) + (DAMPING**2) * np.eye(6)
-    dq = np.einsum("nji,nj->ni", jac, np.linalg.solve(jjt, err[:, :, None])[:, :, 0])
-    biggest = np.abs(dq).max(axis=1, keepdims=True)
-    dq *= np.minimum(1.0, MAX_STEP / np.maximum(biggest, 1e-12))
+    dq = dls_delta(jac, err, DAMPING, MAX_STEP)
     new_q = np.clip(Q + dq, robot.lower, robot.upper)
     return new_q, np.linalg.norm(err[:, :3], axis=1), np.linalg.norm(err[:, 3:], axis=1)
 

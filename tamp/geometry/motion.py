@@ -81,6 +81,8 @@ from ompl import geometric as og
 from ompl import util as ou
 
 from tamp.errors import TampError
+from tamp.geometry.dls import dls_delta
+from tamp.geometry.transforms import rotation_exp, rotation_log
 
 Validity = Callable[[np.ndarray], bool]
 BatchValidity = Callable[[np.ndarray], np.ndarray]
@@ -486,35 +488,14 @@ def plan_motion(
 # ---------------------------------------------------------------------- Cartesian
 
 
-def _rotation_log(r: np.ndarray) -> np.ndarray:
-    """Axis-angle vector of a 3x3 rotation (the inverse of Rodrigues' formula)."""
-    cos = np.clip((np.trace(r) - 1.0) / 2.0, -1.0, 1.0)
-    angle = math.acos(cos)
-    w = np.array([r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]])
-    if angle < 1e-9:
-        return 0.5 * w
-    if math.pi - angle < 1e-6:
-        # Near pi the antisymmetric part vanishes; R = 2 k k^T - I there, so any column
-        # of (R + I) / 2 is the axis k scaled by one of its components: take the largest.
-        kk = (r + np.eye(3)) / 2.0
-        col = kk[:, int(np.argmax(np.diag(kk)))]
-        return angle * col / np.linalg.norm(col)
-    return angle / (2.0 * math.sin(angle)) * w
-
-
-def _rotation_exp(w: np.ndarray) -> np.ndarray:
-    """3x3 rotation of an axis-angle vector (Rodrigues' formula)."""
-    angle = float(np.linalg.norm(w))
-    if angle < 1e-12:
-        return np.eye(3)
-    k = w / angle
-    kx = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
-    return np.eye(3) + math.sin(angle) * kx + (1 - math.cos(angle)) * kx @ kx
-
-
 def _pose_error(target: np.ndarray, current: np.ndarray) -> np.ndarray:
     """6-vector (position; rotation) from ``current`` to ``target``, in the world frame."""
     return np.concatenate([target[:3, 3] - current[:3, 3], _rotation_log(target[:3, :3] @ current[:3, :3].T)])
+
+
+def _rotation_log(r: np.ndarray) -> np.ndarray:
+    """The log of one 3x3 rotation (see :func:`tamp.geometry.transforms.rotation_log`)."""
+    return rotation_log(r[None])[0]
 
 
 def _dls_ik(
@@ -536,7 +517,7 @@ def _dls_ik(
         if pos_err < 1e-4 and ang_err < 1e-3:
             break
         jac = np.asarray(robot.jacobian(q), dtype=float)
-        dq = jac.T @ np.linalg.solve(jac @ jac.T + damping**2 * np.eye(6), err)
+        dq = dls_delta(jac[None], err[None], damping)[0]
         q = np.clip(q + dq, lower, upper)
     err = _pose_error(target, robot.tcp(q))
     return q, float(np.linalg.norm(err[:3])), float(np.linalg.norm(err[3:]))
@@ -592,7 +573,7 @@ def cartesian_path(
 
     def pose_at(s: float) -> np.ndarray:
         t = np.eye(4)
-        t[:3, :3] = _rotation_exp(s * rot) @ r0
+        t[:3, :3] = rotation_exp(s * rot) @ r0
         t[:3, 3] = p0 + s * (p1 - p0)
         return t
 

@@ -86,3 +86,35 @@ class Pose:
 
     def to_list(self) -> list[float]:
         return [*self.position, *self.quat]
+
+
+def rotation_log(r: np.ndarray) -> np.ndarray:
+    """(N, 3) rotation vectors (axis * angle) of (N, 3, 3) rotations, stable near 0 and pi."""
+    trace = np.trace(r, axis1=1, axis2=2)
+    cos = np.clip((trace - 1.0) / 2.0, -1.0, 1.0)
+    angle = np.arccos(cos)
+    skew = np.stack([r[:, 2, 1] - r[:, 1, 2], r[:, 0, 2] - r[:, 2, 0], r[:, 1, 0] - r[:, 0, 1]], axis=1)
+    sin = np.sin(angle)
+    # Generic case: axis from the skew part; small angles: the first-order term skew / 2.
+    scale = np.where(sin > 1e-6, angle / np.maximum(2.0 * sin, 1e-12), 0.5)
+    out = skew * scale[:, None]
+    near_pi = (sin <= 1e-6) & (cos < 0)
+    if near_pi.any():
+        # The antisymmetric part vanishes near pi; there (R + I) / 2 = a a^T, so each column is
+        # the axis a scaled by one of its components: take the column of the largest diagonal.
+        kk = (r[near_pi] + np.eye(3)) / 2.0
+        k = np.argmax(np.diagonal(kk, axis1=1, axis2=2), axis=1)
+        col = kk[np.arange(len(kk)), :, k]
+        axis = col / np.linalg.norm(col, axis=1, keepdims=True)
+        out[near_pi] = axis * angle[near_pi, None]
+    return out
+
+
+def rotation_exp(w: np.ndarray) -> np.ndarray:
+    """3x3 rotation of an axis-angle vector (Rodrigues' formula)."""
+    angle = float(np.linalg.norm(w))
+    if angle < 1e-12:
+        return np.eye(3)
+    k = w / angle
+    kx = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    return np.eye(3) + np.sin(angle) * kx + (1 - np.cos(angle)) * kx @ kx

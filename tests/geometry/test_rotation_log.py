@@ -1,4 +1,4 @@
-"""The one rotation log (tamp.geometry.ik.rotation_log), which IK and Cartesian paths share."""
+"""The one rotation log (tamp.geometry.transforms.rotation_log), which IK and Cartesian paths share."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from tamp.geometry.ik import rotation_log
+from tamp.geometry.transforms import rotation_log
 
 
 def rodrigues(w: np.ndarray) -> np.ndarray:
