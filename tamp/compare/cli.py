@@ -1,5 +1,6 @@
 """``tamp compare (PROBLEM... | --suite FILE) --planners bfs,saycan,text2motion,hierarchical --seeds N
-[--workers W] [--out DIR] [--time-limit S] [--domain DOMAIN]``.
+[--workers W] [--backend process|ray [--address ADDR]] [--retries N] [--resume] [--out DIR]
+[--time-limit S] [--domain DOMAIN]``.
 
 Runs every planner on every problem with seeds 0..N-1 in W worker processes (a progress line
 on stderr when it is a terminal), prints the table per planner x problem, and writes
@@ -10,6 +11,12 @@ the runs completed, whatever their success; 2 on bad input.
 ``--suite FILE`` runs an instruction suite (:mod:`tamp.compare.suite`) instead: each row's
 scene with its instruction and formal goal; it prints success per planner x instruction
 family and also writes ``families.csv``. A bad row is bad input (``FILE:LINE:COL``).
+
+``--backend ray`` runs the same jobs as Ray tasks (:mod:`tamp.compare.backends`): on a local
+cluster of W CPUs, or on the running one at ``--address``. A job whose worker dies is run
+again up to ``--retries`` times, then written as an ``error`` row. Rows are appended to
+``results.csv`` as runs finish; ``--resume`` keeps the rows already there and runs only the
+missing (problem or instruction, planner, seed) runs (:mod:`tamp.compare.stream`).
 """
 
 from __future__ import annotations
@@ -19,6 +26,7 @@ import sys
 from pathlib import Path
 
 from tamp.cli_parser import EXIT_INPUT, EXIT_OK, Parser
+from tamp.compare.backends import BACKENDS, BackendUnavailable
 DEFAULT_PLANNERS = "bfs,saycan,text2motion,hierarchical,llmp"
 
 
@@ -27,7 +35,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--suite", metavar="FILE", help="an instruction suite (TSV: id, family, scene, instruction, goal) instead of problems")
     p.add_argument("--planners", default=DEFAULT_PLANNERS, help=f"comma-separated planner names (default {DEFAULT_PLANNERS})")
     p.add_argument("--seeds", type=int, default=3, metavar="N", help="seeds 0..N-1 per problem and planner (default 3)")
-    p.add_argument("--workers", type=int, default=1, metavar="W", help="worker processes (default 1)")
+    p.add_argument("--workers", type=int, default=1, metavar="W", help="worker processes, or a local Ray cluster's CPUs (default 1)")
+    p.add_argument("--backend", choices=list(BACKENDS), default="process",
+                   help="where runs run: local worker processes or Ray tasks (default process; ray: pip install 'tamp[ray]')")  # fmt: skip
+    p.add_argument("--address", metavar="ADDR", help="with --backend ray: the running Ray cluster to use (auto, ray://HOST:10001)")
+    p.add_argument("--retries", type=int, default=2, metavar="N", help="runs again a job whose worker died, up to N times (default 2)")
+    p.add_argument("--resume", action="store_true", help="keep the runs already in DIR/results.csv and run only the others")
     p.add_argument("--out", default="compare-out", metavar="DIR", help="output folder (default compare-out/)")
     p.add_argument("--time-limit", type=float, default=None, metavar="S", help="time limit per run, passed to the planner")
     p.add_argument("--domain", metavar="DOMAIN", help="domain file for all problems (default: found beside each problem)")
@@ -49,8 +62,7 @@ def _error(message: str) -> int:
 def command(args) -> int:
     import tamp
     from tamp.compare.report import table, write_all
-    from tamp.compare.runner import find_domain, jobs_for, run_all
-    from tamp.progress import shown
+    from tamp.compare.runner import find_domain, jobs_for
 
     planners = [p.strip() for p in args.planners.split(",") if p.strip()]
     if not planners:
@@ -59,6 +71,14 @@ def command(args) -> int:
         return _error("--seeds must be at least 1")
     if args.workers < 1:
         return _error("--workers must be at least 1")
+    if args.retries < 0:
+        return _error("--retries must be at least 0")
+    if args.address and args.backend != "ray":
+        return _error("--address needs --backend ray")
+    try:  # before any problem loads: a missing optional package is set-up, not N failed runs
+        BACKENDS[args.backend].check()
+    except BackendUnavailable as exc:
+        return _error(str(exc))
     if args.time_limit is not None and args.time_limit <= 0:
         return _error("--time-limit must be positive")
     if args.domain is not None and not Path(args.domain).is_file():
@@ -82,8 +102,9 @@ def command(args) -> int:
             print(err.render(), file=sys.stderr)
             return EXIT_INPUT
     jobs = jobs_for(args.problems, planners, list(range(args.seeds)), args.time_limit, args.domain)
-    with shown("compare runs", total=len(jobs), delay=0.0):
-        rows = run_all(jobs, args.workers)
+    rows = _sweep(args, jobs)
+    if rows is None:
+        return EXIT_INPUT
     summary, paths = write_all(rows, args.out)
     print(table(summary))
     for s in summary:
@@ -96,9 +117,7 @@ def command(args) -> int:
 def _suite(args, planners: list[str]) -> int:
     import tamp
     from tamp.compare.report import family_table, summarize_families, write_all
-    from tamp.compare.runner import run_all
     from tamp.compare.suite import check_suite, read_suite, suite_jobs
-    from tamp.progress import shown
 
     if not Path(args.suite).is_file():
         return _error(f"{args.suite}: no such suite file")
@@ -109,8 +128,9 @@ def _suite(args, planners: list[str]) -> int:
         print(err.render(), file=sys.stderr)
         return EXIT_INPUT
     jobs = suite_jobs(suite, planners, list(range(args.seeds)), args.time_limit, args.domain)
-    with shown("compare runs", total=len(jobs), delay=0.0):
-        rows = run_all(jobs, args.workers)
+    rows = _sweep(args, jobs)
+    if rows is None:
+        return EXIT_INPUT
     _, paths = write_all(rows, args.out)
     print(family_table(summarize_families(rows)))
     errors = sorted({(r["planner"], r["error"]) for r in rows if r["error"]})
@@ -119,6 +139,24 @@ def _suite(args, planners: list[str]) -> int:
     print(f"{len(suite.rows)} instructions x {len(planners)} planners x {args.seeds} seeds; per instruction in {paths['md']}")
     print(f"wrote {paths['csv']}, {paths['families']}, {paths['md']}, {paths['png']}")
     return EXIT_OK
+
+
+def _sweep(args, jobs: list) -> list[dict] | None:
+    """Every job's row (streamed into ``--out``'s results.csv; ``--resume``: the rows there
+    kept); None after printing why an existing results.csv cannot be resumed."""
+    from tamp.compare.stream import Sweep
+    from tamp.errors import TampError
+    from tamp.progress import shown
+
+    try:
+        sweep = Sweep(jobs, args.out, resume=args.resume)
+    except TampError as err:
+        print(err.render(), file=sys.stderr)
+        return None
+    if args.resume:
+        print(f"resuming: {len(jobs) - len(sweep.todo)} of {len(jobs)} runs already in {sweep.path}", file=sys.stderr)
+    with shown("compare runs", total=len(sweep.todo), delay=0.0):
+        return sweep.run(workers=args.workers, backend=args.backend, address=args.address, retries=args.retries)
 
 
 def main(argv: list[str] | None = None) -> int:

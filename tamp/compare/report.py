@@ -7,6 +7,7 @@ Suite runs (``tamp compare --suite``) also get a table per planner x instruction
 from __future__ import annotations
 
 import csv
+import os
 import statistics
 from collections import Counter
 from dataclasses import asdict, dataclass
@@ -182,11 +183,15 @@ def markdown(summary: list[dict], rows: list[dict], families: list[FamilySummary
 
 
 def write_csv(rows: list[dict], path: Path) -> None:
-    with open(path, "w", newline="") as f:
+    """One line per run; written beside and moved into place, so a kill mid-write keeps the
+    streamed file (:mod:`tamp.compare.stream`) whole."""
+    partial = path.with_name(path.name + ".partial")
+    with open(partial, "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=list(FIELDS))
         writer.writeheader()
         for row in rows:
             writer.writerow({k: row.get(k, "") for k in FIELDS})
+    os.replace(partial, path)
 
 
 def write_families_csv(families: list[FamilySummary], path: Path) -> None:

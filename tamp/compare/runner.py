@@ -16,7 +16,7 @@ itself, never trusting the planner's own ``solved`` alone (:func:`judge`, :class
   ``llm_tokens`` (``stats.llm.tokens``: prompt + completion tokens),
   ``geo_samples`` / ``geo_motion_plans`` (``stats.geometry``).
 
-A planner that raises (an unknown planner, a crash) gives a failed run with ``error`` set.
+A planner that raises (an unknown planner, a crash) gives a failed run with ``error`` set; a\nworker that dies gets its job retried (:func:`run_all`), then an ``error`` row.
 """
 
 from __future__ import annotations
@@ -25,8 +25,6 @@ import dataclasses
 import os
 import time
 import traceback
-from concurrent.futures import ProcessPoolExecutor, as_completed
-from concurrent.futures.process import BrokenProcessPool
 from dataclasses import asdict, dataclass
 from enum import Enum
 from itertools import product
@@ -291,35 +289,37 @@ def jobs_for(problems: list[str], planners: list[str], seeds: list[int], time_li
     return out
 
 
-def run_all(jobs: list[Job], workers: int = 1, progress: Callable[[str], None] | None = None) -> list[dict]:
-    """Every job in ``workers`` processes (0: in this process, which sees planners registered
-    here); rows in job order. Each finished job calls ``progress`` (default
-    :func:`tamp.progress.tick`: a line on stderr under ``tamp compare``)."""
-    import multiprocessing
-
+def run_all(jobs: list[Job], workers: int = 1, progress: Callable[[str], None] | None = None, *,
+            backend: str = "process", address: str | None = None, retries: int = 2,
+            on_row: Callable[[dict], None] | None = None) -> list[dict]:  # fmt: skip
+    """Every job on ``backend`` (:mod:`tamp.compare.backends`) with ``workers`` workers
+    (``process`` with 0: in this process, which sees planners registered here); rows in job
+    order. A job whose worker dies is run again, up to ``retries`` more times, then gets an
+    ``error`` row saying so: no job is dropped. Each final row goes to ``on_row`` as it
+    comes (completion order) and calls ``progress`` (default :func:`tamp.progress.tick`:
+    a line on stderr under ``tamp compare``)."""
+    from tamp.compare.backends import Crash
+    from tamp.compare.backends import backend as make_backend
     from tamp.progress import tick
 
     progress = progress or tick
-    if workers == 0:
-        rows = []
-        for job in jobs:
-            rows.append(run_job(job))
-            progress(f"{job.planner} {job.name()} seed {job.seed}")
-        return rows
-    results: dict[int, dict] = {}
-    context = multiprocessing.get_context("spawn")  # fresh interpreters: no forked OMPL/FCL state
-    with ProcessPoolExecutor(max_workers=max(1, workers), mp_context=context) as pool:
-        futures = {pool.submit(run_job, job): i for i, job in enumerate(jobs)}
-        for future in as_completed(futures):
-            i = futures[future]
+    rows: dict[int, dict] = {}
+    crashes: dict[int, int] = {}
+    with make_backend(backend, workers, address) as pool:
+        for i, job in enumerate(jobs):
+            pool.submit(i, job)
+        while len(rows) < len(jobs):
+            i, outcome = pool.next_done()
             job = jobs[i]
-            try:
-                results[i] = future.result()
-            except BrokenProcessPool:
-                results[i] = _run(job, status="error", verdict=Verdict.ERROR.value,
-                                  error="worker process died (crash or out of memory)").row()  # fmt: skip
-            except Exception as exc:  # noqa: BLE001
-                results[i] = _run(job, status="error", verdict=Verdict.ERROR.value,
-                                  error=f"{type(exc).__name__}: {exc}").row()  # fmt: skip
+            if isinstance(outcome, Crash):
+                crashes[i] = crashes.get(i, 0) + 1
+                if crashes[i] <= retries:
+                    pool.submit(i, job)
+                    continue
+                outcome = _run(job, status=Verdict.ERROR.value, verdict=Verdict.ERROR.value,
+                               error=f"{outcome.reason}; {crashes[i]} attempts").row()  # fmt: skip
+            rows[i] = outcome
+            if on_row is not None:
+                on_row(outcome)
             progress(f"{job.planner} {job.name()} seed {job.seed}")
-    return [results[i] for i in range(len(jobs))]
+    return [rows[i] for i in range(len(jobs))]

@@ -1,0 +1,280 @@
+"""Where compare's jobs run: in this process, in local worker processes, or on a Ray cluster.
+
+A :class:`Backend` takes jobs (:meth:`Backend.submit`) and hands back each attempt's outcome
+as it finishes (:meth:`Backend.next_done`): the run's row, or a :class:`Crash` when the
+worker died before answering (a process crash, a killed Ray worker). Retrying crashed jobs
+is the runner's, so every backend retries alike (:func:`tamp.compare.runner.run_all`).
+
+Backends are looked up by name in :data:`BACKENDS` (``tamp compare --backend NAME``). This
+module imports neither multiprocessing nor Ray at import time: ``tamp`` lists the names on
+every run, and Ray is an optional extra (``pip install 'tamp[ray]'``).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+from collections import deque
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, ClassVar
+
+if TYPE_CHECKING:
+    from multiprocessing.connection import Connection
+    from multiprocessing.process import BaseProcess
+
+    from tamp.compare.runner import Job
+
+@dataclass(frozen=True)
+class Crash:
+    """A job's attempt that ended without a row: its worker died (``reason`` says how)."""
+
+    reason: str
+
+
+class BackendUnavailable(Exception):
+    """The backend cannot run here (an optional package is missing); the message says how to install it."""
+
+
+class Backend:
+    """Runs jobs somewhere; one outcome per submitted attempt, in completion order."""
+
+    name: ClassVar[str] = ""
+
+    def __init__(self, workers: int = 1, address: str | None = None) -> None:
+        self.workers = max(1, workers)
+        self.address = address
+
+    @classmethod
+    def check(cls) -> None:
+        """Raise :class:`BackendUnavailable` when this backend cannot run here."""
+
+    def submit(self, index: int, job: Job) -> None:
+        raise NotImplementedError
+
+    def next_done(self) -> tuple[int, dict | Crash]:
+        """Block until a submitted attempt finishes: (its index, its row or a :class:`Crash`)."""
+        raise NotImplementedError
+
+    def close(self) -> None:
+        """Stop the workers (also after an interrupt: none is left running)."""
+
+    def __enter__(self) -> Backend:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+class InlineBackend(Backend):
+    """Every job in this process (``--workers 0``): sees planners registered here; a crash ends the sweep."""
+
+    name = "inline"
+
+    def __init__(self, workers: int = 1, address: str | None = None) -> None:
+        super().__init__(workers, address)
+        self._queue: deque[tuple[int, Job]] = deque()
+
+    def submit(self, index: int, job: Job) -> None:
+        self._queue.append((index, job))
+
+    def next_done(self) -> tuple[int, dict | Crash]:
+        from tamp.compare.runner import run_job
+
+        index, job = self._queue.popleft()
+        return index, run_job(job)
+
+
+def _serve(conn: Connection) -> None:
+    """A worker process: run each job it receives, send its row back; ``None`` or EOF ends it."""
+    from tamp.compare.runner import run_job
+
+    while True:
+        try:
+            message = conn.recv()
+        except (EOFError, OSError):  # the parent is gone
+            return
+        if message is None:
+            return
+        index, job = message
+        conn.send((index, run_job(job)))
+
+
+@dataclass
+class _Worker:
+    process: BaseProcess
+    conn: Connection
+    index: int | None = None  # the job it runs now
+
+
+class ProcessBackend(Backend):
+    """Local worker processes, one job each at a time.
+
+    Not a ``ProcessPoolExecutor``: a worker that dies there breaks the whole pool, and the
+    jobs then running on the other workers are lost with it, with no telling which job
+    killed it. Here each worker's job is known, a dead worker's job alone gets the
+    :class:`Crash`, and a fresh worker takes its place.
+    """
+
+    name = "process"
+
+    def __init__(self, workers: int = 1, address: str | None = None) -> None:
+        import multiprocessing
+
+        super().__init__(workers, address)
+        self._context = multiprocessing.get_context("spawn")  # fresh interpreters: no forked OMPL/FCL state
+        self._workers: list[_Worker] = []
+        self._queue: deque[tuple[int, Job]] = deque()
+
+    def _spawn(self) -> _Worker:
+        parent, child = self._context.Pipe()
+        process = self._context.Process(target=_serve, args=(child,), name="tamp-compare-worker")
+        process.start()
+        child.close()  # only the worker holds its end: its death reads as EOF here
+        worker = _Worker(process, parent)
+        self._workers.append(worker)
+        return worker
+
+    def _dispatch(self) -> None:
+        idle = [w for w in self._workers if w.index is None]
+        while self._queue and (idle or len(self._workers) < self.workers):
+            worker = idle.pop() if idle else self._spawn()
+            index, job = self._queue.popleft()
+            worker.index = index
+            worker.conn.send((index, job))
+
+    def submit(self, index: int, job: Job) -> None:
+        self._queue.append((index, job))
+        self._dispatch()
+
+    def _retire(self, worker: _Worker) -> None:
+        self._workers.remove(worker)
+        worker.conn.close()
+        worker.process.join(timeout=5)
+
+    def next_done(self) -> tuple[int, dict | Crash]:
+        from multiprocessing.connection import wait
+
+        busy = [w for w in self._workers if w.index is not None]
+        if not busy:
+            raise RuntimeError("next_done with no job submitted")
+        by_handle: dict[Any, _Worker] = {}
+        for w in busy:
+            by_handle[w.conn] = by_handle[w.process.sentinel] = w
+        worker = by_handle[wait(list(by_handle))[0]]
+        index = worker.index
+        assert index is not None
+        worker.index = None
+        outcome: dict | Crash
+        try:
+            if not worker.conn.poll():  # only the sentinel: it died with nothing sent
+                raise EOFError
+            _, outcome = worker.conn.recv()
+        except (EOFError, OSError):
+            self._retire(worker)
+            outcome = Crash(_death(worker.process.exitcode))
+        self._dispatch()
+        return index, outcome
+
+    def close(self) -> None:
+        for w in self._workers:
+            try:
+                w.conn.send(None)
+            except OSError:
+                pass
+        for w in self._workers:
+            w.process.join(timeout=0 if w.index is not None else 5)  # a busy one is mid-run: do not wait for it
+            if w.process.is_alive():
+                w.process.terminate()
+                w.process.join(timeout=5)
+            w.conn.close()
+        self._workers.clear()
+        self._queue.clear()
+
+
+def _death(exitcode: int | None) -> str:
+    if exitcode is not None and exitcode < 0:
+        return f"worker process died (killed by signal {-exitcode})"
+    return f"worker process died (exit code {exitcode}: a crash or out of memory)"
+
+
+RAY_HINT = "--backend ray needs Ray: pip install 'tamp[ray]' (or pip install ray)"
+
+
+class RayBackend(Backend):
+    """Ray tasks: a local cluster of ``workers`` CPUs (``ray.init(num_cpus=workers)``), or the
+    running cluster at ``address`` (``auto``, ``ray://host:10001``), whose CPUs set the
+    parallelism. Each job is one task of one CPU; the problem and domain paths are made
+    absolute, so every node must see them at the same paths (a shared file system)."""
+
+    name = "ray"
+
+    def __init__(self, workers: int = 1, address: str | None = None) -> None:
+        super().__init__(workers, address)
+        self.check()
+        import ray
+
+        self._ray = ray
+        self._started = False
+        if not ray.is_initialized():
+            if address:
+                ray.init(address=address)
+            else:
+                ray.init(num_cpus=self.workers, include_dashboard=False)
+            self._started = True  # only a cluster we started is ours to shut down
+        # Ray retries a task on a crashed worker by itself; off, so crashes count in the runner's --retries.
+        self._task = ray.remote(num_cpus=1, max_retries=0)(_ray_run)
+        self._refs: dict[Any, int] = {}
+
+    @classmethod
+    def check(cls) -> None:
+        try:
+            import ray  # noqa: F401
+        except ImportError:
+            raise BackendUnavailable(RAY_HINT) from None
+
+    def submit(self, index: int, job: Job) -> None:
+        job = dataclasses.replace(job, problem_path=os.path.abspath(job.problem_path),
+                                  domain_path=os.path.abspath(job.domain_path))  # fmt: skip
+        self._refs[self._task.remote(job)] = index
+
+    def next_done(self) -> tuple[int, dict | Crash]:
+        if not self._refs:
+            raise RuntimeError("next_done with no job submitted")
+        (ref,), _ = self._ray.wait(list(self._refs), num_returns=1)
+        index = self._refs.pop(ref)
+        try:
+            return index, self._ray.get(ref)
+        except self._ray.exceptions.RayError as exc:  # WorkerCrashedError, a lost node, ...: run_job itself never raises
+            return index, Crash(f"Ray task failed ({type(exc).__name__}: {_first_line(exc)})")
+
+    def close(self) -> None:
+        for ref in self._refs:
+            self._ray.cancel(ref, force=True)
+        self._refs.clear()
+        if self._started:
+            self._ray.shutdown()
+
+
+def _ray_run(job: Job) -> dict:
+    from tamp.compare.runner import run_job
+
+    return run_job(job)
+
+
+def _first_line(exc: BaseException) -> str:
+    text = str(exc).strip()
+    return text.splitlines()[0] if text else "no message"
+
+
+BACKENDS: dict[str, type[Backend]] = {b.name: b for b in (ProcessBackend, RayBackend)}
+
+
+def backend(name: str, workers: int = 1, address: str | None = None) -> Backend:
+    """A started backend by name; ``process`` with ``workers == 0`` runs in this process."""
+    if name == ProcessBackend.name and workers == 0:
+        return InlineBackend(workers, address)
+    try:
+        cls = BACKENDS[name]
+    except KeyError:
+        raise ValueError(f"unknown backend {name!r}; backends: {', '.join(BACKENDS)}") from None
+    return cls(workers, address)
