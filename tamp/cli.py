@@ -59,12 +59,14 @@ def _build_parser() -> argparse.ArgumentParser:
 
     # Learned feasibility and planner comparison load torch / matplotlib only when they run.
     from tamp.compare.cli import register as register_compare
+    from tamp.execute.cli import register as register_execute
     from tamp.learn.cli import register as register_learn
     from tamp.llmtrain.cli import register as register_train_llm
 
     register_learn(sub)
     register_train_llm(sub)
     register_compare(sub)
+    register_execute(sub)
     return parser
 
 

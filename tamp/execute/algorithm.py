@@ -1,0 +1,277 @@
+"""Algorithm 1 of the seed (generalizable task planning): closed-loop execution.
+
+::
+
+    Execute(L_G):                               ExecutePlan(o, L_G, P):
+      while replans < MAX_REPLANS:                i = 0
+        o = Observe(); P = Plan(o, L_G)           while i < |P|:
+        if ExecutePlan(o, L_G, P): success          while not L_P(P_i)(o): i -= 1 (fail if i < 0)
+      failure                                       retrial[P_i] += 1; fail if > MAX_RETRIALS
+                                                    ExecuteSkill(P_i); o = Observe()
+                                                    if L_G(o): success
+                                                    i += 1
+
+A skill is (L_P, L_E, π, f_T): L_P and L_E are the domain skill's precondition and effect,
+evaluated on the atoms the classifiers read from the simulated scene; π and f_T are looked
+up by skill name (:mod:`tamp.execute.policies`); π follows the skill's motion, verified
+from the observed scene just before it runs (:mod:`tamp.execute.motion`).
+
+Where this differs from the letter of the seed, and why:
+
+- ``max_replans`` counts plans after the first (``max_replans=0``: one plan, no replan);
+  ``max_retrials`` counts runs of one plan step after its first;
+- the goal is checked before the first plan (an already-true goal needs no plan);
+- after a skill, ``i`` advances only when L_E holds in the observation; otherwise the
+  back-up starts from the same skill, so a skill whose effects did not come about is
+  retried while its preconditions hold (a missed grasp) and backed up from when not (a
+  dropped box: back to its pick) instead of running the next skill on a state the plan
+  did not produce;
+- a skill with no motion from the observed scene ends the plan (a replan searches other
+  plans, with geometric backtracking, which retrying the same step cannot).
+"""
+
+from __future__ import annotations
+
+import time
+from collections import Counter
+from dataclasses import dataclass, field
+
+from tamp.deadline import Deadline
+from tamp.execute.faults import Faults, FaultSpec
+from tamp.execute.motion import MotionPlanner
+from tamp.execute.observe import State, classify, observed_problem
+from tamp.execute.result import (
+    BackedUp,
+    Event,
+    ExecutionResult,
+    ExecutionStatus,
+    MotionFailed,
+    Observed,
+    Planned,
+    Replanned,
+    Retried,
+    SkillExecuted,
+)
+from tamp.model import Problem
+from tamp.plan import Step
+from tamp.planning import PLANNERS, plan
+from tamp.validate import Evaluator
+
+MAX_REPLANS = 3
+MAX_RETRIALS = 2
+TIME_LIMIT = 300.0  # wall s for a whole execution: planning, motion verification and simulation
+
+
+def _show(atom: tuple[str, ...]) -> str:
+    return "(" + " ".join(atom) + ")"
+
+
+class Logic:
+    """L_P, L_E and L_G of a problem's skills, evaluated on observed atom sets."""
+
+    def __init__(self, problem: Problem) -> None:
+        self.problem = problem
+        self.ev = Evaluator(problem)
+
+    def _skill(self, step: Step):
+        skill = self.problem.domain.skills[step.skill]
+        return skill, {p.name: a for p, a in zip(skill.parameters, step.args)}
+
+    def unmet_preconditions(self, step: Step, state: State) -> list[str]:
+        """The literals of ``step``'s L_P false in ``state`` (empty: it may run)."""
+        skill, binding = self._skill(step)
+        if self.ev.holds(skill.precondition, state, binding):
+            return []
+        return self.ev.unmet(skill.precondition, state, binding) or [str(skill.precondition)]
+
+    def unmet_effects(self, step: Step, before: State, after: State) -> list[str]:
+        """The literals of ``step``'s L_E (as applied to ``before``) false in ``after``."""
+        skill, binding = self._skill(step)
+        adds: set = set()
+        dels: set = set()
+        self.ev.effects(skill.effect, before, binding, adds, dels)
+        missing = [_show(a) for a in sorted(adds - after)]
+        return missing + [f"(not {_show(a)})" for a in sorted((dels - adds) & after)]
+
+    def goal_holds(self, state: State) -> bool:
+        return bool(self.ev.holds(self.problem.goal, state, {}))
+
+
+@dataclass
+class _Run:
+    """The mutable state of one execution."""
+
+    problem: Problem
+    planner: str
+    seed: int
+    world: object  # PhysicsWorld
+    faults: Faults
+    motions: MotionPlanner
+    deadline: Deadline
+    max_retrials: int
+    planner_options: dict
+    logic: Logic = field(init=False)
+    scene: object = None  # the last observed Scene
+    state: State = frozenset()
+    trace: list[Event] = field(default_factory=list)
+    plans: list[list[str]] = field(default_factory=list)
+    trajectory: list = field(default_factory=list)
+    skills: int = 0
+    retrials: int = 0
+    backups: int = 0
+
+    def __post_init__(self) -> None:
+        self.logic = Logic(self.problem)
+
+    @property
+    def now(self) -> float:
+        return round(float(self.world.time), 4)
+
+    def observe(self) -> bool:
+        """Observe(): read the scene, classify it, log it; whether the goal holds."""
+        self.scene = self.world.observe()
+        self.state = classify(self.problem, self.scene)
+        holds = self.logic.goal_holds(self.state)
+        self.trace.append(Observed(self.now, [_show(a) for a in sorted(self.state)], holds))
+        return holds
+
+    def make_plan(self, attempt: int) -> list[Step] | None:
+        """Plan(o, L_G) from the last observation, with any registered planner."""
+        start = time.perf_counter()
+        result = plan(observed_problem(self.problem, self.scene, self.state), self.planner, seed=self.seed,
+                      time_limit=self.deadline, **self.planner_options)  # fmt: skip
+        steps = [str(s) for s in result.steps] if result.solved else []
+        self.trace.append(Planned(self.now, attempt, self.planner, bool(result.solved), steps, result.reason,
+                                  round(time.perf_counter() - start, 4)))  # fmt: skip
+        if not result.solved:
+            return None
+        self.plans.append(steps)
+        return list(result.steps)
+
+    def execute_plan(self, steps: list[Step]) -> tuple[ExecutionStatus, str]:
+        """ExecutePlan(o, L_G, P) from the last observation: SUCCESS, or why this plan failed."""
+        from tamp.execute.policies import policy_for, termination_for  # PyBullet only when executing
+
+        runs: Counter[int] = Counter()  # times each plan step has run
+        i = 0
+        while i < len(steps):
+            if self.deadline.expired():
+                return ExecutionStatus.TIME_LIMIT, f"{self.deadline.describe()} reached"
+            j = i
+            unmet = self.logic.unmet_preconditions(steps[i], self.state)
+            while self.logic.unmet_preconditions(steps[j], self.state):
+                j -= 1  # back up: the latest earlier skill whose L_P holds
+                if j < 0:
+                    return ExecutionStatus.NO_APPLICABLE_SKILL, (
+                        f"no skill of the plan up to {steps[i]} applies in the observed state "
+                        f"({steps[i]} needs {' '.join(unmet)})")  # fmt: skip
+            if j != i:
+                self.backups += 1
+                self.trace.append(BackedUp(self.now, i, str(steps[i]), j, str(steps[j]), unmet))
+            i = j
+            step = steps[i]
+            runs[i] += 1
+            if runs[i] > 1:
+                if runs[i] - 1 > self.max_retrials:
+                    return ExecutionStatus.RETRIALS_EXCEEDED, f"{step} failed {runs[i] - 1} times (max retrials {self.max_retrials})"
+                self.retrials += 1
+                self.trace.append(Retried(self.now, i, str(step), runs[i] - 1))
+            motion = self.motions.next_motion(self.scene, steps[i:], self.deadline)
+            if not motion.ok:
+                self.trace.append(MotionFailed(self.now, i, str(step), motion.reason))
+                if self.deadline.expired():
+                    return ExecutionStatus.TIME_LIMIT, f"{self.deadline.describe()} reached"
+                return ExecutionStatus.NO_MOTION, f"{step}: {motion.reason}"
+            started, before = self.now, self.state
+            self.faults.begin_skill(self.world, self.skills, step, motion, self.scene)
+            run = policy_for(step.skill).execute(self.world, step, motion.record, termination_for(step.skill), self.faults)
+            self.skills += 1
+            self.trajectory.extend(run.trajectory)
+            holds = self.observe()
+            missed = self.logic.unmet_effects(step, before, self.state)
+            self.trace.append(SkillExecuted(started, i, str(step), run.ok, str(run.termination), run.reason,
+                                            round(self.now - started, 4), not missed, missed,
+                                            round(motion.seconds, 4)))  # fmt: skip
+            if holds:
+                return ExecutionStatus.SUCCESS, ""
+            if not missed:
+                i += 1
+        return ExecutionStatus.PLAN_EXHAUSTED, f"the plan ran to its end ({len(steps)} steps) and the goal does not hold"
+
+
+def execute(
+    problem: Problem,
+    planner: str = "bfs",
+    seed: int | None = None,
+    faults: FaultSpec | str | None = None,
+    max_replans: int = MAX_REPLANS,
+    max_retrials: int = MAX_RETRIALS,
+    time_limit: float | None = TIME_LIMIT,
+    planner_options: dict | None = None,
+) -> ExecutionResult:
+    """Execute ``problem``'s task in PyBullet physics with Algorithm 1: plan from the observed
+    state, run each skill's policy, observe, back up, retry, replan.
+
+    ``faults``: a :class:`~tamp.execute.faults.FaultSpec` or its text; ``seed`` (default the
+    problem's) seeds planning, physics and faults; ``time_limit``: wall s for everything.
+    """
+    from tamp.errors import TampError
+    from tamp.execute.physics import PhysicsWorld  # PyBullet only when executing
+    from tamp.verify.replay import finger_joints, scene_data
+
+    if problem.initial_scene is None:
+        raise TampError(f"problem {problem.name} has no scene to execute in", file=problem.file)
+    if planner not in PLANNERS:
+        raise PLANNERS.unknown(planner)
+    if max_replans < 0 or max_retrials < 0:
+        raise TampError("max_replans and max_retrials must be >= 0")
+    spec = faults if isinstance(faults, FaultSpec) else FaultSpec.parse(faults)
+    seed = problem.planning_seed(seed)
+    start = time.perf_counter()
+    deadline = Deadline.after(time_limit)
+    status, reason, attempt = ExecutionStatus.NO_PLAN, "", 0
+    with PhysicsWorld(problem.initial_scene, seed=seed) as world:
+        motions = MotionPlanner(problem.initial_scene, seed)
+        run = _Run(problem, planner, seed, world, Faults(spec, seed), motions, deadline, max_retrials, dict(planner_options or {}))
+        while True:
+            if run.observe():
+                status, reason = ExecutionStatus.SUCCESS, ""
+                break
+            if attempt > max_replans or deadline.expired():
+                if deadline.expired():
+                    status, reason = ExecutionStatus.TIME_LIMIT, f"{deadline.describe()} reached; last: {reason}"
+                break
+            if attempt > 0:
+                run.trace.append(Replanned(run.now, attempt, reason))
+            steps = run.make_plan(attempt)
+            attempt += 1
+            if steps is None:
+                last = run.trace[-1]
+                status, reason = ExecutionStatus.NO_PLAN, f"no plan from the observed state: {last.reason}"
+                continue
+            status, reason = run.execute_plan(steps)
+            if status in (ExecutionStatus.SUCCESS, ExecutionStatus.TIME_LIMIT):
+                break
+        final = world.observe()
+        sim_time = float(world.time)
+    records = run.faults.finish(status is ExecutionStatus.SUCCESS)
+    fingers = list(finger_joints(motions.ctx.robot).values())
+    return ExecutionResult(
+        status=status,
+        reason=reason,
+        planner=planner,
+        seed=seed,
+        plan_length=len(run.plans[0]) if run.plans else 0,
+        plans=run.plans,
+        skills_executed=run.skills,
+        replans=max(0, attempt - 1),
+        retrials=run.retrials,
+        backups=run.backups,
+        sim_time=sim_time,
+        wall_time=time.perf_counter() - start,
+        final_scene=scene_data(final, fingers),
+        faults=records,
+        trajectory=run.trajectory,
+        joint_names=list(motions.ctx.robot.arm_joints),
+        trace=run.trace,
+    )

@@ -1,0 +1,74 @@
+"""``tamp execute DOMAIN PROBLEM [--planner P] [--seed S] [--faults SPEC] [--max-replans N]
+[--max-retrials M] [--time-limit S] [--json OUT]``.
+
+Runs the task closed-loop in PyBullet physics (Algorithm 1: observe, back up, retry,
+replan) and prints one summary line on stderr. Exit 0 when the goal holds in the simulated
+scene at the end, 1 when not (with a one-line reason), 2 on bad input (one line naming it).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from tamp.cli_parser import EXIT_FAIL, EXIT_INPUT, EXIT_OK
+
+
+def register(subparsers) -> argparse.ArgumentParser:
+    """Add ``execute`` to the ``tamp`` command's subparsers (sets ``func``)."""
+    # The defaults are the executor's (MAX_REPLANS 3, MAX_RETRIALS 2, 300 s): importing it here
+    # would load the geometry stack for every tamp command.
+    p = subparsers.add_parser("execute", help="execute a task closed-loop in PyBullet physics (observe, back up, retry, replan)")
+    p.add_argument("domain", metavar="DOMAIN")
+    p.add_argument("problem", metavar="PROBLEM")
+    p.add_argument("--planner", default="bfs", help="planner name, as for tamp plan (default bfs)")
+    p.add_argument("--seed", type=int, help="seeds the scene, planning, physics and faults")
+    p.add_argument("--faults", metavar="SPEC", help="e.g. displace=0.3,drop=0.2,slip=0.1,intruder=0.1,noise=0.005[,limit=N]")
+    p.add_argument("--max-replans", type=int, metavar="N", help="plans after the first (default 3)")
+    p.add_argument("--max-retrials", type=int, metavar="M", help="runs of a step after its first (default 2)")
+    p.add_argument("--time-limit", type=float, metavar="S", help="wall s for the whole run (default 300)")
+    p.add_argument("--json", metavar="OUT", help="write the execution result as JSON")
+    p.set_defaults(func=command)
+    return p
+
+
+def _error(message: str) -> int:
+    print(f"tamp: error: {message}", file=sys.stderr)
+    return EXIT_INPUT
+
+
+def command(args) -> int:
+    from tamp.execute.faults import FaultSpec
+    from tamp.lang.loader import load_domain, load_problem
+    from tamp.planning import PLANNERS
+
+    for name in ("max_replans", "max_retrials"):
+        if getattr(args, name) is not None and getattr(args, name) < 0:
+            return _error(f"--{name.replace('_', '-')} must be >= 0")
+    if args.time_limit is not None and args.time_limit <= 0:
+        return _error("--time-limit must be positive")
+    spec = FaultSpec.parse(args.faults)  # a TampError: tamp.cli prints its one line, exit 2
+    if args.planner not in PLANNERS:
+        raise PLANNERS.unknown(args.planner)
+    domain = load_domain(Path(args.domain))
+    problem = load_problem(Path(args.problem), domain, seed=args.seed)
+    if problem.initial_scene is None:
+        return _error(f"{args.problem}: the problem has no :scene to execute in")
+
+    from tamp.execute.algorithm import execute
+    from tamp.progress import shown
+
+    limits = {"max_replans": args.max_replans, "max_retrials": args.max_retrials, "time_limit": args.time_limit}
+    with shown(f"executing ({args.planner})"):
+        result = execute(problem, args.planner, seed=args.seed, faults=spec, **{k: v for k, v in limits.items() if v is not None})
+    if args.json:
+        Path(args.json).write_text(json.dumps(result.to_dict(), indent=1) + "\n")
+    if not result.success:
+        print(f"tamp: goal not reached: {result.status}: {result.reason}", file=sys.stderr)
+        print(result.summary(), file=sys.stderr)
+        return EXIT_FAIL
+    sys.stdout.write("".join(f"{e.step}\n" for e in result.trace if e.event == "skill"))  # what the robot did
+    print(result.summary(), file=sys.stderr)
+    return EXIT_OK
