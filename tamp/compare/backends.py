@@ -7,7 +7,7 @@ is the runner's, so every backend retries alike (:func:`tamp.compare.runner.run_
 
 Backends are looked up by name in :data:`BACKENDS` (``tamp compare --backend NAME``). This
 module imports neither multiprocessing nor Ray at import time: ``tamp`` lists the names on
-every run, and Ray is an optional extra (``pip install 'tamp[ray]'``).
+every run, and Ray is an optional extra (``pip install -e '.[ray]'``).
 """
 
 from __future__ import annotations
@@ -86,8 +86,12 @@ class InlineBackend(Backend):
 
 def _serve(conn: Connection) -> None:
     """A worker process: run each job it receives, send its row back; ``None`` or EOF ends it."""
+    import signal
+
     from tamp.compare.runner import run_job
 
+    # Ctrl-C reaches the whole process group: the parent stops the sweep and ends its workers.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     while True:
         try:
             message = conn.recv()
@@ -138,9 +142,14 @@ class ProcessBackend(Backend):
         idle = [w for w in self._workers if w.index is None]
         while self._queue and (idle or len(self._workers) < self.workers):
             worker = idle.pop() if idle else self._spawn()
-            index, job = self._queue.popleft()
+            index, job = self._queue[0]
+            try:
+                worker.conn.send((index, job))
+            except OSError:  # it died idle (killed from outside): the job is not charged, a fresh worker takes it
+                self._retire(worker)
+                continue
+            self._queue.popleft()
             worker.index = index
-            worker.conn.send((index, job))
 
     def submit(self, index: int, job: Job) -> None:
         self._queue.append((index, job))
@@ -197,7 +206,7 @@ def _death(exitcode: int | None) -> str:
     return f"worker process died (exit code {exitcode}: a crash or out of memory)"
 
 
-RAY_HINT = "--backend ray needs Ray: pip install 'tamp[ray]' (or pip install ray)"
+RAY_HINT = "--backend ray needs Ray: pip install ray (in a tamp checkout: pip install -e '.[ray]')"
 
 
 class RayBackend(Backend):

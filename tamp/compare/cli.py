@@ -37,7 +37,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seeds", type=int, default=3, metavar="N", help="seeds 0..N-1 per problem and planner (default 3)")
     p.add_argument("--workers", type=int, default=1, metavar="W", help="worker processes, or a local Ray cluster's CPUs (default 1)")
     p.add_argument("--backend", choices=list(BACKENDS), default="process",
-                   help="where runs run: local worker processes or Ray tasks (default process; ray: pip install 'tamp[ray]')")  # fmt: skip
+                   help="where runs run: local worker processes or Ray tasks (default process; ray needs pip install ray)")  # fmt: skip
     p.add_argument("--address", metavar="ADDR", help="with --backend ray: the running Ray cluster to use (auto, ray://HOST:10001)")
     p.add_argument("--retries", type=int, default=2, metavar="N", help="runs again a job whose worker died, up to N times (default 2)")
     p.add_argument("--resume", action="store_true", help="keep the runs already in DIR/results.csv and run only the others")
@@ -155,14 +155,22 @@ def _sweep(args, jobs: list) -> list[dict] | None:
         return None
     if args.resume:
         print(f"resuming: {len(jobs) - len(sweep.todo)} of {len(jobs)} runs already in {sweep.path}", file=sys.stderr)
-    with shown("compare runs", total=len(sweep.todo), delay=0.0):
-        return sweep.run(workers=args.workers, backend=args.backend, address=args.address, retries=args.retries)
+    try:
+        with shown("compare runs", total=len(sweep.todo), delay=0.0):
+            return sweep.run(workers=args.workers, backend=args.backend, address=args.address, retries=args.retries)
+    except KeyboardInterrupt:
+        print(f"tamp: finished runs are in {sweep.path}: the same command with --resume runs the rest", file=sys.stderr)
+        raise
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = Parser(prog="tamp compare", description="Compare planners on problems and seeds.")
     add_arguments(parser)
-    return command(parser.parse_args(argv))
+    try:
+        return command(parser.parse_args(argv))
+    except KeyboardInterrupt:  # as the tamp command: a line, not a traceback
+        print("tamp: interrupted", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":

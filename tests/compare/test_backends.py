@@ -121,7 +121,7 @@ def test_without_ray_exits_2_with_the_install_line(tmp_path):
     block = "import sys; sys.modules['ray'] = None  # as if Ray were not installed"
     done = _compare(PROBLEMS[1], "--planners", "bfs", "--backend", "ray", "--out", str(tmp_path), code=block)
     assert done.returncode == 2 and done.stdout == ""
-    assert done.stderr.strip().count("\n") == 0 and "pip install 'tamp[ray]'" in done.stderr
+    assert done.stderr.strip().count("\n") == 0 and "pip install ray" in done.stderr
     assert not (tmp_path / "results.csv").exists()
 
 
