@@ -210,7 +210,7 @@ RAY_HINT = "--backend ray needs Ray: pip install ray (in a tamp checkout: pip in
 
 
 class RayBackend(Backend):
-    """Ray tasks: a local cluster of ``workers`` CPUs (``ray.init(num_cpus=workers)``), or the
+    """Ray tasks: a new local cluster of ``workers`` CPUs (``ray.init(num_cpus=workers)``), or the
     running cluster at ``address`` (``auto``, ``ray://host:10001``), whose CPUs set the
     parallelism. Each job is one task of one CPU; the problem and domain paths are made
     absolute, so every node must see them at the same paths (a shared file system)."""
@@ -227,9 +227,9 @@ class RayBackend(Backend):
         if not ray.is_initialized():
             if address:
                 ray.init(address=address)
-            else:
-                ray.init(num_cpus=self.workers, include_dashboard=False)
-            self._started = True  # only a cluster we started is ours to shut down
+            else:  # "local": a new cluster even where `ray start` left one (ray.init() would join it)
+                ray.init(address="local", num_cpus=self.workers, include_dashboard=False)
+            self._started = True  # ours to close: a local cluster stops, a joined one is only left
         # Ray retries a task on a crashed worker by itself; off, so crashes count in the runner's --retries.
         self._task = ray.remote(num_cpus=1, max_retries=0)(_ray_run)
         self._refs: dict[Any, int] = {}

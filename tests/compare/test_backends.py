@@ -104,17 +104,23 @@ def test_ray_rows_match_process_rows(tmp_path):
     assert (tmp_path / "ray" / "results.md").read_text().count("100%") == 4
 
 
-def test_ray_backend_retries_crashed_workers(tmp_path, plugin, monkeypatch):
+def test_ray_backend_retries_crashed_workers_and_joins_a_cluster(tmp_path, plugin, monkeypatch):
     ray = pytest.importorskip("ray")
     # Ray's workers are started by its raylet, which inherits this environment: the plugin's path.
     monkeypatch.setenv("PYTHONPATH", os.pathsep.join([str(plugin), os.environ.get("PYTHONPATH", "")]))
-    ray.init(num_cpus=2, include_dashboard=False)
+    cluster = ray.init(address="local", num_cpus=2, include_dashboard=False)
     try:
         rows = run_all(crash_jobs(tmp_path), workers=2, progress=lambda _: None, backend=RayBackend.name, retries=2)
+        # tamp compare --address: another driver joins this running cluster, and leaves it running
+        joined = _compare(PROBLEMS[1], "--planners", "bfs", "--seeds", "2", "--backend", "ray",
+                          "--address", cluster.address_info["address"], "--out", str(tmp_path / "joined"))  # fmt: skip
+        assert ray.is_initialized() and ray.cluster_resources().get("CPU") == 2
     finally:
         ray.shutdown()
     check_crash_rows(rows, tmp_path)
     assert "WorkerCrashedError" in rows[1]["error"]
+    assert joined.returncode == 0, joined.stderr
+    assert [(r["seed"], r["success"]) for r in _rows(tmp_path / "joined" / "results.csv")] == [("0", "True"), ("1", "True")]
 
 
 def test_without_ray_exits_2_with_the_install_line(tmp_path):
