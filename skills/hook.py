@@ -2,8 +2,17 @@
 
 The hook's frame: the handle runs along +x from the origin, the head sits at the far end
 and extends along +y (see ``domains/tableenv``). Both skills hold the hook, lower it onto
-the table next to the box, slide it in a straight line (the box moves with it by
-contact), and lift it again.
+the table :data:`GAP` behind the box, close the gap until the head touches the box, slide
+it in a straight line by the planned displacement (the box moves with it by contact), back
+off by :data:`GAP` and lift it again.
+
+The gap is closed in a segment of its own (an ``approach``, the box standing still) so
+that the recorded slide (``push``/``pull``, the box moving with the tcp) starts in contact:
+under physics the hook then travels ``GAP + delta`` and a box moved only by contact ends
+``delta`` from where it was (less :data:`TOUCH`, the 1 mm the model keeps the solids
+apart), the pose the effect model predicts. The gap is measured to
+the box's extreme point against the slide direction (its corner, for a turned box), not to
+its bounding box, so that the head does touch the box when the gap is closed.
 """
 
 from __future__ import annotations
@@ -18,13 +27,16 @@ from skills.base import SkillImplementation, StepOutcome
 from skills.grasping import aabb, bottom_offset, lift, top_of
 from skills.legs import Leg, reach_then
 from skills.manipulation import TABLE, follow_hand
-from tamp.geometry.scene import Box, Compound, Scene
+from tamp.geometry.scene import Body, Box, Compound, Scene
+from tamp.geometry.shapes import to_trimesh
 from tamp.geometry.transforms import Pose, rpy_to_quat
 
 HOVER = 0.08  # how high the hook travels above the table before it is lowered (m)
 GAP = 0.01  # clearance between the hook head and the box before the slide (m)
 REACH = 0.55  # where a pulled box ends, as a planar distance from the robot base (m)
 SWEEP_STEP = 0.01  # the slid box is checked against the scene at least this often on its way (m)
+BACK_OFF = GAP  # how far the hook backs away from the moved box before it is lifted (m)
+TOUCH = 1e-3  # the gap the closing motion leaves (m): exactly touching solids may read as colliding
 
 
 def head_geometry(shape: Compound) -> tuple[float, float, float]:
@@ -34,6 +46,14 @@ def head_geometry(shape: Compound) -> tuple[float, float, float]:
     head = max((b for b in boxes if b is not handle), key=lambda item: item[1].position[0])
     part, pose = head
     return pose.position[0], part.size[0] / 2, pose.position[1]
+
+
+def extent_behind(body: Body, direction: np.ndarray) -> float:
+    """How far ``body`` reaches from its origin against the planar unit ``direction`` (m):
+    where a pusher moving along ``direction`` first touches it."""
+    vertices = np.asarray(to_trimesh(body.shape).vertices)
+    offsets = vertices @ body.pose.matrix()[:3, :3].T
+    return float(np.max(-(offsets[:, :2] @ direction)))
 
 
 def hook_pose_for(box_xy: np.ndarray, direction: np.ndarray, box_half: float, shape: Compound, z: float, push: bool) -> Pose:
@@ -74,7 +94,7 @@ class _Slide(SkillImplementation):
         goal = np.asarray(params["box_goal"])
         delta = goal - start
         direction = delta / np.linalg.norm(delta)
-        half = float(max(aabb(body)[1][:2] - aabb(body)[0][:2]) / 2)
+        half = extent_behind(body, direction)
         z = top_of(scene.body(TABLE)) + bottom_offset(tool) + 1e-3  # the hook slides on the table
         hook_start = hook_pose_for(start, direction, half, tool.shape, z, self.push)
         return box, hook, delta, hook_start
@@ -98,15 +118,21 @@ class _Slide(SkillImplementation):
         if hit is not None:
             return StepOutcome(False, f"{box} would hit {hit} on its way")
         to_tcp = scene.held.hand_to_object.inverse().matrix()
+        direction = delta / np.linalg.norm(delta)
         slide_start = hook_start.matrix() @ to_tcp
-        slide_end = slide_start.copy()
-        slide_end[:2, 3] += delta
+        touch = _shifted(slide_start, direction * (GAP - TOUCH))
+        slide_end = _shifted(touch, delta)
+        backed = _shifted(slide_end, -direction * (BACK_OFF - TOUCH))
         hover = lift(slide_start, HOVER)
-        # During the slide the box moves with the hook: it is left out of the collision world.
+        # The head touching the box is the intended contact: while the gap closes, during the
+        # slide (the box moves with the hook) and while the hook backs straight away from it,
+        # the box is left out of the collision world (the slid box itself is swept by _sweep_hit).
         legs = [
             Leg("approach", scene, slide_start, f"lowering {hook} next to {box}", held=hook),
+            Leg("approach", _without(scene, box), touch, f"moving {hook} against {box}", held=hook),
             Leg(self.name, _without(scene, box), slide_end, f"sliding {box} with {hook}", held=hook, pushed=box),
-            Leg("retreat", after, lift(slide_end, HOVER), f"lifting {hook} after moving {box}", held=hook),
+            Leg("retreat", _without(after, box), backed, f"backing {hook} off {box}", held=hook),
+            Leg("retreat", after, lift(backed, HOVER), f"lifting {hook} after moving {box}", held=hook),
         ]
         planned = reach_then(ctx, scene, hover, legs, reach=f"carrying {hook} to {box}", kind="transfer", held=hook,
                              no_ik=f"no IK solution to hold {hook} at {box}")  # fmt: skip
@@ -128,6 +154,13 @@ def _sweep_hit(ctx, scene: Scene, box: str, hook: str, delta: np.ndarray) -> str
         if hits:
             return hits[0]
     return None
+
+
+def _shifted(t: np.ndarray, xy: np.ndarray) -> np.ndarray:
+    """``t`` translated by ``xy`` in the world's horizontal plane."""
+    out = t.copy()
+    out[:2, 3] += xy
+    return out
 
 
 def _without(scene: Scene, name: str) -> Scene:
