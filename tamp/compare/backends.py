@@ -24,6 +24,7 @@ if TYPE_CHECKING:
 
     from tamp.compare.runner import Job
 
+
 @dataclass(frozen=True)
 class Crash:
     """A job's attempt that ended without a row: its worker died (``reason`` says how)."""
@@ -100,7 +101,11 @@ def _serve(conn: Connection) -> None:
         if message is None:
             return
         index, job = message
-        conn.send((index, run_job(job)))
+        row = run_job(job)
+        try:
+            conn.send((index, row))
+        except OSError:  # the parent is gone
+            return
 
 
 @dataclass
@@ -233,6 +238,10 @@ class RayBackend(Backend):
         # Ray retries a task on a crashed worker by itself; off, so crashes count in the runner's --retries.
         self._task = ray.remote(num_cpus=1, max_retries=0)(_ray_run)
         self._refs: dict[Any, int] = {}
+        self._queue: deque[tuple[int, Job]] = deque()
+        # A few tasks per CPU in flight, the rest queued here: ray.wait scans every ref it is
+        # given, and a cancelled sweep then leaves little queued on the cluster.
+        self._limit = 2 * max(1, int(ray.cluster_resources().get("CPU", self.workers)))
 
     @classmethod
     def check(cls) -> None:
@@ -244,13 +253,20 @@ class RayBackend(Backend):
     def submit(self, index: int, job: Job) -> None:
         job = dataclasses.replace(job, problem_path=os.path.abspath(job.problem_path),
                                   domain_path=os.path.abspath(job.domain_path))  # fmt: skip
-        self._refs[self._task.remote(job)] = index
+        self._queue.append((index, job))
+        self._fill()
+
+    def _fill(self) -> None:
+        while self._queue and len(self._refs) < self._limit:
+            index, job = self._queue.popleft()
+            self._refs[self._task.remote(job)] = index
 
     def next_done(self) -> tuple[int, dict | Crash]:
         if not self._refs:
             raise RuntimeError("next_done with no job submitted")
         (ref,), _ = self._ray.wait(list(self._refs), num_returns=1)
         index = self._refs.pop(ref)
+        self._fill()
         try:
             return index, self._ray.get(ref)
         except self._ray.exceptions.RayError as exc:  # WorkerCrashedError, a lost node, ...: run_job itself never raises
@@ -260,6 +276,7 @@ class RayBackend(Backend):
         for ref in self._refs:
             self._ray.cancel(ref, force=True)
         self._refs.clear()
+        self._queue.clear()
         if self._started:
             self._ray.shutdown()
 
