@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import math
 import time as _time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import pybullet as p
@@ -46,6 +46,7 @@ FINGER_FRICTION = 1.5  # the Panda's rubber pads
 SPINNING_FRICTION = 1e-3  # m: damps a box spinning on its face after a push
 FINGER_FORCE = 20.0  # N per finger: the URDF's effort limit of the finger joints
 FINGER_CLOSED = 0.0  # finger joint target while grasping (the force limit stops it on the object)
+FINGER_COUPLING = 50.0  # N: force limit of the constraint that keeps the two fingers symmetric
 GRASP_FORCE = 200.0  # N: force limit of the hand-object constraint (the fingers' friction would hold ~60 N)
 ARM_GAINS = (0.2, 1.0)  # POSITION_CONTROL position and velocity gains (PyBullet's defaults are 0.1, 1.0)
 TOUCH_DISTANCE = 1e-3  # m: a finger this close to the object touches it (Bullet keeps ~contact margin apart)
@@ -151,6 +152,12 @@ class PhysicsWorld:
                 p.changeDynamics(body_id, link, lateralFriction=friction, spinningFriction=SPINNING_FRICTION, **kw)
         for link in self.finger_links:
             p.changeDynamics(self.robot, link, lateralFriction=FINGER_FRICTION, **kw)
+        if len(self.finger_joints) == 2:
+            # The Panda's fingers are coupled (one motor): without this a grasp drifts to one side
+            # and holds the object off-centre. PyBullet's own Panda example couples them so.
+            gear = p.createConstraint(self.robot, self.finger_joints[0], self.robot, self.finger_joints[1],
+                                      p.JOINT_GEAR, (1, 0, 0), (0, 0, 0), (0, 0, 0), **kw)  # fmt: skip
+            p.changeConstraint(gear, gearRatio=-1, erp=0.1, maxForce=FINGER_COUPLING, **kw)
         self.command_arm(scene.robot.q)
         self.command_fingers(FINGER_OPENING)
         if scene.held is not None:
@@ -321,7 +328,7 @@ class PhysicsWorld:
         pose = Pose.from_matrix(self.tcp() @ moved.matrix())
         p.resetBasePositionAndOrientation(self.bodies[name], pose.position, pose.quat, **self._kw)
         p.resetBaseVelocity(self.bodies[name], (0, 0, 0), (0, 0, 0), **self._kw)
-        if any(self.finger_contacts(name)):
+        if all(self.finger_contacts(name)):  # still between the fingers (closest points: no step yet)
             self._constrain(name)
             return True
         self.command_fingers(FINGER_OPENING)
@@ -337,12 +344,11 @@ class PhysicsWorld:
             if self.grasp_contact(grasp.body) and max(abs(v) for v in self.finger_speeds()) < 1e-3:
                 break
         self.time, self._wall = 0.0, 0.0
-        self._constrain(grasp.body)
+        self.attach(grasp.body)  # refused (the body falls) when the fingers found nothing between them
 
     # -- observation ----------------------------------------------------------
     def observe(self) -> Scene:
         """The scene as simulated: movable bodies' poses, the arm's q, the held object with its grasp."""
         bodies = {name: body.moved(self.pose(name)) if body.movable else body for name, body in self.scene.bodies.items()}
         held = None if self._attached is None else Grasp(self._attached.body, self.hand_to_object(self._attached.body))
-        robot = type(self.scene.robot)(self.scene.robot.urdf, self.scene.robot.base, tuple(self.q()))
-        return Scene(robot, bodies, held)
+        return Scene(replace(self.scene.robot, q=tuple(self.q())), bodies, held)

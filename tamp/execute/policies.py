@@ -11,6 +11,14 @@ the approach and the retreat); a *release* phase detaches the object and opens t
 :class:`SegmentTermination` is the default f_T. It sees plan segments and the two phases,
 the latter as segments of kind ``"grasp"`` and ``"release"`` (``held``: the object); the
 hooks see them too (``hooks.tick``), but ``hooks.segment_started`` only the plan's segments.
+
+A control tick is :data:`CONTROL_STEPS` physics steps. ``SkillRun.trajectory`` holds
+(world simulated time, arm q) per tick; ``SkillRun.details``: ``slip_max`` and
+``slip_final`` (m, the held object's drift in the hand since it was attached),
+``grasp_error`` (m, the grasp the fingers made from the planned one), for a pull or push
+``pushed``, ``contact_ticks`` (ticks with the hook touching the box), ``pushed_displacement``
+and ``pushed_error`` (m, from the planned end pose, in the table plane), per phase
+``segments`` (kind, termination, simulated seconds), and ``real_time_factor``.
 """
 
 from __future__ import annotations
@@ -51,15 +59,15 @@ MAX_TRAJECTORY = 2000  # (time, q) samples kept per skill run; longer runs are s
 
 class SegmentTermination(TerminationCondition):
     """REACHED when the reference has ended and the arm is within ``tolerance`` of the
-    segment's last waypoint (and nearly at rest); GRASPED when both fingers touch the object
-    and have stopped; RELEASED when the fingers are open and off it; FAILED when the fingers
-    closed on nothing or the held object left the hand; TIMEOUT after ``timeout_factor``
-    times the allotted time (plus ``slack`` seconds). ``reason`` explains the last end."""
+    segment's last waypoint; GRASPED when both fingers touch the object and have stopped;
+    RELEASED when the fingers are open and off it (or still); FAILED when the fingers closed
+    on nothing or the held object left the hand (or slid ``fall`` m in it); TIMEOUT after
+    ``timeout_factor`` times the allotted time plus ``slack`` seconds. ``reason`` explains
+    the last end."""
 
-    def __init__(self, tolerance: float = 0.01, rest: float = 0.05, timeout_factor: float = 3.0,
-                 slack: float = 0.5, fall: float = 0.05) -> None:  # fmt: skip
-        self.tolerance = tolerance  # rad, per joint
-        self.rest = rest  # rad/s, per joint
+    def __init__(self, tolerance: float = 0.015, timeout_factor: float = 3.0, slack: float = 0.5,
+                 fall: float = 0.05) -> None:  # fmt: skip
+        self.tolerance = tolerance  # rad, per joint (tracking noise of 0.01 rad keeps the error under it)
         self.timeout_factor = timeout_factor
         self.slack = slack
         self.fall = fall  # m: a held object farther than this from its grasp has fallen out
@@ -72,12 +80,14 @@ class SegmentTermination(TerminationCondition):
     def check(self, world: "PhysicsWorld", tick: Tick) -> Termination:
         kind, obj = tick.segment["kind"], tick.segment.get("held")
         if kind == "grasp":
-            if world.grasp_contact(obj) and max(abs(v) for v in world.finger_speeds()) < 1e-3:
+            if world.grasp_contact(obj) and max(abs(v) for v in world.finger_speeds()) < 5e-3:
                 return self._end(Termination.GRASPED)
             if sum(world.fingers()) < 2e-3:
                 return self._end(Termination.FAILED, f"the grasp closed on nothing: no finger touched {obj}")
         elif kind == "release":
-            if min(world.fingers()) > 0.9 * FINGER_OPENING and not any(world.finger_contacts(obj)):
+            # Open, and off the object or at rest (a box put down off-centre may lean on an open finger).
+            stopped = max(abs(v) for v in world.finger_speeds()) < 1e-3
+            if min(world.fingers()) > 0.9 * FINGER_OPENING and (stopped or not any(world.finger_contacts(obj))):
                 return self._end(Termination.RELEASED)
         else:
             if obj is not None and world.held != obj:
@@ -86,7 +96,7 @@ class SegmentTermination(TerminationCondition):
                 return self._end(Termination.FAILED, f"{obj} slid {world.slip():.3f} m out of the grasp during the {kind}")
             if tick.elapsed >= tick.allotted:
                 error = np.abs(np.subtract(world.q(), tick.segment["waypoints"][-1]))
-                if error.max() <= self.tolerance and np.abs(world.qd()).max() <= self.rest:
+                if error.max() <= self.tolerance:  # the reference is at rest there: no speed test (noise jitters it)
                     return self._end(Termination.REACHED)
         if tick.elapsed > self.timeout_factor * tick.allotted + self.slack:
             what = f"the {kind}" + (f" of {obj}" if obj and kind in ("grasp", "release") else "")
@@ -108,12 +118,11 @@ class PlannedMotion(Policy):
     def execute(self, world: "PhysicsWorld", step: "Step", motion: dict, termination: TerminationCondition,
                 hooks: Hooks) -> SkillRun:  # fmt: skip
         run = _Run(world, step, termination, hooks, self.control_steps)
-        segments = motion["segments"]
         before = motion.get("scene", {}).get("held")
-        held = before["body"] if before else world.held
-        for index, segment in enumerate(segments):
+        held = before["body"] if before else world.held  # what the plan has in the hand before each segment
+        for index, segment in enumerate(motion["segments"]):
             want = segment.get("held")
-            if want != held:
+            if want != held:  # the plan grasps or releases here; a held object lost on the way is f_T's to see
                 if held is not None and not run.release(held, index):
                     break
                 if want is not None and not run.grasp(want, index, segment.get("grasp")):
@@ -145,7 +154,7 @@ class _Run:
         world.step(self.control_steps)
         elapsed = world.time - started
         self.hooks.tick(world, self.step, segment, elapsed)
-        self.trajectory.append((round(world.time - self.start, 6), world.q()))
+        self.trajectory.append((round(world.time, 6), world.q()))
         if world.held is not None and world.held == segment.get("held"):
             self.details["slip_max"] = max(self.details["slip_max"], world.slip())
         return self.termination.check(world, Tick(self.step, segment, index, waypoint, elapsed, allotted))

@@ -1,4 +1,4 @@
-"""Execution fixtures: TableEnv tasks planned once per session, and a plan run skill by skill."""
+"""Execution fixtures: TableEnv and blocks tasks planned once per session, and a plan run skill by skill."""
 
 from __future__ import annotations
 
@@ -12,6 +12,7 @@ from tamp.execute.interfaces import Hooks, SkillRun
 
 ROOT = Path(__file__).resolve().parents[2]
 TABLEENV = ROOT / "domains" / "tableenv"
+BLOCKS = ROOT / "domains" / "blocks"
 
 
 @dataclass
@@ -25,20 +26,31 @@ class Planned:
         return i, self.plan.steps[i], self.plan.geometry["steps"][i]
 
 
-@pytest.fixture(scope="session")
-def tableenv():
-    """``tableenv(task)``: the task's problem (seed 0) and its bfs plan, planned once."""
+def _planner(family: Path):
+    """``get(task)``: the family's task (seed 0) and its bfs plan, planned once."""
     cache: dict[str, Planned] = {}
 
     def get(task: str) -> Planned:
         if task not in cache:
-            problem = tamp.load_problem(TABLEENV / "problems" / f"{task}.pddl", TABLEENV / "domain.pddl", seed=0)
+            problem = tamp.load_problem(family / "problems" / f"{task}.pddl", family / "domain.pddl", seed=0)
             plan = tamp.plan(problem, planner="bfs", seed=0)
             assert plan.solved, plan.reason
             cache[task] = Planned(problem, plan)
         return cache[task]
 
     return get
+
+
+@pytest.fixture(scope="session")
+def tableenv():
+    """``tableenv(task)``: a TableEnv task and its plan."""
+    return _planner(TABLEENV)
+
+
+@pytest.fixture(scope="session")
+def blocks():
+    """``blocks(task)``: a blocks-world task and its plan."""
+    return _planner(BLOCKS)
 
 
 @dataclass

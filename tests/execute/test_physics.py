@@ -50,8 +50,8 @@ def test_every_skill_has_a_policy_and_a_termination():
 
 def test_pick_and_place_puts_every_box_on_the_rack(tableenv):
     planned = tableenv("task1-all-on-rack")
-    start = time.perf_counter()
     with PhysicsWorld(planned.problem.initial_scene) as world:
+        start = time.perf_counter()
         execution = run_steps(world, planned)
         wall = time.perf_counter() - start
         assert execution.ok, [r.reason for r in execution.runs]
@@ -81,8 +81,8 @@ def test_the_observed_scene_holds_the_picked_box(tableenv):
 def test_push_moves_the_box_under_the_rack_by_contact(tableenv):
     planned = tableenv("task2-table-then-under")
     index, step, record = planned.motion("push")
-    start = time.perf_counter()
     with PhysicsWorld(planned.problem.initial_scene) as world:
+        start = time.perf_counter()
         execution = run_steps(world, planned)
         wall = time.perf_counter() - start
         assert execution.ok, [r.reason for r in execution.runs]
@@ -100,9 +100,9 @@ def test_pull_brings_the_box_into_the_workspace_by_contact(tableenv):
     planned = tableenv("task4-out-of-reach")
     index, step, record = planned.motion("pull")
     box = step.args[0]
-    start = time.perf_counter()
     with PhysicsWorld(planned.problem.initial_scene) as world:
         assert not inworkspace(world.observe(), box)  # the domain does not use it: asked directly
+        start = time.perf_counter()
         execution = run_steps(world, planned, indices=set(range(index + 1)))
         assert execution.ok, [r.reason for r in execution.runs]
         pull = execution.runs[index]
@@ -185,3 +185,11 @@ def test_release_drops_the_held_box_onto_the_table(tableenv):
         assert world.release() == box and world.held is None
         world.step(480)
         assert f"(on {box} table)" in atoms(planned.problem, world)
+
+
+def test_a_block_tower_is_stacked(blocks):
+    planned = blocks("tower3")
+    with PhysicsWorld(planned.problem.initial_scene) as world:
+        execution = run_steps(world, planned)
+        assert execution.ok, [r.reason for r in execution.runs]
+        assert {"(on red green)", "(on green blue)", "(handempty)"} <= atoms(planned.problem, world)
