@@ -39,12 +39,13 @@ from dataclasses import dataclass, field
 from tamp.deadline import Deadline
 from tamp.execute.faults import Faults, FaultSpec
 from tamp.execute.motion import MotionPlanner
-from tamp.execute.observe import State, classify, observed_problem
+from tamp.execute.observe import State, classify, observed_problem, settle, upright, wait_for_rest
 from tamp.execute.result import (
     BackedUp,
     Event,
     ExecutionResult,
     ExecutionStatus,
+    Faulted,
     MotionFailed,
     Observed,
     Planned,
@@ -60,6 +61,7 @@ from tamp.validate import Evaluator
 MAX_REPLANS = 3
 MAX_RETRIALS = 2
 TIME_LIMIT = 300.0  # wall s for a whole execution: planning, motion verification and simulation
+PLAN_TIME_LIMIT = 60.0  # wall s per planner call (a replan that finds nothing should not eat the run)
 
 
 def _show(atom: tuple[str, ...]) -> str:
@@ -110,6 +112,7 @@ class _Run:
     deadline: Deadline
     max_retrials: int
     planner_options: dict
+    plan_time_limit: float | None = PLAN_TIME_LIMIT
     logic: Logic = field(init=False)
     scene: object = None  # the last observed Scene
     state: State = frozenset()
@@ -119,6 +122,8 @@ class _Run:
     skills: int = 0
     retrials: int = 0
     backups: int = 0
+    logged_faults: int = 0
+    skill_time: float = 0.0
 
     def __post_init__(self) -> None:
         self.logic = Logic(self.problem)
@@ -129,17 +134,24 @@ class _Run:
 
     def observe(self) -> bool:
         """Observe(): read the scene, classify it, log it; whether the goal holds."""
-        self.scene = self.world.observe()
+        wait_for_rest(self.world)
+        self.scene = settle(upright(self.world.observe()))
         self.state = classify(self.problem, self.scene)
         holds = self.logic.goal_holds(self.state)
         self.trace.append(Observed(self.now, [_show(a) for a in sorted(self.state)], holds))
         return holds
 
+    def log_faults(self) -> None:
+        """Trace the faults injected since the last call."""
+        for record in self.faults.records[self.logged_faults:]:
+            self.trace.append(Faulted(record.sim_time, record.kind, record.skill, record.body, record.detail))
+        self.logged_faults = len(self.faults.records)
+
     def make_plan(self, attempt: int) -> list[Step] | None:
         """Plan(o, L_G) from the last observation, with any registered planner."""
         start = time.perf_counter()
         result = plan(observed_problem(self.problem, self.scene, self.state), self.planner, seed=self.seed,
-                      time_limit=self.deadline, **self.planner_options)  # fmt: skip
+                      time_limit=self.deadline.child(self.plan_time_limit), **self.planner_options)  # fmt: skip
         steps = [str(s) for s in result.steps] if result.solved else []
         self.trace.append(Planned(self.now, attempt, self.planner, bool(result.solved), steps, result.reason,
                                   round(time.perf_counter() - start, 4)))  # fmt: skip
@@ -183,10 +195,19 @@ class _Run:
                     return ExecutionStatus.TIME_LIMIT, f"{self.deadline.describe()} reached"
                 return ExecutionStatus.NO_MOTION, f"{step}: {motion.reason}"
             started, before = self.now, self.state
-            self.faults.begin_skill(self.world, self.skills, step, motion, self.scene)
+            seen = self.faults.begin_skill(self.world, self.skills, step, motion, self.scene)
+            self.log_faults()
+            if seen:
+                runs[i] -= 1  # the world changed in view before the skill started: observe, decide again
+                if self.observe():
+                    return ExecutionStatus.SUCCESS, ""
+                continue
+            clock = time.perf_counter()
             run = policy_for(step.skill).execute(self.world, step, motion.record, termination_for(step.skill), self.faults)
+            self.skill_time += time.perf_counter() - clock
             self.skills += 1
-            self.trajectory.extend(run.trajectory)
+            self.log_faults()
+            self.trajectory.extend((round(started + t, 5), q) for t, q in run.trajectory)  # times from the run's start
             holds = self.observe()
             missed = self.logic.unmet_effects(step, before, self.state)
             self.trace.append(SkillExecuted(started, i, str(step), run.ok, str(run.termination), run.reason,
@@ -208,16 +229,18 @@ def execute(
     max_retrials: int = MAX_RETRIALS,
     time_limit: float | None = TIME_LIMIT,
     planner_options: dict | None = None,
+    plan_time_limit: float | None = PLAN_TIME_LIMIT,
 ) -> ExecutionResult:
     """Execute ``problem``'s task in PyBullet physics with Algorithm 1: plan from the observed
     state, run each skill's policy, observe, back up, retry, replan.
 
     ``faults``: a :class:`~tamp.execute.faults.FaultSpec` or its text; ``seed`` (default the
-    problem's) seeds planning, physics and faults; ``time_limit``: wall s for everything.
+    problem's) seeds planning, physics and faults; ``time_limit``: wall s for everything,
+    ``plan_time_limit`` for one planner call; ``planner_options`` go to the planner.
     """
     from tamp.errors import TampError
     from tamp.execute.physics import PhysicsWorld  # PyBullet only when executing
-    from tamp.verify.replay import finger_joints, scene_data
+    from tamp.verify.replay import scene_data
 
     if problem.initial_scene is None:
         raise TampError(f"problem {problem.name} has no scene to execute in", file=problem.file)
@@ -232,7 +255,8 @@ def execute(
     status, reason, attempt = ExecutionStatus.NO_PLAN, "", 0
     with PhysicsWorld(problem.initial_scene, seed=seed) as world:
         motions = MotionPlanner(problem.initial_scene, seed)
-        run = _Run(problem, planner, seed, world, Faults(spec, seed), motions, deadline, max_retrials, dict(planner_options or {}))
+        run = _Run(problem, planner, seed, world, Faults(spec, seed), motions, deadline, max_retrials,
+                   dict(planner_options or {}), plan_time_limit)  # fmt: skip
         while True:
             if run.observe():
                 status, reason = ExecutionStatus.SUCCESS, ""
@@ -252,10 +276,10 @@ def execute(
             status, reason = run.execute_plan(steps)
             if status in (ExecutionStatus.SUCCESS, ExecutionStatus.TIME_LIMIT):
                 break
-        final = world.observe()
-        sim_time = float(world.time)
+        final, fingers, sim_time = world.observe(), world.fingers(), float(world.time)
+        rtf = world.real_time_factor
+        stepping = sim_time / rtf if 0 < rtf < float("inf") else 0.0
     records = run.faults.finish(status is ExecutionStatus.SUCCESS)
-    fingers = list(finger_joints(motions.ctx.robot).values())
     return ExecutionResult(
         status=status,
         reason=reason,
@@ -269,6 +293,8 @@ def execute(
         backups=run.backups,
         sim_time=sim_time,
         wall_time=time.perf_counter() - start,
+        skill_time=run.skill_time,
+        stepping_time=stepping,
         final_scene=scene_data(final, fingers),
         faults=records,
         trajectory=run.trajectory,

@@ -78,6 +78,7 @@ class FaultKind:
 
     name = ""
     value = "rate"  # what the spec's number is: "rate" (probability per eligible skill) or "std"
+    seen = False  # a change at the skill's start the executor observes before acting (else it acts unaware)
 
     def eligible(self, skill: SkillContext) -> bool:
         """Whether this kind can act on ``skill`` at all (rates count only eligible skills)."""
@@ -133,9 +134,11 @@ class Displace(FaultKind):
 
 @register_fault
 class Intruder(FaultKind):
-    """Another box appears where the held object is about to be placed."""
+    """Another box appears where the held object is about to be placed, before the robot acts:
+    it observes the box there and must place elsewhere, back up or replan."""
 
     name = "intruder"
+    seen = True
 
     def eligible(self, skill: SkillContext) -> bool:
         return skill.placed() is not None and bool(self._candidates(skill))
@@ -216,7 +219,9 @@ class Slip(_WhileHeld):
 
 @register_fault
 class Noise(FaultKind):
-    """Joint tracking noise on every commanded target (the spec's number is its std dev in rad)."""
+    """Joint tracking noise on the commanded targets while the reference moves (the spec's
+    number is its std dev in rad); a reference at rest is tracked exactly, as a controller
+    settles once its target stops."""
 
     name = "noise"
     value = "std"
@@ -295,6 +300,8 @@ class Faults(Hooks):
         self._last_elapsed = 0.0
         self._noise = self.spec.values.get("noise", 0.0)
         self._noise_recorded = False
+        self._drawn: int | None = None  # the executed-skill index faults were last drawn for
+        self._last_q: list[float] | None = None
 
     def _room(self) -> bool:
         return self.spec.limit is None or len(self.records) < self.spec.limit
@@ -309,19 +316,29 @@ class Faults(Hooks):
         self.records.append(record)
         return True
 
-    def begin_skill(self, world: "PhysicsWorld", index: int, step: Step, motion: "SkillMotion", scene: Scene) -> None:
-        """Draw which faults act on this skill, and apply those that act at its start."""
+    def begin_skill(self, world: "PhysicsWorld", index: int, step: Step, motion: "SkillMotion", scene: Scene) -> bool:
+        """Draw which faults act on the ``index``-th executed skill, and apply those that act
+        at its start. True when one changed the world in view (the executor observes again
+        and calls this once more for the same ``index``, which draws nothing new)."""
         self._skill, self._world = SkillContext(index, step, motion, scene), world
-        self.armed, self.delays, self.held_time = [], {}, 0.0
+        self.held_time = 0.0
+        if index == self._drawn:
+            return False
+        self._drawn = index
+        self.armed, self.delays = [], {}
+        seen = False
         for name, rate in self.spec.values.items():
             kind = FAULT_KINDS.get(name)
             if kind.value != "rate" or rate <= 0 or not kind.eligible(self._skill):
                 continue
             if self._room() and self.rng.random() < rate:
-                if not self._add(kind.start(self, world, self._skill)):
+                if self._add(kind.start(self, world, self._skill)):
+                    seen = seen or kind.seen
+                else:
                     self.armed.append(kind)  # it acts later, during a tick
         if self._noise > 0 and not self._noise_recorded and self._room():
             self._noise_recorded = self._add(self.record("noise", None, f"std {self._noise:g} rad on every joint target"))
+        return seen
 
     def segment_started(self, world, step, segment, index) -> None:
         self._last_elapsed = 0.0
@@ -335,7 +352,8 @@ class Faults(Hooks):
                 self.armed.remove(kind)
 
     def arm_target(self, q: list[float]) -> list[float]:
-        if self._noise <= 0 or not self._noise_recorded:
+        moving, self._last_q = q != self._last_q, list(q)
+        if self._noise <= 0 or not self._noise_recorded or not moving:
             return q
         return [float(v) for v in np.asarray(q, dtype=float) + self.rng.normal(0.0, self._noise, len(q))]
 

@@ -4,8 +4,10 @@ A plan's motions were verified from the scene the planner saw; after a skill has
 physics (a box settled a few millimetres off, a fault moved something) they no longer
 start where the robot is. Before every skill the remaining steps are verified again from
 the observed scene, and the first step's record (the plan JSON ``geometry.steps[i]``
-format) is what the policy follows. The remaining steps, not only the next one, so that
-the next skill's choices (a grasp, a placement) leave the rest of the plan feasible.
+format) is what the policy follows. The next :data:`LOOKAHEAD` steps are verified with it,
+so that its choices (a grasp, a placement) leave the steps after it feasible; not the whole
+rest of the plan, which would make a plan of n skills cost O(n^2) verifications (a step's
+motion is what the later steps depend on, and they are verified again in their turn).
 """
 
 from __future__ import annotations
@@ -19,6 +21,8 @@ from tamp.plan import Step
 from tamp.verify.context import GeometryContext, VerifyOptions
 from tamp.verify.replay import replay_data
 from tamp.verify.verifier import verify
+
+LOOKAHEAD = 2  # steps verified after the next one (a pick's grasp must suit the place, the pull after it)
 
 
 @dataclass
@@ -37,16 +41,17 @@ class MotionPlanner:
     (the robot model, collision world and unreachable-target cache carry over: the robot's
     base and the set of bodies never change during an execution)."""
 
-    def __init__(self, scene: Scene, seed: int, options: VerifyOptions | None = None) -> None:
+    def __init__(self, scene: Scene, seed: int, options: VerifyOptions | None = None, lookahead: int = LOOKAHEAD) -> None:
         self.options = options or VerifyOptions()
+        self.lookahead = lookahead
         self.ctx = GeometryContext(scene, self.options, seed)
 
     def next_motion(self, scene: Scene, steps: list[Step], deadline: Deadline) -> SkillMotion:
-        """The motion of ``steps[0]`` from ``scene``, with the rest of ``steps`` verified after it."""
+        """The motion of ``steps[0]`` from ``scene``, with the next ``lookahead`` steps verified after it."""
         start = time.perf_counter()
         self.ctx.scene = scene  # pick's "has this box moved" test and replay_data read it
         self.ctx.deadline = deadline.child(self.options.time_limit)
-        verification = verify(self.ctx, scene, steps)
+        verification = verify(self.ctx, scene, steps[: 1 + self.lookahead])
         seconds = time.perf_counter() - start
         if not verification.ok:
             return SkillMotion(False, reason=f"no motion from the observed scene: {verification.message()}", seconds=seconds)

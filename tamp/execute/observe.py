@@ -11,14 +11,90 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import TYPE_CHECKING
 
+import numpy as np
+
+from predicates.surfaces import bounds, centre_xy, horizontal_faces, over
 from tamp.geometry.initial_state import initial_atoms
-from tamp.geometry.scene import Scene
+from tamp.geometry.scene import Box, Scene
+from tamp.geometry.transforms import Pose
 from tamp.model import Atom, Problem
 
 if TYPE_CHECKING:  # physics imports pybullet
     from tamp.execute.physics import PhysicsWorld
 
 State = frozenset[tuple[str, ...]]  # ground atoms as (predicate, *args), as tamp.validate evaluates them
+
+# Bullet resolves resting contact with a fraction of a millimetre of penetration, which the
+# verifier's collision checker counts as a collision (a box "in" the table cannot be lifted
+# off it). A body resting within SNAP of a supporting face is read as resting on it, LIFT above.
+SNAP = 0.003  # m
+LIFT = 1e-4  # m
+
+
+def upright(scene: Scene) -> Scene:
+    """``scene`` with every cube-like box's frame turned, by one of its symmetries, so its z
+    axis is the one nearest world up: a box that tumbled onto its side occupies the same
+    space as one standing with z up, and the skills' grasps are top-down in the box frame.
+    (A box whose turned extents would differ keeps its frame: the collision world's shapes
+    are the scene's.)"""
+    for name in scene.movable():
+        body = scene.body(name)
+        if not isinstance(body.shape, Box) or (scene.held is not None and scene.held.body == name):
+            continue
+        rotation = body.pose.matrix()[:3, :3]
+        k = int(np.argmax(np.abs(rotation[2])))
+        if k == 2 and rotation[2, 2] > 0:
+            continue
+        j = (k + 1) % 3
+        z, x = np.sign(rotation[2, k]) * np.eye(3)[k], np.eye(3)[j]
+        turn = np.column_stack([x, np.cross(z, x), z])  # body axes of the new frame, in the old one
+        size = np.asarray(body.shape.size)
+        if not np.allclose(np.abs(turn.T) @ size, size):
+            continue
+        matrix = body.pose.matrix()
+        matrix[:3, :3] = rotation @ turn
+        scene = scene.with_pose(name, Pose.from_matrix(matrix))
+    return scene
+
+
+def settle(scene: Scene) -> Scene:
+    """``scene`` with every resting body (not held) moved up onto the face it sinks into,
+    bottom-up, so a tower's blocks follow the block below them."""
+    held = scene.held.body if scene.held is not None else None
+    resting = sorted((n for n in scene.movable() if n != held), key=lambda n: bounds(scene.body(n))[0][2])
+    for name in resting:
+        body = scene.body(name)
+        lo, _ = bounds(body)
+        centre = centre_xy(body)
+        support = None
+        for other, item in scene.bodies.items():
+            if other in (name, held):
+                continue
+            heights, triangles = horizontal_faces(item, up=True)
+            near = (np.abs(lo[2] - heights) <= SNAP) & over(triangles, centre)
+            if np.any(near):
+                support = max(float(heights[near].max()), support if support is not None else -np.inf)
+        if support is not None and lo[2] < support + LIFT:
+            x, y, z = body.pose.position
+            scene = scene.with_pose(name, Pose((x, y, z + support + LIFT - float(lo[2])), body.pose.quat))
+    return scene
+
+
+REST_SPEED = 0.01  # m/s: a body slower than this is at rest
+REST_WAIT = 2.0  # simulated s at most to wait for the scene to come to rest
+REST_CHUNK = 0.05  # simulated s between checks
+
+
+def wait_for_rest(world: "PhysicsWorld") -> float:
+    """Step the simulation until every body that is not held is at rest (a dropped box has
+    landed): what a camera would wait for before reporting a scene. The simulated s waited."""
+    start = world.time
+    chunk = max(1, round(REST_CHUNK / world.dt))
+    while world.time - start < REST_WAIT:
+        if all(world.velocity_of(n) < REST_SPEED for n in world.bodies if n != world.held):
+            break
+        world.step(chunk)
+    return world.time - start
 
 
 def classify(problem: Problem, scene: Scene) -> State:
@@ -27,8 +103,9 @@ def classify(problem: Problem, scene: Scene) -> State:
 
 
 def observe(problem: Problem, world: "PhysicsWorld") -> tuple[Scene, State]:
-    """The simulated scene and the atoms true in it."""
-    scene = world.observe()
+    """The simulated scene, once at rest, and the atoms true in it."""
+    wait_for_rest(world)
+    scene = settle(upright(world.observe()))
     return scene, classify(problem, scene)
 
 

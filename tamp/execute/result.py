@@ -104,6 +104,17 @@ class MotionFailed(Event):
 
 
 @dataclass
+class Faulted(Event):
+    """A fault was injected (its record is in :attr:`ExecutionResult.faults` too)."""
+
+    event: ClassVar[str] = "fault"
+    kind: str = ""
+    step: str = ""
+    body: str | None = None
+    detail: str = ""
+
+
+@dataclass
 class SkillExecuted(Event):
     """π ran until f_T ended it; then L_E was checked on the observed state."""
 
@@ -138,6 +149,8 @@ class ExecutionResult:
     backups: int = 0
     sim_time: float = 0.0  # simulated s
     wall_time: float = 0.0  # s
+    skill_time: float = 0.0  # wall s spent in the skills' policies (physics stepping and the control loop)
+    stepping_time: float = 0.0  # wall s of that spent stepping the physics
     final_scene: dict | None = None  # plan JSON geometry.final_scene format
     faults: list[FaultRecord] = field(default_factory=list)
     trajectory: list[tuple[float, list[float]]] = field(default_factory=list)  # (sim time, arm q) per control tick
@@ -164,6 +177,16 @@ class ExecutionResult:
         """Simulated seconds per wall second (planning and motion verification included)."""
         return self.sim_time / self.wall_time if self.wall_time > 0 else float("inf")
 
+    @property
+    def skill_real_time_factor(self) -> float:
+        """Simulated seconds per wall second spent executing skills (no planning, no motion verification)."""
+        return self.sim_time / self.skill_time if self.skill_time > 0 else float("inf")
+
+    @property
+    def physics_real_time_factor(self) -> float:
+        """Simulated seconds per wall second spent stepping the physics."""
+        return self.sim_time / self.stepping_time if self.stepping_time > 0 else float("inf")
+
     def summary(self) -> str:
         """``; execute P: STATUS, N skills, R replans, T retrials, F/G faults recovered, sim S s, wall W s``."""
         return (f"; execute {self.planner}: {self.status}, {self.skills_executed} skills, {self.replans} replans, "
@@ -187,7 +210,11 @@ class ExecutionResult:
             "faults_recovered": self.faults_recovered,
             "sim_time": round(self.sim_time, 4),
             "wall_time": round(self.wall_time, 4),
+            "skill_time": round(self.skill_time, 4),
+            "stepping_time": round(self.stepping_time, 4),
             "real_time_factor": to_json(round(self.real_time_factor, 2)),
+            "skill_real_time_factor": to_json(round(self.skill_real_time_factor, 2)),
+            "physics_real_time_factor": to_json(round(self.physics_real_time_factor, 2)),
             "final_scene": self.final_scene,
             "faults": [f.to_dict() for f in self.faults],
             "joint_names": self.joint_names,
