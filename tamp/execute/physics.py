@@ -5,12 +5,14 @@ bodies get a mass (:func:`mass_of`) and every body a friction. The Panda has a f
 its arm joints and fingers are driven by PyBullet's POSITION_CONTROL motors with the URDF's
 effort and velocity limits, so a commanded target is tracked, not teleported to.
 
-Grasping is physical up to the last moment: the fingers close with a limited force until
-both touch the object (PyBullet contact points), and only then is the object tied to the
-hand by a fixed constraint (friction alone lets a 5 cm box rotate in the Panda's two
-small pads while the arm swings; the constraint has a force limit, :data:`GRASP_FORCE`).
+Grasping is physical up to the last moment: the (coupled) fingers close with a limited
+force until both touch the object (PyBullet contact points), and only then is the object
+tied to the hand by a fixed constraint with a force limit (:data:`GRASP_FORCE`), so that a
+grasp's rigidity does not hang on the softness of PyBullet's contacts.
 :meth:`PhysicsWorld.attach` refuses without finger contact. Placing removes the constraint
-and opens the fingers.
+and opens the fingers. With ``weld=False`` no constraint is made: the squeezing fingers'
+friction alone holds the object (in trials it held a box and the hook to 0.1-0.3 mm of
+slip over a transfer), and the object counts as dropped once a finger loses it.
 
 Slip. At attachment the object's pose in the tcp frame is recorded; :meth:`PhysicsWorld.slip`
 is the distance (m) of its origin from there, now. A policy reports the largest slip over
@@ -111,7 +113,7 @@ class Attachment:
     """The held object: its constraint and its pose in the tcp frame when it was attached."""
 
     body: str
-    constraint: int
+    constraint: int  # -1: held by friction (``weld=False``)
     hand_to_object: Pose  # tcp frame -> object, at attachment
 
 
@@ -124,8 +126,9 @@ class PhysicsWorld:
     A scene whose hand holds an object starts with the fingers closed on it.
     """
 
-    def __init__(self, scene: Scene, *, seed: int = 0, dt: float = 1 / 240) -> None:
+    def __init__(self, scene: Scene, *, seed: int = 0, dt: float = 1 / 240, weld: bool = True) -> None:
         self.sim = _DynamicWorld(scene)
+        self.weld = weld  # hold grasped objects by a constraint (True) or by finger friction alone
         self.client, self.robot, self.bodies = self.sim.client, self.sim.robot, self.sim.bodies
         self.scene = scene  # shapes, colours and fixed bodies' poses for observe()
         self.dt = dt
@@ -182,6 +185,8 @@ class PhysicsWorld:
             p.stepSimulation(**self._kw)
         self._wall += _time.perf_counter() - start
         self._steps += n
+        if not self.weld and self._attached is not None and not all(self.finger_contacts(self._attached.body)):
+            self._attached, self._slip = None, None  # held by friction, and a finger lost it: dropped
         self.time += n * self.dt
 
     @property
@@ -280,8 +285,11 @@ class PhysicsWorld:
 
     def _constrain(self, name: str) -> None:
         """A fixed hand-object constraint at the current relative pose (replacing any old one)."""
-        if self._attached is not None:
+        if self._attached is not None and self._attached.constraint >= 0:
             p.removeConstraint(self._attached.constraint, **self._kw)
+        if not self.weld:
+            self._attached, self._slip = Attachment(name, -1, self.hand_to_object(name)), None
+            return
         state = p.getLinkState(self.robot, self.hand, computeForwardKinematics=True, **self._kw)
         # PyBullet's parent frame is the link's inertial frame (state[0:2]), not its URDF frame.
         com = Pose(tuple(state[0]), tuple(state[1])).matrix()
@@ -297,7 +305,8 @@ class PhysicsWorld:
         if self._attached is None:
             return None
         name = self._attached.body
-        p.removeConstraint(self._attached.constraint, **self._kw)
+        if self._attached.constraint >= 0:
+            p.removeConstraint(self._attached.constraint, **self._kw)
         self._attached, self._slip = None, None
         return name
 

@@ -146,7 +146,7 @@ class _Run:
         self.details: dict = {"slip_max": 0.0, "segments": []}
         self.last = Termination.REACHED
         self.reason = ""
-        self.target = np.asarray(world.q())  # the last commanded arm target (held during grasp phases)
+        self.target = np.asarray(world.q())  # the last planned arm target (held still while grasping)
 
     # -- one control tick -------------------------------------------------------
     def _tick(self, segment: dict, index: int, started: float, allotted: float, waypoint: int) -> Termination:
@@ -159,13 +159,13 @@ class _Run:
             self.details["slip_max"] = max(self.details["slip_max"], world.slip())
         return self.termination.check(world, Tick(self.step, segment, index, waypoint, elapsed, allotted))
 
-    def _ended(self, segment: dict, result: Termination, started: float) -> bool:
+    def _ended(self, segment: dict, result: Termination, started: float, reason: str = "") -> bool:
         self.last = result
         self.details["segments"].append({"kind": segment["kind"], "termination": str(result),
                                          "time": round(self.world.time - started, 4)})  # fmt: skip
         if result in SUCCESS:
             return True
-        self.reason = getattr(self.termination, "reason", "") or f"the {segment['kind']} ended: {result}"
+        self.reason = reason or getattr(self.termination, "reason", "") or f"the {segment['kind']} ended: {result}"
         return False
 
     # -- phases -----------------------------------------------------------------
@@ -178,8 +178,8 @@ class _Run:
         touches = 0
         while True:
             q, qd, k = traj.at(world.time - started + self.control_steps * world.dt)  # the reference at the tick's end
-            self.target = np.asarray(self.hooks.arm_target(list(q)))
-            world.command_arm(self.target, qd)
+            self.target = q
+            world.command_arm(self.hooks.arm_target(list(q)), qd)
             result = self._tick(segment, index, started, traj.duration, k)
             if push_start is not None and segment.get("held") in world.bodies:
                 touches += world.touching(segment["held"], pushed)
@@ -196,19 +196,19 @@ class _Run:
         started = world.time
         world.command_fingers(0.0)
         while True:
-            world.command_arm(self.target)
+            world.command_arm(self.hooks.arm_target(self.target.tolist()))
             result = self._tick(phase, index, started, GRASP_TIME, 0)
             if result != Termination.RUNNING:
                 break
-        if result in SUCCESS and not world.attach(obj):
-            result = Termination.FAILED
-            self.termination.reason = f"both fingers must touch {obj} to hold it"  # type: ignore[attr-defined]
+        reason = ""
+        if result in SUCCESS and not world.attach(obj):  # f_T saw contact; the world insists on it too
+            result, reason = Termination.FAILED, f"both fingers must touch {obj} to hold it"
         if result in SUCCESS and planned is not None:
             made = world.hand_to_object(obj).position
             self.details["grasp_error"] = float(np.linalg.norm(np.subtract(made, pose_from_list(planned).position)))
         if result not in SUCCESS:
             world.release()  # fingers closed on nothing (or on something else): open them again
-        return self._ended(phase, result, started)
+        return self._ended(phase, result, started, reason)
 
     def release(self, obj: str, index: int) -> bool:
         """Detach ``obj`` and open the fingers."""
@@ -218,7 +218,7 @@ class _Run:
         self.details["slip_final"] = world.slip()
         world.release()
         while True:
-            world.command_arm(self.target)
+            world.command_arm(self.hooks.arm_target(self.target.tolist()))
             result = self._tick(phase, index, started, RELEASE_TIME, 0)
             if result != Termination.RUNNING:
                 break

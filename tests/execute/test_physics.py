@@ -48,9 +48,10 @@ def test_every_skill_has_a_policy_and_a_termination():
         assert isinstance(termination_for(name), SegmentTermination)
 
 
-def test_pick_and_place_puts_every_box_on_the_rack(tableenv):
+@pytest.mark.parametrize("weld", [True, False], ids=["weld", "friction"])
+def test_pick_and_place_puts_every_box_on_the_rack(tableenv, weld):
     planned = tableenv("task1-all-on-rack")
-    with PhysicsWorld(planned.problem.initial_scene) as world:
+    with PhysicsWorld(planned.problem.initial_scene, weld=weld) as world:
         start = time.perf_counter()
         execution = run_steps(world, planned)
         wall = time.perf_counter() - start
@@ -60,7 +61,7 @@ def test_pick_and_place_puts_every_box_on_the_rack(tableenv):
         for box in ("red", "green", "blue"):
             error = np.linalg.norm(np.subtract(world.pose(box).position, final.body(box).pose.position))
             assert error < PLACED_TOLERANCE, (box, error)
-        report("task1 pick and place", world, wall, execution.runs)
+        report(f"task1 pick and place ({'weld' if weld else 'friction'} grasp)", world, wall, execution.runs)
         for run in execution.runs:
             assert run.termination == Termination.REACHED and run.trajectory and run.sim_time > 0
             if run.details.get("grasp_error") is not None:
