@@ -12,17 +12,17 @@ every run, and Ray is an optional extra (``pip install -e '.[ray]'``).
 
 from __future__ import annotations
 
-import dataclasses
-import os
 from collections import deque
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, ClassVar
+from typing import TYPE_CHECKING, Any, Callable, ClassVar
 
 if TYPE_CHECKING:
     from multiprocessing.connection import Connection
     from multiprocessing.process import BaseProcess
 
-    from tamp.compare.runner import Job
+
+
+Job = Any  # whatever ``work`` takes (the runner's Job, picklable): backends never look inside
 
 
 @dataclass(frozen=True)
@@ -41,7 +41,9 @@ class Backend:
 
     name: ClassVar[str] = ""
 
-    def __init__(self, workers: int = 1, address: str | None = None) -> None:
+    def __init__(self, work: Callable[[Job], dict], workers: int = 1, address: str | None = None) -> None:
+        """``work``: a module-level function (workers receive it by reference) from a job to its row."""
+        self.work = work
         self.workers = max(1, workers)
         self.address = address
 
@@ -71,25 +73,21 @@ class InlineBackend(Backend):
 
     name = "inline"
 
-    def __init__(self, workers: int = 1, address: str | None = None) -> None:
-        super().__init__(workers, address)
+    def __init__(self, work: Callable[[Job], dict], workers: int = 1, address: str | None = None) -> None:
+        super().__init__(work, workers, address)
         self._queue: deque[tuple[int, Job]] = deque()
 
     def submit(self, index: int, job: Job) -> None:
         self._queue.append((index, job))
 
     def next_done(self) -> tuple[int, dict | Crash]:
-        from tamp.compare.runner import run_job
-
         index, job = self._queue.popleft()
-        return index, run_job(job)
+        return index, self.work(job)
 
 
-def _serve(conn: Connection) -> None:
+def _serve(conn: Connection, work: Callable[[Job], dict]) -> None:
     """A worker process: run each job it receives, send its row back; ``None`` or EOF ends it."""
     import signal
-
-    from tamp.compare.runner import run_job
 
     # Ctrl-C reaches the whole process group: the parent stops the sweep and ends its workers.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
@@ -101,7 +99,7 @@ def _serve(conn: Connection) -> None:
         if message is None:
             return
         index, job = message
-        row = run_job(job)
+        row = work(job)
         try:
             conn.send((index, row))
         except OSError:  # the parent is gone
@@ -126,17 +124,17 @@ class ProcessBackend(Backend):
 
     name = "process"
 
-    def __init__(self, workers: int = 1, address: str | None = None) -> None:
+    def __init__(self, work: Callable[[Job], dict], workers: int = 1, address: str | None = None) -> None:
         import multiprocessing
 
-        super().__init__(workers, address)
+        super().__init__(work, workers, address)
         self._context = multiprocessing.get_context("spawn")  # fresh interpreters: no forked OMPL/FCL state
         self._workers: list[_Worker] = []
         self._queue: deque[tuple[int, Job]] = deque()
 
     def _spawn(self) -> _Worker:
         parent, child = self._context.Pipe()
-        process = self._context.Process(target=_serve, args=(child,), name="tamp-compare-worker")
+        process = self._context.Process(target=_serve, args=(child, self.work), name="tamp-compare-worker")
         process.start()
         child.close()  # only the worker holds its end: its death reads as EOF here
         worker = _Worker(process, parent)
@@ -222,8 +220,8 @@ class RayBackend(Backend):
 
     name = "ray"
 
-    def __init__(self, workers: int = 1, address: str | None = None) -> None:
-        super().__init__(workers, address)
+    def __init__(self, work: Callable[[Job], dict], workers: int = 1, address: str | None = None) -> None:
+        super().__init__(work, workers, address)
         self.check()
         import ray
 
@@ -251,15 +249,13 @@ class RayBackend(Backend):
             raise BackendUnavailable(RAY_HINT) from None
 
     def submit(self, index: int, job: Job) -> None:
-        job = dataclasses.replace(job, problem_path=os.path.abspath(job.problem_path),
-                                  domain_path=os.path.abspath(job.domain_path))  # fmt: skip
         self._queue.append((index, job))
         self._fill()
 
     def _fill(self) -> None:
         while self._queue and len(self._refs) < self._limit:
             index, job = self._queue.popleft()
-            self._refs[self._task.remote(job)] = index
+            self._refs[self._task.remote(self.work, job)] = index
 
     def next_done(self) -> tuple[int, dict | Crash]:
         if not self._refs:
@@ -281,10 +277,8 @@ class RayBackend(Backend):
             self._ray.shutdown()
 
 
-def _ray_run(job: Job) -> dict:
-    from tamp.compare.runner import run_job
-
-    return run_job(job)
+def _ray_run(work: Callable[[Job], dict], job: Job) -> dict:
+    return work(job)
 
 
 def _first_line(exc: BaseException) -> str:
@@ -295,12 +289,12 @@ def _first_line(exc: BaseException) -> str:
 BACKENDS: dict[str, type[Backend]] = {b.name: b for b in (ProcessBackend, RayBackend)}
 
 
-def backend(name: str, workers: int = 1, address: str | None = None) -> Backend:
+def backend(name: str, work: Callable[[Job], dict], workers: int = 1, address: str | None = None) -> Backend:
     """A started backend by name; ``process`` with ``workers == 0`` runs in this process."""
     if name == ProcessBackend.name and workers == 0:
-        return InlineBackend(workers, address)
+        return InlineBackend(work, workers, address)
     try:
         cls = BACKENDS[name]
     except KeyError:
         raise ValueError(f"unknown backend {name!r}; backends: {', '.join(BACKENDS)}") from None
-    return cls(workers, address)
+    return cls(work, workers, address)

@@ -305,7 +305,10 @@ def run_all(jobs: list[Job], workers: int = 1, progress: Callable[[str], None] |
     progress = progress or tick
     rows: dict[int, dict] = {}
     crashes: dict[int, int] = {}
-    with make_backend(backend, workers, address) as pool:
+    # absolute paths: a worker on another node (Ray) or in another folder reads the same files
+    jobs = [dataclasses.replace(j, problem_path=os.path.abspath(j.problem_path), domain_path=os.path.abspath(j.domain_path))
+            for j in jobs]  # fmt: skip
+    with make_backend(backend, run_job, workers, address) as pool:
         for i, job in enumerate(jobs):
             pool.submit(i, job)
         while len(rows) < len(jobs):

@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 
 from tamp.compare.backends import BACKENDS, ProcessBackend, RayBackend, backend
-from tamp.compare.runner import Job, run_all
+from tamp.compare.runner import Job, run_all, run_job
 
 ROOT = Path(__file__).resolve().parents[2]
 BLOCKS = ROOT / "domains" / "blocks"
@@ -80,9 +80,9 @@ def check_crash_rows(rows: list[dict], tmp_path: Path) -> None:
 
 def test_lookup():
     assert list(BACKENDS) == ["process", "ray"]
-    assert isinstance(backend("process", 2), ProcessBackend)
+    assert isinstance(backend("process", run_job, 2), ProcessBackend)
     with pytest.raises(ValueError, match="unknown backend"):
-        backend("nosuch")
+        backend("nosuch", run_job)
 
 
 def test_process_backend_retries_dead_workers(tmp_path, plugin, monkeypatch):
