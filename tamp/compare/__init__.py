@@ -1,7 +1,9 @@
 """Compare planners on problems and seeds: ``tamp compare PROBLEM... --planners bfs,saycan --seeds 5``.
 
-:func:`tamp.compare.runner.run_all` runs the (problem, planner, seed) jobs in worker
-processes and scores each run itself (``tamp.validate`` against the formal goal, verified
+:func:`tamp.compare.runner.run_all` runs the (problem, planner, seed) jobs on a
+backend (:mod:`tamp.compare.backends`: worker processes, or a Ray cluster), retrying jobs
+whose worker died, streams each row into ``results.csv`` (:mod:`tamp.compare.stream`, so
+``--resume`` continues a sweep) and scores each run itself (``tamp.validate`` against the formal goal, verified
 geometry for scenes); :mod:`tamp.compare.report` aggregates them into a table,
 ``results.csv``, ``results.md`` and ``results.png``;
 :mod:`tamp.compare.suite` reads instruction suites (``tamp compare --suite FILE``), whose
