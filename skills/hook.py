@@ -10,14 +10,20 @@ The gap is closed in a segment of its own (an ``approach``, the box standing sti
 that the recorded slide (``push``/``pull``, the box moving with the tcp) starts in contact:
 under physics the hook then travels ``GAP + delta`` and a box moved only by contact ends
 ``delta`` from where it was (less :data:`TOUCH`, the 1 mm the model keeps the solids
-apart), the pose the effect model predicts. The gap is measured to
-the box's extreme point against the slide direction (its corner, for a turned box), not to
-its bounding box, so that the head does touch the box when the gap is closed.
+apart), the pose the effect model predicts.
+
+The head lies flush on the box face nearest to the slide direction (:func:`facing_for`):
+a flat head that met a turned box's corner would square the box up to itself as it pushed,
+turning it and leaving it a centimetre or two off the planned pose under physics. Flush,
+the box slides along the direction without turning while the angle stays inside the
+hook-box friction cone (:data:`FLUSH_ANGLE`); beyond it the head meets the corner. The gap is
+measured to the box's extreme point against the face's normal, not to its bounding box, so
+the head does touch the box when the gap is closed.
 """
 
 from __future__ import annotations
 
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from typing import Any, Iterator
 
 import numpy as np
@@ -37,6 +43,8 @@ REACH = 0.55  # where a pulled box ends, as a planar distance from the robot bas
 SWEEP_STEP = 0.01  # the slid box is checked against the scene at least this often on its way (m)
 BACK_OFF = GAP  # how far the hook backs away from the moved box before it is lifted (m)
 TOUCH = 1e-3  # the gap the closing motion leaves (m): exactly touching solids may read as colliding
+FLUSH_ANGLE = 0.4  # rad: the head lies flush on a box face this far off the slide (inside the friction cone)
+OVERSAMPLE = 4  # box goals drawn per goal tried (see _Slide.sample)
 
 
 def head_geometry(shape: Compound) -> tuple[float, float, float]:
@@ -56,19 +64,49 @@ def extent_behind(body: Body, direction: np.ndarray) -> float:
     return float(np.max(-(offsets[:, :2] @ direction)))
 
 
-def hook_pose_for(box_xy: np.ndarray, direction: np.ndarray, box_half: float, shape: Compound, z: float, push: bool) -> Pose:
-    """The hook pose with its head against the box, ready to slide it along ``direction``.
+def facing_for(body: Body, direction: np.ndarray) -> np.ndarray:
+    """The unit normal the head's face takes to slide ``body`` along ``direction``: the normal
+    of the box face turned most toward ``direction`` when within :data:`FLUSH_ANGLE` of it
+    (the head then lies flush on that face), else ``direction`` itself (it meets a corner)."""
+    if not isinstance(body.shape, Box):
+        return direction
+    axes = body.pose.matrix()[:2, :2].T  # rows: the box's x and y axes, in the table plane
+    axes = axes / np.linalg.norm(axes, axis=1, keepdims=True)
+    normals = np.concatenate([axes, -axes])
+    best = normals[int(np.argmax(normals @ direction))]
+    return best if float(best @ direction) >= np.cos(FLUSH_ANGLE) else direction
 
-    Pulling: the handle points away from the direction (the head is behind the box);
-    pushing: the handle points along it (the head is behind the box on the near side).
+
+def _flush(body: Body, delta: np.ndarray) -> bool:
+    direction = delta / np.linalg.norm(delta)
+    return facing_for(body, direction) is not direction
+
+
+def hook_pose_for(box_xy: np.ndarray, facing: np.ndarray, box_half: float, shape: Compound, z: float, push: bool) -> Pose:
+    """The hook pose with its head :data:`GAP` behind the box, its face's normal ``facing``.
+
+    Pulling: the handle points against ``facing`` (the head is behind the box, on its far
+    side); pushing: the handle points along it (the head is behind the box on the near side).
+    ``box_half``: how far the box reaches from its centre against ``facing``.
     """
     head_x, head_half, head_y = head_geometry(shape)
-    x_axis = direction if push else -direction
+    x_axis = facing if push else -facing
     yaw = float(np.arctan2(x_axis[1], x_axis[0]))
     along = head_x + head_half + box_half + GAP if push else head_x - head_half - box_half - GAP
     rot = np.array([[np.cos(yaw), -np.sin(yaw)], [np.sin(yaw), np.cos(yaw)]])
     origin = box_xy - rot @ np.array([along, head_y])
     return Pose((float(origin[0]), float(origin[1]), z), rpy_to_quat(0.0, 0.0, yaw))
+
+
+@dataclass(frozen=True)
+class SlideGeometry:
+    """A pull or push as planned: the box's displacement and where the hook starts."""
+
+    box: str
+    hook: str
+    delta: np.ndarray  # the box's planned displacement in the table plane (m)
+    facing: np.ndarray  # unit normal of the head's face in the table plane (see facing_for)
+    hook_start: Pose  # the hook GAP behind the box, lowered onto the table
 
 
 class _Slide(SkillImplementation):
@@ -80,27 +118,30 @@ class _Slide(SkillImplementation):
         raise NotImplementedError
 
     def sample(self, ctx, scene: Scene, args) -> Iterator[dict[str, Any]]:
-        box = args[0]
-        start = np.asarray(scene.body(box).pose.position[:2])
-        for _ in range(ctx.options.samples_per_step):
-            goal = self.target(scene, args, ctx.rng)
-            if goal is not None and np.linalg.norm(goal - start) > 0.02:
-                yield {"box_goal": goal}
+        """Box goals, those the head can slide the box to lying flush on a face first
+        (:data:`OVERSAMPLE` times as many drawn): a box pushed on a corner turns."""
+        body = scene.body(args[0])
+        start = np.asarray(body.pose.position[:2])
+        count = ctx.options.samples_per_step
+        goals = [self.target(scene, args, ctx.rng) for _ in range(OVERSAMPLE * count)]
+        goals = [g for g in goals if g is not None and np.linalg.norm(g - start) > 0.02]
+        goals.sort(key=lambda g: not _flush(body, g - start))  # stable: random order within each group
+        for goal in goals[:count]:
+            yield {"box_goal": goal}
 
-    def plan_geometry(self, scene: Scene, args, params):
+    def plan_geometry(self, scene: Scene, args, params) -> "SlideGeometry":
         box, hook = args[0], args[1]
         body, tool = scene.body(box), scene.body(hook)
         start = np.asarray(body.pose.position[:2])
         goal = np.asarray(params["box_goal"])
         delta = goal - start
-        direction = delta / np.linalg.norm(delta)
-        half = extent_behind(body, direction)
+        facing = facing_for(body, delta / np.linalg.norm(delta))
+        half = extent_behind(body, facing)
         z = top_of(scene.body(TABLE)) + bottom_offset(tool) + 1e-3  # the hook slides on the table
-        hook_start = hook_pose_for(start, direction, half, tool.shape, z, self.push)
-        return box, hook, delta, hook_start
+        return SlideGeometry(box, hook, delta, facing, hook_pose_for(start, facing, half, tool.shape, z, self.push))
 
     def effect(self, ctx, scene: Scene, args, params) -> Scene:
-        box, hook, delta, hook_start = self.plan_geometry(scene, args, params)
+        box, delta = args[0], self.plan_geometry(scene, args, params).delta
         moved = scene.body(box).pose
         new_box = Pose((moved.position[0] + delta[0], moved.position[1] + delta[1], moved.position[2]), moved.quat)
         return scene.with_pose(box, new_box)
@@ -109,7 +150,8 @@ class _Slide(SkillImplementation):
         box, hook = args[0], args[1]
         if scene.held is None or scene.held.body != hook:
             return StepOutcome(False, f"the hand does not hold {hook}")
-        box, hook, delta, hook_start = self.plan_geometry(scene, args, params)
+        slide = self.plan_geometry(scene, args, params)
+        delta = slide.delta
         after = self.effect(ctx, scene, args, params)
         blocked = [b for b in ctx.use(after).body_contacts(box) if b not in (TABLE, hook)]
         if blocked:
@@ -118,11 +160,12 @@ class _Slide(SkillImplementation):
         if hit is not None:
             return StepOutcome(False, f"{box} would hit {hit} on its way")
         to_tcp = scene.held.hand_to_object.inverse().matrix()
-        direction = delta / np.linalg.norm(delta)
-        slide_start = hook_start.matrix() @ to_tcp
-        touch = _shifted(slide_start, direction * (GAP - TOUCH))
+        slide_start = slide.hook_start.matrix() @ to_tcp
+        # The gap closes and reopens along the face's normal (the hook moves along its own
+        # handle, which keeps its clearance from a pulled box); the slide itself is ``delta``.
+        touch = _shifted(slide_start, slide.facing * (GAP - TOUCH))
         slide_end = _shifted(touch, delta)
-        backed = _shifted(slide_end, -direction * (BACK_OFF - TOUCH))
+        backed = _shifted(slide_end, -slide.facing * (BACK_OFF - TOUCH))
         hover = lift(slide_start, HOVER)
         # The head touching the box is the intended contact: while the gap closes, during the
         # slide (the box moves with the hook) and while the hook backs straight away from it,

@@ -42,7 +42,11 @@ from tamp.sim.world import PyBulletWorld
 GRAVITY = -9.81  # m/s^2
 OBJECT_MASS = 0.15  # kg: a movable body that is not a compound (a 5 cm box: ~1200 kg/m^3, a wooden block)
 TOOL_MASS = 0.2  # kg: a movable compound (the L-shaped hook), split over its parts by volume
-OBJECT_FRICTION = 0.6  # lateral friction of movable bodies (wood or plastic on wood)
+# Lateral friction coefficients. PyBullet multiplies the two bodies' values at a contact:
+# box on table 0.3, box on box 0.36, hook head on box 0.6 (atan: 31 degrees, the cone in
+# which skills.hook's flush head pushes a box without sliding along it), finger on box 0.9.
+OBJECT_FRICTION = 0.6  # movable bodies (wood or plastic)
+TOOL_FRICTION = 1.0  # a movable compound (the hook: a rubber-tipped tool)
 FIXED_FRICTION = 0.5  # table, rack
 FINGER_FRICTION = 1.5  # the Panda's rubber pads
 SPINNING_FRICTION = 1e-3  # m: damps a box spinning on its face after a push
@@ -149,10 +153,12 @@ class PhysicsWorld:
         self.finger_links = [self.sim.links[n] for n in ("panda_leftfinger", "panda_rightfinger")]
         self.hand = self.sim.links[TCP_LINK]
         for name, body_id in self.bodies.items():
-            movable = scene.body(name).movable
-            friction = OBJECT_FRICTION if movable else FIXED_FRICTION
+            body = scene.body(name)
+            friction = (TOOL_FRICTION if isinstance(body.shape, Compound) else OBJECT_FRICTION) if body.movable else FIXED_FRICTION
             for link in range(-1, p.getNumJoints(body_id, **kw)):
-                p.changeDynamics(body_id, link, lateralFriction=friction, spinningFriction=SPINNING_FRICTION, **kw)
+                # Friction anchors: without them a box pushed on a face creeps sideways along the pusher.
+                p.changeDynamics(body_id, link, lateralFriction=friction, spinningFriction=SPINNING_FRICTION,
+                                 frictionAnchor=body.movable, **kw)  # fmt: skip
         for link in self.finger_links:
             p.changeDynamics(self.robot, link, lateralFriction=FINGER_FRICTION, **kw)
         if len(self.finger_joints) == 2:

@@ -22,7 +22,7 @@ from tamp.verify.replay import scene_from_data
 
 from .conftest import run_steps
 
-SLID_TOLERANCE = 0.02  # m: a flat head squares a turned box up as it pushes it (measured: 2-15 mm)
+SLID_TOLERANCE = 0.01  # m: the flush head slides a box within a few mm of its planned pose (measured: 0-4 mm)
 PLACED_TOLERANCE = 0.01  # m: a placed box sits where the plan put it, give or take the grasp's offset
 
 
