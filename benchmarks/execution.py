@@ -32,7 +32,7 @@ sys.path.insert(0, str(ROOT))
 TABLEENV = sorted((ROOT / "domains" / "tableenv" / "problems").glob("task*.pddl"))
 TOWERS = sorted(p for p in (ROOT / "domains" / "blocks" / "problems").glob("*.pddl") if "(:scene" in p.read_text())
 KINDS = ("displace", "drop", "slip", "intruder", "noise")
-NOISE_STD = 0.01  # rad
+NOISE_STD = 0.005  # rad (the example)
 TARGETS = {"success": 0.95, "recovered": 0.90, "real_time": 10.0}
 
 

@@ -27,7 +27,9 @@ Where this differs from the letter of the seed, and why:
   dropped box: back to its pick) instead of running the next skill on a state the plan
   did not produce;
 - a skill with no motion from the observed scene ends the plan (a replan searches other
-  plans, with geometric backtracking, which retrying the same step cannot).
+  plans, with geometric backtracking, which retrying the same step cannot);
+- a planner call that finds no plan ends the run: nothing has moved since, so the same
+  call from the same state would find the same nothing.
 """
 
 from __future__ import annotations
@@ -61,7 +63,7 @@ from tamp.validate import Evaluator
 MAX_REPLANS = 3
 MAX_RETRIALS = 2
 TIME_LIMIT = 300.0  # wall s for a whole execution: planning, motion verification and simulation
-PLAN_TIME_LIMIT = 60.0  # wall s per planner call (a replan that finds nothing should not eat the run)
+PLAN_TIME_LIMIT = 30.0  # wall s per planner call (a replan that finds nothing should not eat the run)
 
 
 def _show(atom: tuple[str, ...]) -> str:
@@ -207,10 +209,11 @@ class _Run:
             self.skill_time += time.perf_counter() - clock
             self.skills += 1
             self.log_faults()
-            self.trajectory.extend((round(started + t, 5), q) for t, q in run.trajectory)  # times from the run's start
+            self.trajectory.extend(run.trajectory)  # (simulated time, q): the world's clock
+            at = len(self.trace)  # the skill's event goes before the observation that judged it
             holds = self.observe()
             missed = self.logic.unmet_effects(step, before, self.state)
-            self.trace.append(SkillExecuted(started, i, str(step), run.ok, str(run.termination), run.reason,
+            self.trace.insert(at, SkillExecuted(started, i, str(step), run.ok, str(run.termination), run.reason,
                                             round(self.now - started, 4), not missed, missed,
                                             round(motion.seconds, 4)))  # fmt: skip
             if holds:
@@ -272,7 +275,7 @@ def execute(
             if steps is None:
                 last = run.trace[-1]
                 status, reason = ExecutionStatus.NO_PLAN, f"no plan from the observed state: {last.reason}"
-                continue
+                break  # nothing has moved since: planning again from the same state would find the same nothing
             status, reason = run.execute_plan(steps)
             if status in (ExecutionStatus.SUCCESS, ExecutionStatus.TIME_LIMIT):
                 break
