@@ -64,22 +64,28 @@ def extent_behind(body: Body, direction: np.ndarray) -> float:
     return float(np.max(-(offsets[:, :2] @ direction)))
 
 
-def facing_for(body: Body, direction: np.ndarray) -> np.ndarray:
-    """The unit normal the head's face takes to slide ``body`` along ``direction``: the normal
-    of the box face turned most toward ``direction`` when within :data:`FLUSH_ANGLE` of it
-    (the head then lies flush on that face), else ``direction`` itself (it meets a corner)."""
+def flush_normal(body: Body, direction: np.ndarray) -> np.ndarray | None:
+    """The outward normal of the box face turned most toward ``direction`` (a planar unit
+    vector) when it is within :data:`FLUSH_ANGLE` of it, else None (and None for a non-box)."""
     if not isinstance(body.shape, Box):
-        return direction
+        return None
     axes = body.pose.matrix()[:2, :2].T  # rows: the box's x and y axes, in the table plane
     axes = axes / np.linalg.norm(axes, axis=1, keepdims=True)
     normals = np.concatenate([axes, -axes])
     best = normals[int(np.argmax(normals @ direction))]
-    return best if float(best @ direction) >= np.cos(FLUSH_ANGLE) else direction
+    return best if float(best @ direction) >= np.cos(FLUSH_ANGLE) else None
+
+
+def facing_for(body: Body, direction: np.ndarray) -> np.ndarray:
+    """The unit normal the head's face takes to slide ``body`` along ``direction``: a box
+    face's (:func:`flush_normal`: the head lies flush on it), else ``direction`` itself (the
+    head meets a corner)."""
+    normal = flush_normal(body, direction)
+    return direction if normal is None else normal
 
 
 def _flush(body: Body, delta: np.ndarray) -> bool:
-    direction = delta / np.linalg.norm(delta)
-    return facing_for(body, direction) is not direction
+    return flush_normal(body, delta / np.linalg.norm(delta)) is not None
 
 
 def hook_pose_for(box_xy: np.ndarray, facing: np.ndarray, box_half: float, shape: Compound, z: float, push: bool) -> Pose:

@@ -1,9 +1,13 @@
 """A scene as a dynamic PyBullet world: gravity, masses, friction, joint motors, grasping by contact.
 
 The bodies are built by :class:`tamp.sim.world.PyBulletWorld`'s shape code; here movable
-bodies get a mass (:func:`mass_of`) and every body a friction. The Panda has a fixed base;
-its arm joints and fingers are driven by PyBullet's POSITION_CONTROL motors with the URDF's
-effort and velocity limits, so a commanded target is tracked, not teleported to.
+bodies (``Body.movable``: boxes, the hook) get a mass (:func:`mass_of`) and every body a
+friction (:func:`friction_of`; movable ones with friction anchors, without which a pushed
+box creeps sideways along the pusher); fixed ones (table, rack) stay static. The Panda has
+a fixed base; its arm joints and fingers are driven by PyBullet's POSITION_CONTROL motors
+with the URDF's effort and velocity limits, so a commanded target is tracked, not
+teleported to. Nothing but contact moves a body, except :meth:`PhysicsWorld.set_body_pose`
+(a fault's teleport) and the held object's constraint.
 
 Grasping is physical up to the last moment: the (coupled) fingers close with a limited
 force until both touch the object (PyBullet contact points), and only then is the object
@@ -17,8 +21,9 @@ slip over a transfer), and the object counts as dropped once a finger loses it.
 Slip. At attachment the object's pose in the tcp frame is recorded; :meth:`PhysicsWorld.slip`
 is the distance (m) of its origin from there, now. A policy reports the largest slip over
 the segments the object is held in (``SkillRun.details["slip_max"]``), and the offset of the
-grasp the fingers made from the planned one (``details["grasp_error"]``: closing fingers
-push a box sideways until the second finger touches).
+grasp the fingers made from the planned one (``details["grasp_error"]``). Measured on
+TableEnv (tests/execute): slip under 0.5 mm over every transfer, push or pull, grasps
+within 0.2 mm of the planned ones.
 
 The real-time factor (simulated over wall-clock seconds spent in :meth:`PhysicsWorld.step`)
 is :attr:`PhysicsWorld.real_time_factor`.
@@ -63,6 +68,13 @@ def mass_of(body: Body) -> float:
     if not body.movable:
         return 0.0
     return TOOL_MASS if isinstance(body.shape, Compound) else OBJECT_MASS
+
+
+def friction_of(body: Body) -> float:
+    """A body's lateral friction coefficient (see the constants)."""
+    if not body.movable:
+        return FIXED_FRICTION
+    return TOOL_FRICTION if isinstance(body.shape, Compound) else OBJECT_FRICTION
 
 
 def _volume(shape) -> float:
@@ -154,7 +166,7 @@ class PhysicsWorld:
         self.hand = self.sim.links[TCP_LINK]
         for name, body_id in self.bodies.items():
             body = scene.body(name)
-            friction = (TOOL_FRICTION if isinstance(body.shape, Compound) else OBJECT_FRICTION) if body.movable else FIXED_FRICTION
+            friction = friction_of(body)
             for link in range(-1, p.getNumJoints(body_id, **kw)):
                 # Friction anchors: without them a box pushed on a face creeps sideways along the pusher.
                 p.changeDynamics(body_id, link, lateralFriction=friction, spinningFriction=SPINNING_FRICTION,
