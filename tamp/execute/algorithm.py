@@ -48,6 +48,7 @@ from tamp.execute.result import (
     ExecutionResult,
     ExecutionStatus,
     Faulted,
+    KeyFrame,
     MotionFailed,
     Observed,
     Planned,
@@ -126,6 +127,7 @@ class _Run:
     backups: int = 0
     logged_faults: int = 0
     skill_time: float = 0.0
+    key_frames: list[KeyFrame] = field(default_factory=list)
 
     def __post_init__(self) -> None:
         self.logic = Logic(self.problem)
@@ -134,13 +136,15 @@ class _Run:
     def now(self) -> float:
         return round(float(self.world.time), 4)
 
-    def observe(self) -> bool:
-        """Observe(): read the scene, classify it, log it; whether the goal holds."""
+    def observe(self, caption: str | None = None) -> bool:
+        """Observe(): read the scene, classify it, log it (a key frame with ``caption``); whether the goal holds."""
         wait_for_rest(self.world)
         self.scene = settle(upright(self.world.observe()))
         self.state = classify(self.problem, self.scene)
         holds = self.logic.goal_holds(self.state)
         self.trace.append(Observed(self.now, [_show(a) for a in sorted(self.state)], holds))
+        if caption is not None:
+            self.key_frames.append(KeyFrame(caption, self.now, self.scene, self.world.fingers()))
         return holds
 
     def log_faults(self) -> None:
@@ -201,7 +205,7 @@ class _Run:
             self.log_faults()
             if seen:
                 runs[i] -= 1  # the world changed in view before the skill started: observe, decide again
-                if self.observe():
+                if self.observe(f"before {step}: {self.faults.records[-1].kind}"):
                     return ExecutionStatus.SUCCESS, ""
                 continue
             clock = time.perf_counter()
@@ -211,7 +215,7 @@ class _Run:
             self.log_faults()
             self.trajectory.extend(run.trajectory)  # (simulated time, q): the world's clock
             at = len(self.trace)  # the skill's event goes before the observation that judged it
-            holds = self.observe()
+            holds = self.observe(f"{self.skills}: {step}" + ("" if run.ok else f" ({run.termination})"))
             missed = self.logic.unmet_effects(step, before, self.state)
             self.trace.insert(at, SkillExecuted(started, i, str(step), run.ok, str(run.termination), run.reason,
                                             round(self.now - started, 4), not missed, missed,
@@ -260,14 +264,16 @@ def execute(
         motions = MotionPlanner(problem.initial_scene, seed)
         run = _Run(problem, planner, seed, world, Faults(spec, seed), motions, deadline, max_retrials,
                    dict(planner_options or {}), plan_time_limit)  # fmt: skip
+        caption = "start"
         while True:
-            if run.observe():
+            if run.observe(caption):
                 status, reason = ExecutionStatus.SUCCESS, ""
                 break
             if attempt > max_replans or deadline.expired():
                 if deadline.expired():
                     status, reason = ExecutionStatus.TIME_LIMIT, f"{deadline.describe()} reached; last: {reason}"
                 break
+            caption = None
             if attempt > 0:
                 run.trace.append(Replanned(run.now, attempt, reason))
             steps = run.make_plan(attempt)
@@ -303,4 +309,5 @@ def execute(
         trajectory=run.trajectory,
         joint_names=list(motions.ctx.robot.arm_joints),
         trace=run.trace,
+        key_frames=run.key_frames,
     )

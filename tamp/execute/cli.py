@@ -1,5 +1,5 @@
 """``tamp execute DOMAIN PROBLEM [--planner P] [--seed S] [--faults SPEC] [--max-replans N]
-[--max-retrials M] [--time-limit S] [--json OUT]``.
+[--max-retrials M] [--time-limit S] [--json OUT] [--render OUT.gif|OUT.png]``.
 
 Runs the task closed-loop in PyBullet physics (Algorithm 1: observe, back up, retry,
 replan) and prints one summary line on stderr. Exit 0 when the goal holds in the simulated
@@ -30,6 +30,7 @@ def register(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--max-retrials", type=int, metavar="M", help="runs of a step after its first (default 2)")
     p.add_argument("--time-limit", type=float, metavar="S", help="wall s for the whole run (default 300)")
     p.add_argument("--json", metavar="OUT", help="write the execution result as JSON")
+    p.add_argument("--render", metavar="OUT", help="draw the scene at the start and after every skill (.gif or .png)")
     p.set_defaults(func=command)
     return p
 
@@ -56,6 +57,8 @@ def command(args) -> int:
     problem = load_problem(Path(args.problem), domain, seed=args.seed)
     if problem.initial_scene is None:
         return _error(f"{args.problem}: the problem has no :scene to execute in")
+    if args.render and Path(args.render).suffix.lower() not in (".gif", ".png"):
+        return _error(f"cannot render to {args.render}: use a .gif or .png file name")
 
     from tamp.execute.algorithm import execute
     from tamp.progress import shown
@@ -65,6 +68,8 @@ def command(args) -> int:
         result = execute(problem, args.planner, seed=args.seed, faults=spec, **{k: v for k, v in limits.items() if v is not None})
     if args.json:
         Path(args.json).write_text(json.dumps(result.to_dict(), indent=1) + "\n")
+    if args.render:
+        print(f"; rendered {render(result, args.render)}", file=sys.stderr)
     if not result.success:
         print(f"tamp: goal not reached: {result.status}: {result.reason}", file=sys.stderr)
         print(result.summary(), file=sys.stderr)
@@ -72,3 +77,37 @@ def command(args) -> int:
     sys.stdout.write("".join(f"{e.step}\n" for e in result.trace if e.event == "skill"))  # what the robot did
     print(result.summary(), file=sys.stderr)
     return EXIT_OK
+
+
+def render(result, out: str) -> Path:
+    """Key frames of an execution (the observed scene at the start and after every skill),
+    captioned, as a GIF or a PNG grid; PyBullet's offscreen renderer, as ``tamp plan --render``."""
+    import numpy as np
+    from PIL import Image
+
+    from tamp.sim.render import CAPTION, HEIGHT, WIDTH, _caption, fit_camera, snapshot, world_bounds
+    from tamp.sim.world import PyBulletWorld
+
+    first = result.key_frames[0].scene
+    base = np.asarray(first.robot.base.position, dtype=float)
+    images = []
+    with PyBulletWorld(first) as world:
+        lo, hi = world_bounds(world, base)
+        for frame in result.key_frames:
+            world.set_scene(frame.scene)
+            f_lo, f_hi = world_bounds(world, base)
+            lo, hi = np.minimum(lo, f_lo), np.maximum(hi, f_hi)
+        camera = fit_camera(lo, hi)
+        for frame in result.key_frames:
+            world.set_scene(frame.scene)
+            images.append(_caption(snapshot(world, camera), f"{frame.caption}  (t = {frame.sim_time:.1f} s)"))
+    path = Path(out)
+    if path.suffix.lower() == ".gif":
+        images[0].save(path, save_all=True, append_images=images[1:], duration=700, loop=0)
+        return path
+    columns = min(4, len(images))
+    sheet = Image.new("RGB", (columns * WIDTH, -(-len(images) // columns) * (HEIGHT + CAPTION)), "white")
+    for i, image in enumerate(images):
+        sheet.paste(image, ((i % columns) * WIDTH, (i // columns) * (HEIGHT + CAPTION)))
+    sheet.save(path)
+    return path

@@ -134,6 +134,21 @@ class SkillExecuted(Event):
 
 
 @dataclass
+class KeyFrame:
+    """The scene as observed at the start and after every skill (for ``--render`` and the JSON)."""
+
+    caption: str
+    sim_time: float
+    scene: Any  # tamp.geometry.scene.Scene
+    fingers: list[float]
+
+    def to_dict(self) -> dict[str, Any]:
+        from tamp.verify.replay import scene_data  # the plan JSON's scene format
+
+        return {"caption": self.caption, "sim_time": round(self.sim_time, 4), "scene": scene_data(self.scene, self.fingers)}
+
+
+@dataclass
 class ExecutionResult:
     """The outcome of :func:`tamp.execute`."""
 
@@ -156,6 +171,7 @@ class ExecutionResult:
     trajectory: list[tuple[float, list[float]]] = field(default_factory=list)  # (sim time, arm q) per control tick
     joint_names: list[str] = field(default_factory=list)
     trace: list[Event] = field(default_factory=list)
+    key_frames: list[KeyFrame] = field(default_factory=list)
 
     @property
     def success(self) -> bool:
@@ -220,4 +236,5 @@ class ExecutionResult:
             "joint_names": self.joint_names,
             "trajectory": [[round(t, 5), [round(v, 5) for v in q]] for t, q in self.trajectory],
             "trace": [e.to_dict() for e in self.trace],
+            "key_frames": [k.to_dict() for k in self.key_frames],
         }

@@ -155,9 +155,9 @@ def test_replanning_changes_the_plan():
 
 
 def test_tamp_execute_cli_json(tmp_path, capsys):
-    out = tmp_path / "run.json"
+    out, picture = tmp_path / "run.json", tmp_path / "run.png"
     code = main(["execute", str(BLOCKS / "domain.pddl"), str(BLOCKS / "problems" / "tower3.pddl"), "--seed", "0",
-                 "--faults", "drop=1,limit=1", "--json", str(out)])  # fmt: skip
+                 "--faults", "drop=1,limit=1", "--json", str(out), "--render", str(picture)])  # fmt: skip
     captured = capsys.readouterr()
     assert code == 0, captured.err
     summary = captured.err.strip().splitlines()[-1]
@@ -171,6 +171,9 @@ def test_tamp_execute_cli_json(tmp_path, capsys):
     assert fault["kind"] == "drop" and fault["recovered"] is True and fault["step"] == 1 and fault["sim_time"] > 0
     assert {"observe", "plan", "skill", "fault", "backup", "retry"} <= {e["event"] for e in data["trace"]}
     assert data["trajectory"] and len(data["trajectory"][0][1]) == len(data["joint_names"]) == 7
+    captions = [k["caption"] for k in data["key_frames"]]
+    assert captions[0] == "start" and captions[2] == "2: (stack green blue) (failed)" and len(captions) == 7
+    assert picture.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
 def test_tamp_execute_cli_goal_not_reached_exits_1(capsys):
@@ -188,6 +191,7 @@ def test_tamp_execute_cli_goal_not_reached_exits_1(capsys):
         (["--faults", "slip=2"], "bad fault spec item 'slip=2'"),
         (["--max-replans", "-1"], "--max-replans must be >= 0"),
         (["--planner", "nosuch"], "unknown planner 'nosuch'"),
+        (["--render", "out.bmp"], "use a .gif or .png"),
     ],
 )
 def test_tamp_execute_cli_bad_input_is_one_line_exit_2(args, named):
