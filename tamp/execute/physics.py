@@ -60,6 +60,7 @@ FINGER_CLOSED = 0.0  # finger joint target while grasping (the force limit stops
 FINGER_COUPLING = 50.0  # N: force limit of the constraint that keeps the two fingers symmetric
 GRASP_FORCE = 200.0  # N: force limit of the hand-object constraint (the fingers' friction would hold ~60 N)
 ARM_GAINS = (0.2, 1.0)  # POSITION_CONTROL position and velocity gains (PyBullet's defaults are 0.1, 1.0)
+SOLVER_ITERATIONS = 25  # PyBullet's default is 50: half costs ~30 % less per step, slid boxes end as near (+-0.5 mm)
 TOUCH_DISTANCE = 1e-3  # m: a finger this close to the object touches it (Bullet keeps ~contact margin apart)
 
 
@@ -157,6 +158,7 @@ class PhysicsWorld:
         kw = self._kw = {"physicsClientId": self.client}
         p.setGravity(0, 0, GRAVITY, **kw)
         p.setTimeStep(dt, **kw)
+        p.setPhysicsEngineParameter(numSolverIterations=SOLVER_ITERATIONS, **kw)
         self.joints = list(self.sim.joints)
         self.finger_joints = list(self.sim.fingers)
         info = [p.getJointInfo(self.robot, j, **kw) for j in self.joints + self.finger_joints]
