@@ -107,6 +107,20 @@ def test_max_retrials_is_a_failure():
     assert events(result, "replan") == []
 
 
+def test_an_llm_planner_replans_from_the_observed_state():
+    """llmp (the embedded model with the committed adapter) plans, and after the dropped box
+    exhausts its retrials, plans again from the scene as observed."""
+    problem = load(TABLEENV, "task1-all-on-rack")
+    result = execute(problem, "llmp", seed=0, faults="drop=1,limit=1", max_retrials=0)
+    assert result.success, f"{result.status}: {result.reason}"
+    plans = events(result, "plan")
+    assert [p.planner for p in plans] == ["llmp", "llmp"] and all(p.solved for p in plans)
+    assert "max retrials 0" in events(result, "replan")[0].reason
+    dropped = result.faults[0].body
+    assert result.plans[1][:2] == [f"(pick {dropped})", f"(place {dropped} rack)"]
+    assert goal_holds_in(result, problem)
+
+
 class KnockOff(FaultKind):
     """Test fault: before a stack onto a block that sits on another, that block is put back
     where the scene started it, unseen (the robot stacks onto it on the table)."""
