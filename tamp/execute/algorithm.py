@@ -37,6 +37,7 @@ from __future__ import annotations
 import time
 from collections import Counter
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 from tamp.deadline import Deadline
 from tamp.execute.faults import Faults, FaultSpec
@@ -60,6 +61,10 @@ from tamp.model import Problem
 from tamp.plan import Step
 from tamp.planning import PLANNERS, plan
 from tamp.validate import Evaluator
+
+if TYPE_CHECKING:  # physics imports pybullet
+    from tamp.execute.physics import PhysicsWorld
+    from tamp.geometry.scene import Scene
 
 MAX_REPLANS = 3
 MAX_RETRIALS = 2
@@ -109,7 +114,7 @@ class _Run:
     problem: Problem
     planner: str
     seed: int
-    world: object  # PhysicsWorld
+    world: "PhysicsWorld"
     faults: Faults
     motions: MotionPlanner
     deadline: Deadline
@@ -117,7 +122,7 @@ class _Run:
     planner_options: dict
     plan_time_limit: float | None = PLAN_TIME_LIMIT
     logic: Logic = field(init=False)
-    scene: object = None  # the last observed Scene
+    scene: "Scene | None" = None  # the last observation
     state: State = frozenset()
     trace: list[Event] = field(default_factory=list)
     plans: list[list[str]] = field(default_factory=list)
@@ -280,7 +285,8 @@ def execute(
             attempt += 1
             if steps is None:
                 last = run.trace[-1]
-                status, reason = ExecutionStatus.NO_PLAN, f"no plan from the observed state: {last.reason}"
+                status = ExecutionStatus.TIME_LIMIT if deadline.expired() else ExecutionStatus.NO_PLAN
+                reason = f"no plan from the observed state: {last.reason}"
                 break  # nothing has moved since: planning again from the same state would find the same nothing
             status, reason = run.execute_plan(steps)
             if status in (ExecutionStatus.SUCCESS, ExecutionStatus.TIME_LIMIT):
