@@ -13,9 +13,10 @@ import numpy as np
 import pytest
 
 from predicates.reach import inworkspace
+from tamp.execute.control import JointTrajectory
 from tamp.execute.interfaces import Hooks, Termination
 from tamp.execute.physics import PhysicsWorld
-from tamp.execute.policies import SKILL_NAMES, PlannedMotion, SegmentTermination, policy_for, termination_for
+from tamp.execute.policies import SKILL_NAMES, SPEED, PlannedMotion, SegmentTermination, policy_for, termination_for
 from tamp.geometry.initial_state import initial_atoms
 from tamp.geometry.transforms import Pose
 from tamp.verify.replay import scene_from_data
@@ -194,3 +195,46 @@ def test_a_block_tower_is_stacked(blocks):
         execution = run_steps(world, planned)
         assert execution.ok, [r.reason for r in execution.runs]
         assert {"(on red green)", "(on green blue)", "(handempty)"} <= atoms(planned.problem, world)
+
+
+class Recording(Hooks):
+    """Counts what the policy tells its hooks."""
+
+    def __init__(self) -> None:
+        self.started: list[str] = []
+        self.ticks: dict[str, int] = {}
+        self.targets = 0
+
+    def segment_started(self, world, step, segment, index) -> None:
+        self.started.append(segment["kind"])
+
+    def tick(self, world, step, segment, elapsed) -> None:
+        self.ticks[segment["kind"]] = self.ticks.get(segment["kind"], 0) + 1
+
+    def arm_target(self, q):
+        self.targets += 1
+        return q
+
+
+def test_the_policy_calls_its_hooks_for_every_segment_and_target(tableenv):
+    planned = tableenv("task1-all-on-rack")
+    step, record = planned.plan.steps[0], planned.plan.geometry["steps"][0]
+    hooks = Recording()
+    with PhysicsWorld(planned.problem.initial_scene) as world:
+        run = policy_for("pick").execute(world, step, record, termination_for("pick"), hooks)
+    assert run.ok, run.reason
+    assert hooks.started == [s["kind"] for s in record["segments"]]  # plan segments only
+    assert set(hooks.ticks) == {"transit", "approach", "grasp", "retreat"}  # the grasp phase ticks too
+    assert hooks.targets == sum(hooks.ticks.values()) == len(run.trajectory)  # every tick commands a target
+
+
+def test_a_segment_that_never_ends_times_out(tableenv):
+    planned = tableenv("task1-all-on-rack")
+    step, record = planned.plan.steps[0], planned.plan.geometry["steps"][0]
+    with PhysicsWorld(planned.problem.initial_scene) as world:
+        run = policy_for("pick").execute(world, step, record, SegmentTermination(tolerance=0.0), Hooks())
+        vmax = [world.velocity[j] for j in world.joints]
+    allotted = JointTrajectory.fit(record["segments"][0]["waypoints"], vmax, SPEED["transit"]).duration
+    assert not run.ok and run.termination == Termination.TIMEOUT
+    assert "transit did not end" in run.reason
+    assert run.sim_time > 3 * allotted  # the default f_T waits 3x the segment's allotted time
