@@ -238,3 +238,18 @@ def test_a_segment_that_never_ends_times_out(tableenv):
     assert not run.ok and run.termination == Termination.TIMEOUT
     assert "transit did not end" in run.reason
     assert run.sim_time > 3 * allotted  # the default f_T waits 3x the segment's allotted time
+
+
+def test_the_time_parametrisation_keeps_within_the_velocity_limits():
+    rng = np.random.default_rng(0)
+    path = np.cumsum(rng.normal(0, 0.05, (30, 7)), axis=0)
+    vmax = np.array([2.175] * 4 + [2.61] * 3)
+    traj = JointTrajectory.fit(path, vmax, 0.3)
+    times = np.linspace(0, traj.duration, 2000)
+    qs = np.array([traj.at(t)[0] for t in times])
+    qds = np.array([traj.at(t)[1] for t in times])
+    assert np.allclose(qs[0], path[0]) and np.allclose(qs[-1], path[-1])
+    assert np.all(np.abs(qds) <= 0.3 * vmax + 1e-9)
+    assert np.allclose(qds[0], 0) and np.allclose(qds[-1], 0)  # from rest to rest
+    finite = np.diff(qs, axis=0) / np.diff(times)[:, None]
+    assert np.all(np.abs(finite) <= 0.3 * vmax * 1.01)
