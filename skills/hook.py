@@ -88,7 +88,8 @@ def _flush(body: Body, delta: np.ndarray) -> bool:
     return flush_normal(body, delta / np.linalg.norm(delta)) is not None
 
 
-def hook_pose_for(box_xy: np.ndarray, facing: np.ndarray, box_half: float, shape: Compound, z: float, push: bool) -> Pose:
+def hook_pose_for(box_xy: np.ndarray, facing: np.ndarray, box_half: float, shape: Compound, z: float,
+                  push: bool) -> Pose:  # fmt: skip
     """The hook pose with its head :data:`GAP` behind the box, its face's normal ``facing``.
 
     Pulling: the handle points against ``facing`` (the head is behind the box, on its far

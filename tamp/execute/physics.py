@@ -378,6 +378,7 @@ class PhysicsWorld:
     # -- observation ----------------------------------------------------------
     def observe(self) -> Scene:
         """The scene as simulated: movable bodies' poses, the arm's q, the held object with its grasp."""
-        bodies = {name: body.moved(self.pose(name)) if body.movable else body for name, body in self.scene.bodies.items()}
+        bodies = {name: body.moved(self.pose(name)) if body.movable else body
+                  for name, body in self.scene.bodies.items()}  # fmt: skip
         held = None if self._attached is None else Grasp(self._attached.body, self.hand_to_object(self._attached.body))
         return Scene(replace(self.scene.robot, q=tuple(self.q())), bodies, held)

@@ -93,14 +93,16 @@ class SegmentTermination(TerminationCondition):
             if obj is not None and world.held != obj:
                 return self._end(Termination.FAILED, f"{obj} fell out of the hand during the {kind}")
             if obj is not None and world.slip() > self.fall:
-                return self._end(Termination.FAILED, f"{obj} slid {world.slip():.3f} m out of the grasp during the {kind}")
+                slid = f"{obj} slid {world.slip():.3f} m out of the grasp during the {kind}"
+                return self._end(Termination.FAILED, slid)
             if tick.elapsed >= tick.allotted:
                 error = np.abs(np.subtract(world.q(), tick.segment["waypoints"][-1]))
                 if error.max() <= self.tolerance:  # the reference is at rest there: no speed test (noise jitters it)
                     return self._end(Termination.REACHED)
         if tick.elapsed > self.timeout_factor * tick.allotted + self.slack:
             what = f"the {kind}" + (f" of {obj}" if obj and kind in ("grasp", "release") else "")
-            return self._end(Termination.TIMEOUT, f"{what} did not end within {tick.elapsed:.2f} s (allotted {tick.allotted:.2f} s)")
+            late = f"{what} did not end within {tick.elapsed:.2f} s (allotted {tick.allotted:.2f} s)"
+            return self._end(Termination.TIMEOUT, late)
         return Termination.RUNNING
 
 

@@ -91,8 +91,8 @@ def test_push_moves_the_box_under_the_rack_by_contact(tableenv):
         push = execution.runs[index]
         error = float(np.linalg.norm(np.asarray(world.pose("cyan").position[:2]) - planned_pose(record)))
         report("task2 with the push", world, wall, execution.runs)
-        print(f"  push moved cyan {push.details['pushed_displacement']:.3f} m, {error * 1e3:.1f} mm from the planned pose; "
-              f"hook on box for {push.details['contact_ticks']} ticks")  # fmt: skip
+        moved, ticks = push.details["pushed_displacement"], push.details["contact_ticks"]
+        print(f"  push moved cyan {moved:.3f} m, {error * 1e3:.1f} mm off the plan; hook on box for {ticks} ticks")
         assert push.details["contact_ticks"] > 0
         assert error < SLID_TOLERANCE
         assert "(under cyan rack)" in atoms(planned.problem, world)
@@ -109,7 +109,8 @@ def test_pull_brings_the_box_into_the_workspace_by_contact(tableenv):
         assert execution.ok, [r.reason for r in execution.runs]
         pull = execution.runs[index]
         error = float(np.linalg.norm(np.asarray(world.pose(box).position[:2]) - planned_pose(record)))
-        print(f"\ntask4 pull moved {box} {pull.details['pushed_displacement']:.3f} m, {error * 1e3:.1f} mm from the planned pose")
+        moved = pull.details["pushed_displacement"]
+        print(f"\ntask4 pull moved {box} {moved:.3f} m, {error * 1e3:.1f} mm from the planned pose")
         assert pull.details["contact_ticks"] > 0 and error < SLID_TOLERANCE
         assert inworkspace(world.observe(), box)
         # and the rest of the plan (put the hook down, pick the pulled box, put it on the rack)
