@@ -28,6 +28,9 @@ Where this differs from the letter of the seed, and why:
   did not produce;
 - a skill with no motion from the observed scene ends the plan (a replan searches other
   plans, with geometric backtracking, which retrying the same step cannot);
+- before a skill, a robot in collision where it stands (a box that slipped in the hand,
+  pressed onto its support) first lifts its tcp straight up (:meth:`_Run.retreat`): no
+  verified motion can start in collision;
 - a planner call that finds no plan ends the run: nothing has moved since, so the same
   call from the same state would find the same nothing.
 """
@@ -54,6 +57,7 @@ from tamp.execute.result import (
     Observed,
     Planned,
     Replanned,
+    Retreated,
     Retried,
     SkillExecuted,
 )
@@ -152,6 +156,29 @@ class _Run:
             self.key_frames.append(KeyFrame(caption, self.now, self.scene, self.world.fingers()))
         return holds
 
+    def retreat(self, index: int, step: Step) -> bool:
+        """Before a skill: when no motion can start where the robot is (it, or what it holds, is in collision:
+        a box that slipped in the hand pressed onto its support), lift the tcp straight up and
+        observe again. Not in the seed: its skills start from wherever the last one stopped,
+        a verified motion cannot start in collision. Whether it lifted."""
+        from tamp.execute.interfaces import Hooks
+        from tamp.execute.policies import policy_for, termination_for
+
+        contact = self.motions.start_collision(self.scene)
+        if contact is None:
+            return False
+        found = self.motions.back_off(self.scene, self.deadline)
+        if found is None:
+            self.trace.append(Retreated(self.now, index, str(step), contact, 0.0, False))
+            return False
+        record, height = found
+        started = self.now
+        run = policy_for(step.skill).execute(self.world, step, record, termination_for(step.skill), Hooks())
+        self.trajectory.extend(run.trajectory)
+        self.trace.append(Retreated(started, index, str(step), contact, height, run.ok))
+        self.observe(f"retreat {height * 100:.0f} cm before {step}")
+        return True
+
     def log_faults(self) -> None:
         """Trace the faults injected since the last call."""
         for record in self.faults.records[self.logged_faults:]:
@@ -176,6 +203,7 @@ class _Run:
         from tamp.execute.policies import policy_for, termination_for  # PyBullet only when executing
 
         runs: Counter[int] = Counter()  # times each plan step has run
+        retreats = 0
         i = 0
         while i < len(steps):
             if self.deadline.expired():
@@ -193,6 +221,9 @@ class _Run:
                 self.trace.append(BackedUp(self.now, i, str(steps[i]), j, str(steps[j]), unmet))
             i = j
             step = steps[i]
+            if retreats <= self.max_retrials and self.retreat(i, step):
+                retreats += 1  # bounded: a retreat that does not get free is not tried forever
+                continue
             runs[i] += 1
             if runs[i] > 1:
                 if runs[i] - 1 > self.max_retrials:

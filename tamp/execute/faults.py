@@ -2,7 +2,7 @@
 
 A :class:`FaultSpec` is parsed from ``displace=0.3,drop=0.2,slip=0.1,intruder=0.1,noise=0.005``:
 each rate is a probability per skill the fault can act on (``displace`` only before a
-pick, ``drop`` and ``slip`` only while something is held, ``intruder`` only before a
+pick, ``drop`` and ``slip`` only while an object is carried, ``intruder`` only before a
 place), ``noise`` the standard deviation (rad) of joint tracking noise on every commanded
 target, ``limit`` the most faults a run gets. Kinds are looked up by name in
 :data:`FAULT_KINDS`; :class:`Faults` is the :class:`~tamp.execute.interfaces.Hooks` object
@@ -30,7 +30,8 @@ if TYPE_CHECKING:
 
 DISPLACE_RANGE = (0.03, 0.06)  # m: "several centimetres", enough to miss a top-down grasp
 SLIP_RANGE = (0.01, 0.03)  # m the held object slides in the fingers
-HELD_DELAY = (0.05, 0.5)  # simulated s into the held part of a skill at which drop / slip act
+HELD_DELAY = (0.05, 0.5)  # simulated s into a skill's transfer at which drop / slip act
+TRANSFER = "transfer"  # the segment kind that carries the held object between supports
 CLEARANCE = 0.065  # m between a displaced box's centre and any other body's (5 cm boxes must not overlap)
 
 
@@ -171,17 +172,19 @@ class Intruder(FaultKind):
 
 
 class _WhileHeld(FaultKind):
-    """A fault that acts once, some simulated time into the skill's held segments."""
+    """A fault that acts once, some simulated time into carrying the held object: a transfer
+    segment, well above the table (right after a grasp, a slipped or dropped object would be
+    teleported into the support it was lifted from)."""
 
     def eligible(self, skill: SkillContext) -> bool:
-        return skill.scene.held is not None or skill.picked() is not None
+        return any(s["kind"] == TRANSFER and s.get("held") for s in skill.motion.record["segments"])
 
     def start(self, fx, world, skill):
         fx.delays[self.name] = fx.rng.uniform(*HELD_DELAY)
         return None
 
     def tick(self, fx, world, segment, elapsed):
-        if not segment.get("held") or world.held is None:
+        if segment["kind"] != TRANSFER or not segment.get("held") or world.held is None:
             return None
         if fx.held_time < fx.delays.get(self.name, math.inf):
             return None
@@ -196,9 +199,6 @@ class Drop(_WhileHeld):
     """The held object is released while it is carried."""
 
     name = "drop"
-
-    def eligible(self, skill: SkillContext) -> bool:
-        return skill.scene.held is not None  # mid-transfer: the skill starts with the object in hand
 
     def act(self, fx, world, body):
         world.release()
@@ -344,7 +344,7 @@ class Faults(Hooks):
         self._last_elapsed = 0.0
 
     def tick(self, world, step, segment, elapsed) -> None:
-        if segment.get("held"):
+        if segment["kind"] == TRANSFER and segment.get("held"):
             self.held_time += max(0.0, elapsed - self._last_elapsed)
         self._last_elapsed = elapsed
         for kind in list(self.armed):

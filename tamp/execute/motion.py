@@ -12,8 +12,11 @@ motion is what the later steps depend on, and they are verified again in their t
 
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass
+
+import numpy as np
 
 from tamp.deadline import Deadline
 from tamp.geometry.scene import Scene
@@ -23,6 +26,7 @@ from tamp.verify.replay import replay_data
 from tamp.verify.verifier import verify
 
 LOOKAHEAD = 2  # steps verified after the next one (a pick's grasp must suit the place, the pull after it)
+BACK_OFF = (0.03, 0.06, 0.10)  # m: tcp lifts tried, straight up, to get out of a collision
 
 
 @dataclass
@@ -57,3 +61,30 @@ class MotionPlanner:
             return SkillMotion(False, reason=f"no motion from the observed scene: {verification.message()}", seconds=seconds)
         record = replay_data(self.ctx, verification)["steps"][0]
         return SkillMotion(True, record, verification.steps[0].scene_after, seconds=seconds)
+
+    def start_collision(self, scene: Scene) -> str | None:
+        """What the robot (or the object it holds) is in collision with at the observed
+        configuration, or None: no motion can start there (a slipped box pressed on its support)."""
+        self.ctx.use(scene)
+        return self.ctx.explain(scene.robot.q)
+
+    def back_off(self, scene: Scene, deadline: Deadline) -> tuple[dict, float] | None:
+        """A motion record (one ``retreat`` segment, held object kept) lifting the tcp straight
+        up to the first height of :data:`BACK_OFF` with a collision-free configuration, and
+        that height; None when there is none. Joint-space interpolation: the start is in
+        collision, so the path out of it cannot be collision-checked from its first state."""
+        self.ctx.scene, self.ctx.deadline = scene, deadline.child(self.options.time_limit)
+        q0 = np.asarray(scene.robot.q, dtype=float)
+        start = self.ctx.robot.tcp(q0)
+        for height in BACK_OFF:
+            target = start.copy()
+            target[2, 3] += height
+            q = self.ctx.ik(scene, target, q0)
+            if q is None:
+                continue
+            n = max(2, math.ceil(float(np.abs(q - q0).max()) / self.options.resolution) + 1)
+            held = scene.held.body if scene.held is not None else None
+            segment = {"kind": "retreat", "held": held, "grasp": None, "pushed": None, "contact": None,
+                       "waypoints": np.linspace(q0, q, n).tolist()}  # fmt: skip
+            return {"segments": [segment], "scene": {"held": None if held is None else {"body": held}}}, height
+        return None

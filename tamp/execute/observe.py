@@ -15,7 +15,7 @@ import numpy as np
 
 from predicates.surfaces import bounds, centre_xy, horizontal_faces, over
 from tamp.geometry.initial_state import initial_atoms
-from tamp.geometry.scene import Box, Scene
+from tamp.geometry.scene import Box, Grasp, Scene
 from tamp.geometry.transforms import Pose
 from tamp.model import Atom, Problem
 
@@ -34,12 +34,13 @@ LIFT = 1e-4  # m
 def upright(scene: Scene) -> Scene:
     """``scene`` with every cube-like box's frame turned, by one of its symmetries, so its z
     axis is the one nearest world up: a box that tumbled onto its side occupies the same
-    space as one standing with z up, and the skills' grasps are top-down in the box frame.
-    (A box whose turned extents would differ keeps its frame: the collision world's shapes
-    are the scene's.)"""
+    space as one standing with z up, and the skills' grasps and placements are top-down in
+    the box frame. A held box's grasp turns with it (else a placement sampled with the box
+    upright would turn the hand sideways). A box whose turned extents would differ keeps its
+    frame: the collision world's shapes are the scene's."""
     for name in scene.movable():
         body = scene.body(name)
-        if not isinstance(body.shape, Box) or (scene.held is not None and scene.held.body == name):
+        if not isinstance(body.shape, Box):
             continue
         rotation = body.pose.matrix()[:3, :3]
         k = int(np.argmax(np.abs(rotation[2])))
@@ -47,13 +48,15 @@ def upright(scene: Scene) -> Scene:
             continue
         j = (k + 1) % 3
         z, x = np.sign(rotation[2, k]) * np.eye(3)[k], np.eye(3)[j]
-        turn = np.column_stack([x, np.cross(z, x), z])  # body axes of the new frame, in the old one
+        turn = np.eye(4)
+        turn[:3, :3] = np.column_stack([x, np.cross(z, x), z])  # the new frame's axes in the old one
         size = np.asarray(body.shape.size)
-        if not np.allclose(np.abs(turn.T) @ size, size):
+        if not np.allclose(np.abs(turn[:3, :3].T) @ size, size):
             continue
-        matrix = body.pose.matrix()
-        matrix[:3, :3] = rotation @ turn
-        scene = scene.with_pose(name, Pose.from_matrix(matrix))
+        scene = scene.with_pose(name, Pose.from_matrix(body.pose.matrix() @ turn))
+        if scene.held is not None and scene.held.body == name:
+            grasp = Grasp(name, Pose.from_matrix(scene.held.hand_to_object.matrix() @ turn))
+            scene = scene.grasping(grasp)
     return scene
 
 

@@ -104,6 +104,18 @@ class MotionFailed(Event):
 
 
 @dataclass
+class Retreated(Event):
+    """No motion could start where the robot is (``contact``): the tcp was lifted ``height`` m first."""
+
+    event: ClassVar[str] = "retreat"
+    index: int = 0
+    step: str = ""
+    contact: str = ""
+    height: float = 0.0
+    ok: bool = False
+
+
+@dataclass
 class Faulted(Event):
     """A fault was injected (its record is in :attr:`ExecutionResult.faults` too)."""
 

@@ -92,6 +92,10 @@ def test_each_fault_kind_is_recovered(family, task, kind):
         assert backup.to_step == f"(pick {dropped})" and backup.unmet == [f"(inhand {dropped})"]
         following = result.trace[result.trace.index(backup) + 1]
         assert following.event == "retry" and following.step == backup.to_step
+    if kind == "slip" and family is BLOCKS:  # the box sits lower in the hand: lowered onto blue, it hits it early
+        (retreat,) = events(result, "retreat")
+        assert retreat.ok and retreat.contact == f"held:{result.faults[0].body} in collision with blue"
+        assert events(result, "retry")[0].step == retreat.step == "(stack green blue)"
     if kind == "intruder":  # seen before the place: placed elsewhere, or the plan changes
         assert result.faults[0].body != skills[-1].step
         assert result.replans >= 1 or len(skills) <= result.plan_length
