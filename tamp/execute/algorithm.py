@@ -45,7 +45,7 @@ from typing import TYPE_CHECKING
 from tamp.deadline import Deadline
 from tamp.execute.faults import Faults, FaultSpec
 from tamp.execute.motion import MotionPlanner
-from tamp.execute.observe import State, classify, observed_problem, settle, upright, wait_for_rest
+from tamp.execute.observe import State, observe, observed_problem
 from tamp.execute.result import (
     BackedUp,
     Event,
@@ -147,9 +147,7 @@ class _Run:
 
     def observe(self, caption: str | None = None) -> bool:
         """Observe(): read the scene, classify it, log it (a key frame with ``caption``); whether the goal holds."""
-        wait_for_rest(self.world)
-        self.scene = settle(upright(self.world.observe()))
-        self.state = classify(self.problem, self.scene)
+        self.scene, self.state = observe(self.problem, self.world)
         holds = self.logic.goal_holds(self.state)
         self.trace.append(Observed(self.now, [_show(a) for a in sorted(self.state)], holds))
         if caption is not None:

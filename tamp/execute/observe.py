@@ -106,7 +106,8 @@ def classify(problem: Problem, scene: Scene) -> State:
 
 
 def observe(problem: Problem, world: "PhysicsWorld") -> tuple[Scene, State]:
-    """The simulated scene, once at rest, and the atoms true in it."""
+    """The simulated scene, once at rest, read as a perception would report it (boxes
+    upright in their frames, resting bodies on their supports), and the atoms true in it."""
     wait_for_rest(world)
     scene = settle(upright(world.observe()))
     return scene, classify(problem, scene)
