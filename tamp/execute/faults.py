@@ -78,7 +78,9 @@ class FaultKind:
     """One kind of fault; every method defaults to doing nothing."""
 
     name = ""
-    value = "rate"  # what the spec's number is: "rate" (probability per eligible skill) or "std"
+    # What the spec's number is: "rate", a probability per eligible skill; "std", the size of
+    # a fault that acts for the whole run from the first skill (started once, then target()).
+    value = "rate"
     seen = False  # a change at the skill's start the executor observes before acting (else it acts unaware)
 
     def eligible(self, skill: SkillContext) -> bool:
@@ -92,6 +94,10 @@ class FaultKind:
     def tick(self, fx: "Faults", world: "PhysicsWorld", segment: dict, elapsed: float) -> FaultRecord | None:
         """Act during a control tick of an armed skill; the record, if it acted (once per skill)."""
         return None
+
+    def target(self, fx: "Faults", q: np.ndarray, value: float) -> np.ndarray:
+        """A whole-run fault's change to the commanded joint target ``q`` (while it moves)."""
+        return q
 
 
 FAULT_KINDS: Registry[FaultKind] = Registry("fault kind")
@@ -226,6 +232,15 @@ class Noise(FaultKind):
     name = "noise"
     value = "std"
 
+    def eligible(self, skill: SkillContext) -> bool:
+        return True
+
+    def start(self, fx, world, skill):
+        return fx.record(self.name, None, f"std {fx.spec.values[self.name]:g} rad on every joint target")
+
+    def target(self, fx, q, value):
+        return q + fx.rng.normal(0.0, value, len(q))
+
 
 # ---------------------------------------------------------------------- the spec
 
@@ -298,8 +313,7 @@ class Faults(Hooks):
         self._skill: SkillContext | None = None
         self._world: "PhysicsWorld | None" = None
         self._last_elapsed = 0.0
-        self._noise = self.spec.values.get("noise", 0.0)
-        self._noise_recorded = False
+        self.running: list[FaultKind] = []  # whole-run kinds, started
         self._drawn: int | None = None  # the executed-skill index faults were last drawn for
         self._last_q: list[float] | None = None
 
@@ -327,17 +341,18 @@ class Faults(Hooks):
         self._drawn = index
         self.armed, self.delays = [], {}
         seen = False
-        for name, rate in self.spec.values.items():
+        for name, value in self.spec.values.items():
             kind = FAULT_KINDS.get(name)
-            if kind.value != "rate" or rate <= 0 or not kind.eligible(self._skill):
+            if value <= 0 or not self._room() or kind in self.running or not kind.eligible(self._skill):
                 continue
-            if self._room() and self.rng.random() < rate:
+            if kind.value != "rate":  # acts for the rest of the run
+                if self._add(kind.start(self, world, self._skill)):
+                    self.running.append(kind)
+            elif self.rng.random() < value:
                 if self._add(kind.start(self, world, self._skill)):
                     seen = seen or kind.seen
                 else:
                     self.armed.append(kind)  # it acts later, during a tick
-        if self._noise > 0 and not self._noise_recorded and self._room():
-            self._noise_recorded = self._add(self.record("noise", None, f"std {self._noise:g} rad on every joint target"))
         return seen
 
     def segment_started(self, world, step, segment, index) -> None:
@@ -353,9 +368,12 @@ class Faults(Hooks):
 
     def arm_target(self, q: list[float]) -> list[float]:
         moving, self._last_q = q != self._last_q, list(q)
-        if self._noise <= 0 or not self._noise_recorded or not moving:
+        if not moving or not self.running:
             return q
-        return [float(v) for v in np.asarray(q, dtype=float) + self.rng.normal(0.0, self._noise, len(q))]
+        target = np.asarray(q, dtype=float)
+        for kind in self.running:
+            target = kind.target(self, target, self.spec.values[kind.name])
+        return [float(v) for v in target]
 
     def finish(self, success: bool) -> list[FaultRecord]:
         """Mark every fault recovered when the run reached the goal (they all came before its end)."""
