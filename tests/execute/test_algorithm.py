@@ -10,6 +10,7 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -23,7 +24,8 @@ from tamp.geometry.transforms import Pose
 from tamp.validate import Evaluator
 from tamp.verify.replay import scene_from_data
 
-from .conftest import BLOCKS, ROOT, TABLEENV
+ROOT = Path(__file__).resolve().parents[2]
+BLOCKS, TABLEENV = ROOT / "domains" / "blocks", ROOT / "domains" / "tableenv"
 
 
 def load(family, task: str, seed: int = 0) -> tamp.Problem:

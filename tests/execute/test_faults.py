@@ -6,6 +6,8 @@ from tower3's scene, with the motion of its first skill verified from that scene
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -15,7 +17,7 @@ from tamp.execute.faults import FAULT_KINDS, Faults, FaultSpec
 from tamp.execute.motion import MotionPlanner
 from tamp.plan import Step
 
-from .conftest import BLOCKS
+BLOCKS = Path(__file__).resolve().parents[2] / "domains" / "blocks"
 
 
 def test_spec_parses_every_kind_and_a_limit():
