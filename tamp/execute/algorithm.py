@@ -305,7 +305,7 @@ def execute(
                 break
             if attempt > max_replans or deadline.expired():
                 if deadline.expired():
-                    status, reason = ExecutionStatus.TIME_LIMIT, f"{deadline.describe()} reached; last: {reason}"
+                    status, reason = ExecutionStatus.TIME_LIMIT, f"{deadline.describe()} reached" + (f"; last: {reason}" if reason else "")
                 break
             caption = None
             if attempt > 0:
