@@ -127,6 +127,12 @@ def test_an_llm_planner_replans_from_the_observed_state():
     assert goal_holds_in(result, problem)
 
 
+def test_the_time_limit_ends_the_run():
+    result = execute(load(BLOCKS, "tower3"), "bfs", seed=0, time_limit=0.01)
+    assert result.status is ExecutionStatus.TIME_LIMIT and result.reason == "time limit of 0.01 s reached"
+    assert result.skills_executed == 0 and result.final_scene["bodies"]
+
+
 class KnockOff(FaultKind):
     """Test fault: before a stack onto a block that sits on another, that block is put back
     where the scene started it, unseen (the robot stacks onto it on the table)."""
