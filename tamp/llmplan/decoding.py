@@ -10,6 +10,14 @@ The search is a small beam over partial sets (``beam`` hypotheses, each extended
 best options); finished sets are ranked by their total score and returned best first, so
 the caller gets several alternative goal sets, as Text2Motion's goal prediction does.
 
+The sets are then ordered by *expected success* (minimum-Bayes-risk choice): with the
+decoded sets as the hypotheses about the goal (posterior ``softmax(scores)``), reaching a
+set S also reaches every hypothesis contained in S, so S succeeds with probability
+``sum(p(H) for H <= S)``. A set therefore ranks above every decoded set it contains: a
+likely set that misses one atom of a less likely larger set comes after it, because
+planning to the larger set satisfies both readings (and when the larger set cannot be
+planned, the planners move on to the next).
+
 Option scores (``normalize``):
 
 - ``sum``: the option's summed token log-probability;
@@ -84,6 +92,21 @@ class GoalDecoding:
     sets: list[frozenset]
     scores: list[float]
     calls: int
+    values: list[float] = field(default_factory=list)  # expected success of each set (see the module doc)
+
+
+def by_expected_success(sets: list[frozenset], scores: list[float]) -> tuple[list[int], list[float]]:
+    """Indices of ``sets`` ordered by expected success (ties: by score), and each set's
+    expected success: the posterior mass ``softmax(scores)`` of the sets it contains."""
+    if not sets:
+        return [], []
+    top = max(scores)
+    weights = [math.exp(v - top) if math.isfinite(v) else 0.0 for v in scores]
+    total = sum(weights) or 1.0
+    p = [w / total for w in weights]
+    values = [sum(p[j] for j, h in enumerate(sets) if h <= s) for s in sets]
+    order = sorted(range(len(sets)), key=lambda i: (-round(values[i], 12), -scores[i]))
+    return order, values
 
 
 def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: list[GroundAtom], surface,
@@ -138,7 +161,8 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
     for h in sorted(finished, reverse=True):
         out.setdefault(frozenset(h.atoms), h.score)
     sets = list(out)[:top]
-    return GoalDecoding(sets, [out[s] for s in sets], calls)
+    order, values = by_expected_success(sets, [out[s] for s in sets])
+    return GoalDecoding([sets[i] for i in order], [out[sets[i]] for i in order], calls, [values[i] for i in order])
 
 
 def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, max_atoms: int = 6) -> GoalDecoding:

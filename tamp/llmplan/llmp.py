@@ -3,7 +3,8 @@ the project's breadth-first search with geometric verification plans to them.
 
 1. **Goal translation.** Goal sets are structured-decoded over the ground task's facts
    (:mod:`tamp.llmplan.decoding`): only well-formed atoms over known objects, in sets some
-   reachable state satisfies, best first.
+   reachable state satisfies, in order of expected success (:mod:`tamp.llmplan.decoding`:
+   a set ranks above the decoded sets it contains, since reaching it reaches them too).
 2. **Planning.** For each predicted set in order, BFS over skills to a state where the set
    holds, each candidate plan verified geometrically (:func:`tamp.verify.planner.plan_with_geometry`);
    a set that cannot be planned (unreachable, or no candidate verifies) passes to the next.
@@ -44,6 +45,7 @@ def llmp(
     decoded = predict_goal_sets(run, normalize=normalize, beam=beam, top=top_k)
     predicted = [sorted(run.vocab.atom_surface(a) for a in g) for g in decoded.sets]
     extra = {"predicted_goals": predicted, "goal_scores": [round(s, 3) for s in decoded.scores],
+             "goal_expected_success": [round(v, 3) for v in decoded.values],
              "normalize": normalize, "decoding": "structured"}  # fmt: skip
     why = "no goal set was decoded" + (f" ({run.llm.used.errors[-1]})" if run.llm.used.errors else "")
     for i, goal in enumerate(decoded.sets):

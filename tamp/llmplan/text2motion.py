@@ -3,7 +3,7 @@
 1. **Goal prediction.** Goal predicate sets are structured-decoded from the instruction,
    the objects and their relationships (:mod:`tamp.llmplan.decoding`): atom by atom over
    the ground task's facts, in sets some reachable state satisfies, so every predicted set
-   is well formed. The formal goal (``problem.goal``) is never read here; it is only used
+   is well formed; they are ranked by expected success (a set above the sets it contains). The formal goal (``problem.goal``) is never read here; it is only used
    at the very end, by ``tamp.validate``, to decide whether the returned plan is solved.
 2. **Search.** Each beam node proposes its top-k next skills. ``proposal="score"`` (the
    default) scores every symbolically applicable skill in one batched ``score`` call and
@@ -14,12 +14,14 @@
    from the initial scene; the verifier's prefix cache makes that an extension of the
    node's verified chain). Nodes are ranked by the accumulated log(S_llm x S_geo); the best
    ``beam`` survive. The successor scene is the verified scene after the step.
-3. **Termination.** The search ends at the best-scored node where one predicted goal set
-   holds in its scene, by the predicate classifiers (without a scene: in the symbolic
-   state). A predicted set contained in a better-ranked predicted set is dropped first:
-   reaching it would end the search before the better prediction holds. The returned plan is then
-   verified in full and checked against the formal goal, which decides ``solved`` and
-   never steers the search.
+3. **Termination.** The search ends at the best-scored node where the first predicted goal
+   set (by expected success) holds in its scene, by the predicate classifiers (without a
+   scene: in the symbolic state). A predicted set contained in a better-ranked one is
+   dropped first: reaching it would end the search before the better prediction holds.
+   When the search stops without reaching the first set (step or time limit, no feasible
+   proposal), it returns the node where the predicted sets that hold carry the most
+   posterior mass, if any holds somewhere. The returned plan is then verified in full and
+   checked against the formal goal, which decides ``solved`` and never steers the search.
 """
 
 from __future__ import annotations
@@ -40,12 +42,14 @@ from tamp.llmplan.parsing import DONE, Rejection
 from tamp.llmplan.state import Node
 
 
-def goal_holds(run: Run, node: Node, goals: list[frozenset]) -> frozenset | None:
+def held_mass(run: Run, node: Node, goals: list[frozenset], posterior: list[float]) -> float:
+    """The posterior mass of the predicted goal sets that hold at ``node`` (0 when none does)."""
     atoms = set(node.relations(run.problem, run.symbolic))
-    for g in goals:
-        if g <= atoms:
-            return g
-    return None
+    return sum(p for g, p in zip(goals, posterior) if g <= atoms)
+
+
+def first_holds(run: Run, node: Node, goals: list[frozenset]) -> bool:
+    return goals[0] <= set(node.relations(run.problem, run.symbolic))
 
 
 def _propose(run: Run, node: Node, top_k: int, proposal: str, normalize: str, temperature: float, goals_text):
@@ -133,8 +137,12 @@ def text2motion(
         for r in parsed.rejections:
             run.llm.reject(r, "given goals")
         goals, decoding = parsed.items, "given"
+        posterior = [1.0 / max(1, len(goals))] * len(goals)
     else:
-        goals, decoding = undominated(predict_goal_sets(run, normalize=normalize, beam=goal_beam, top=top_k).sets), "structured"
+        decoded = predict_goal_sets(run, normalize=normalize, beam=goal_beam, top=top_k)
+        mass = dict(zip(decoded.sets, softmax(decoded.scores)))
+        goals, decoding = undominated(decoded.sets), "structured"
+        posterior = [mass[g] for g in goals]
     extra = {"goal_decoding": decoding, "normalize": normalize,
              "predicted_goals": [sorted(run.vocab.atom_surface(a) for a in g) for g in goals],
              "proposal": proposal, "top_k": top_k, "beam": beam,
@@ -142,9 +150,10 @@ def text2motion(
     if not goals:
         return run.finish([], "no valid goal predicate set was predicted", extra)
     root = run.root()
-    if goal_holds(run, root, goals) is not None:
+    if first_holds(run, root, goals):
         return run.finish([], "", extra)
     frontier = [root]
+    fallback, fallback_mass = root, held_mass(run, root, goals, posterior)  # the best node if goals[0] is never reached
     why = f"step limit of {max_steps} reached"
     for depth in range(max_steps):
         if run.out_of_time():
@@ -174,9 +183,15 @@ def text2motion(
             why = f"no feasible proposal at step {depth + 1}"
             break
         children.sort(key=lambda n: -n.score)
-        for child in children:  # the best-scored child where a predicted goal set holds ends the search
-            if goal_holds(run, child, goals) is not None:
+        for child in children:  # the best-scored child where the first predicted goal set holds ends the search
+            if first_holds(run, child, goals):
                 return run.finish(child.steps, "", extra)
+            mass = held_mass(run, child, goals, posterior)
+            if mass > fallback_mass:
+                fallback, fallback_mass = child, mass
         frontier = children[:beam]
+    if fallback_mass > 0:
+        extra["ended_at"] = "most posterior mass"
+        return run.finish(fallback.steps, why, extra)
     best = frontier[0] if frontier else root
     return run.finish(best.steps, why, extra)

@@ -128,3 +128,20 @@ def test_options_end_on_token_boundaries_of_the_whole_answer(model):
     first = option_values(account, prompt, ["['on(blue, rack)',"], "sum")[0]
     second = option_values(account, prompt + "['on(blue, rack)',", [" 'on(red, rack)']]"], "sum")[0]
     assert first + second == pytest.approx(whole, abs=1e-3)
+
+
+def test_expected_success_ranks_a_set_above_the_sets_it_contains():
+    from tamp.llmplan.decoding import by_expected_success, undominated
+
+    a, b, c = frozenset({"x"}), frozenset({"x", "y"}), frozenset({"z"})
+    scores = [math.log(0.8), math.log(0.1), math.log(0.1)]  # a likely, b = a + y, c unrelated
+    order, values = by_expected_success([a, b, c], scores)
+    assert order == [1, 0, 2]  # b reaches a too: 0.9 > 0.8 > 0.1
+    assert values == pytest.approx([0.8, 0.9, 0.1])
+    ranked = [[a, b, c][i] for i in order]
+    assert undominated(ranked) == [b, c]  # a, inside the better-ranked b, no longer ends a search early
+    # unrelated sets keep the score order; an infinite score has no mass
+    order, values = by_expected_success([c, a], [math.log(0.3), math.log(0.7)])
+    assert order == [1, 0]
+    assert by_expected_success([a, c], [0.0, -math.inf]) == ([0, 1], [1.0, 0.0])
+    assert by_expected_success([], []) == ([], [])
