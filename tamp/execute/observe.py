@@ -61,25 +61,31 @@ def upright(scene: Scene) -> Scene:
 
 
 def settle(scene: Scene) -> Scene:
-    """``scene`` with every resting body (not held) moved up onto the face it sinks into,
-    bottom-up, so a tower's blocks follow the block below them."""
+    """``scene`` with every resting body (not held) moved up onto the face it sinks into.
+    Bottom-up, and decided on the scene as read: a block rises by its own sinking plus what
+    its support rose, so a tower's blocks follow the one below (deciding on the lifted scene
+    would add every lower block's lift to the sinking of those above)."""
     held = scene.held.body if scene.held is not None else None
     resting = sorted((n for n in scene.movable() if n != held), key=lambda n: bounds(scene.body(n))[0][2])
+    lifts: dict[str, float] = {}
     for name in resting:
         body = scene.body(name)
         lo, _ = bounds(body)
         centre = centre_xy(body)
-        support = None
+        lift = None
         for other, item in scene.bodies.items():
             if other in (name, held):
                 continue
             heights, triangles = horizontal_faces(item, up=True)
             near = (np.abs(lo[2] - heights) <= SNAP) & over(triangles, centre)
             if np.any(near):
-                support = max(float(heights[near].max()), support if support is not None else -np.inf)
-        if support is not None and lo[2] < support + LIFT:
-            x, y, z = body.pose.position
-            scene = scene.with_pose(name, Pose((x, y, z + support + LIFT - float(lo[2])), body.pose.quat))
+                rise = lifts.get(other, 0.0) + max(0.0, float(heights[near].max()) + LIFT - float(lo[2]))
+                lift = rise if lift is None else max(lift, rise)
+        if lift:
+            lifts[name] = lift
+    for name, lift in lifts.items():
+        x, y, z = scene.body(name).pose.position
+        scene = scene.with_pose(name, Pose((x, y, z + lift), scene.body(name).pose.quat))
     return scene
 
 
