@@ -28,9 +28,10 @@ Where this differs from the letter of the seed, and why:
   did not produce;
 - a skill with no motion from the observed scene ends the plan (a replan searches other
   plans, with geometric backtracking, which retrying the same step cannot);
-- before a skill, a robot in collision where it stands (a box that slipped in the hand,
-  pressed onto its support) first lifts its tcp straight up (:meth:`_Run.retreat`): no
-  verified motion can start in collision;
+- after a skill and before the next, a robot in collision where it stands (a box that
+  slipped in the hand pressed onto its support, a finger that came down on a displaced
+  box) first lifts its tcp straight up (:meth:`_Run.retreat`) and observes again: no
+  verified motion can start in collision, and a pressed box is not where it rests;
 - a planner call that finds no plan ends the run: nothing has moved since, so the same
   call from the same state would find the same nothing.
 """
@@ -221,7 +222,7 @@ class _Run:
             step = steps[i]
             if retreats <= self.max_retrials and self.retreat(i, step):
                 retreats += 1  # bounded: a retreat that does not get free is not tried forever
-                continue
+                continue  # decide again on what the scene is once the robot is free
             runs[i] += 1
             if runs[i] > 1:
                 if runs[i] - 1 > self.max_retrials:
@@ -245,14 +246,18 @@ class _Run:
             clock = time.perf_counter()
             run = policy_for(step.skill).execute(self.world, step, motion.record, termination_for(step.skill), self.faults)
             self.skill_time += time.perf_counter() - clock
+            duration = round(self.now - started, 4)
             self.skills += 1
             self.log_faults()
             self.trajectory.extend(run.trajectory)  # (simulated time, q): the world's clock
             at = len(self.trace)  # the skill's event goes before the observation that judged it
             holds = self.observe(f"{self.skills}: {step}" + ("" if run.ok else f" ({run.termination})"))
+            if retreats <= self.max_retrials and self.retreat(i, step):
+                retreats += 1  # a skill that ended pressing on something: judge it once free
+                holds = self.logic.goal_holds(self.state)
             missed = self.logic.unmet_effects(step, before, self.state)
             self.trace.insert(at, SkillExecuted(started, i, str(step), run.ok, str(run.termination), run.reason,
-                                            round(self.now - started, 4), not missed, missed,
+                                            duration, not missed, missed,
                                             round(motion.seconds, 4)))  # fmt: skip
             if holds:
                 return ExecutionStatus.SUCCESS, ""

@@ -120,7 +120,8 @@ class Displace(FaultKind):
     name = "displace"
 
     def eligible(self, skill: SkillContext) -> bool:
-        return skill.picked() is not None
+        picked = skill.picked()
+        return picked is not None and _box_height(skill.scene, picked) is not None  # a box, not the hook
 
     def start(self, fx, world, skill):
         body = skill.picked()
