@@ -133,8 +133,10 @@ def report(plain: list[Run], faulted: list[Run]) -> list[tuple[str, bool]]:
             ok = sum(r.recovered > 0 and r.success for r in hit)
             recovered_all, injected_all = recovered_all + ok, injected_all + len(hit)
             print(f"{kind:10} {len(rows):5d} {len(hit):9d} {ok:10d} {pct(ok, len(hit)):>8} "
-                  f"{sum(r.replans for r in rows) / len(rows):8.2f} {sum(r.retrials for r in rows) / len(rows):9.2f}")  # fmt: skip
-        print(f"{'all':10} {len(faulted):5d} {injected_all:9d} {recovered_all:10d} {pct(recovered_all, injected_all):>8}")
+                  f"{sum(r.replans for r in rows) / len(rows):8.2f} "
+                  f"{sum(r.retrials for r in rows) / len(rows):9.2f}")  # fmt: skip
+        rate = pct(recovered_all, injected_all)
+        print(f"{'all':10} {len(faulted):5d} {injected_all:9d} {recovered_all:10d} {rate:>8}")
     every = plain + faulted
     sim = sum(r.sim_time for r in every)
     wall = sum(r.wall_time for r in every)
@@ -146,9 +148,11 @@ def report(plain: list[Run], faulted: list[Run]) -> list[tuple[str, bool]]:
           f"physics stepping alone {sim / stepping if stepping else 0:.1f}x")  # fmt: skip
     recovered = recovered_all / injected_all if injected_all else 0.0
     checks = [(f"success without faults >= {TARGETS['success']:.0%}: {success:.1%}", success >= TARGETS["success"]),
-              (f"recovered with one fault >= {TARGETS['recovered']:.0%}: {recovered:.1%}", recovered >= TARGETS["recovered"]),
+              (f"recovered with one fault >= {TARGETS['recovered']:.0%}: {recovered:.1%}",
+               recovered >= TARGETS["recovered"]),
               (f"real-time factor >= {TARGETS['real_time']:g}x: {rtf:.1f}x overall", rtf >= TARGETS["real_time"]),
-              (f"real-time factor >= {TARGETS['real_time']:g}x while executing skills: {sim / skills if skills else 0:.1f}x",
+              (f"real-time factor >= {TARGETS['real_time']:g}x while executing skills: "
+               f"{sim / skills if skills else 0:.1f}x",
                skills > 0 and sim / skills >= TARGETS["real_time"])]  # fmt: skip
     return checks
 

@@ -226,7 +226,8 @@ class _Run:
             runs[i] += 1
             if runs[i] > 1:
                 if runs[i] - 1 > self.max_retrials:
-                    return ExecutionStatus.RETRIALS_EXCEEDED, f"{step} failed {runs[i] - 1} times (max retrials {self.max_retrials})"
+                    why = f"{step} failed {runs[i] - 1} times (max retrials {self.max_retrials})"
+                    return ExecutionStatus.RETRIALS_EXCEEDED, why
                 self.retrials += 1
                 self.trace.append(Retried(self.now, i, str(step), runs[i] - 1))
             motion = self.motions.next_motion(self.scene, steps[i:], self.deadline)
@@ -244,7 +245,8 @@ class _Run:
                     return ExecutionStatus.SUCCESS, ""
                 continue
             clock = time.perf_counter()
-            run = policy_for(step.skill).execute(self.world, step, motion.record, termination_for(step.skill), self.faults)
+            policy, termination = policy_for(step.skill), termination_for(step.skill)  # π and f_T, by name
+            run = policy.execute(self.world, step, motion.record, termination, self.faults)
             self.skill_time += time.perf_counter() - clock
             duration = round(self.now - started, 4)
             self.skills += 1
@@ -263,7 +265,8 @@ class _Run:
                 return ExecutionStatus.SUCCESS, ""
             if not missed:
                 i += 1
-        return ExecutionStatus.PLAN_EXHAUSTED, f"the plan ran to its end ({len(steps)} steps) and the goal does not hold"
+        why = f"the plan ran to its end ({len(steps)} steps) and the goal does not hold"
+        return ExecutionStatus.PLAN_EXHAUSTED, why
 
 
 def execute(
@@ -310,7 +313,8 @@ def execute(
                 break
             if attempt > max_replans or deadline.expired():
                 if deadline.expired():
-                    status, reason = ExecutionStatus.TIME_LIMIT, f"{deadline.describe()} reached" + (f"; last: {reason}" if reason else "")
+                    last = f"; last: {reason}" if reason else ""
+                    status, reason = ExecutionStatus.TIME_LIMIT, f"{deadline.describe()} reached{last}"
                 break
             caption = None
             if attempt > 0:

@@ -20,12 +20,14 @@ def register(subparsers) -> argparse.ArgumentParser:
     """Add ``execute`` to the ``tamp`` command's subparsers (sets ``func``)."""
     # The defaults are the executor's (MAX_REPLANS 3, MAX_RETRIALS 2, 300 s): importing it here
     # would load the geometry stack for every tamp command.
-    p = subparsers.add_parser("execute", help="execute a task closed-loop in PyBullet physics (observe, back up, retry, replan)")
+    p = subparsers.add_parser("execute", help="execute a task closed-loop in PyBullet physics "
+                                             "(observe, back up, retry, replan)")  # fmt: skip
     p.add_argument("domain", metavar="DOMAIN")
     p.add_argument("problem", metavar="PROBLEM")
     p.add_argument("--planner", default="bfs", help="planner name, as for tamp plan (default bfs)")
     p.add_argument("--seed", type=int, help="seeds the scene, planning, physics and faults")
-    p.add_argument("--faults", metavar="SPEC", help="e.g. displace=0.3,drop=0.2,slip=0.1,intruder=0.1,noise=0.005[,limit=N]")
+    p.add_argument("--faults", metavar="SPEC",
+                   help="e.g. displace=0.3,drop=0.2,slip=0.1,intruder=0.1,noise=0.005[,limit=N]")  # fmt: skip
     p.add_argument("--max-replans", type=int, metavar="N", help="plans after the first (default 3)")
     p.add_argument("--max-retrials", type=int, metavar="M", help="runs of a step after its first (default 2)")
     p.add_argument("--time-limit", type=float, metavar="S", help="wall s for the whole run (default 300)")
@@ -65,7 +67,8 @@ def command(args) -> int:
 
     limits = {"max_replans": args.max_replans, "max_retrials": args.max_retrials, "time_limit": args.time_limit}
     with shown(f"executing ({args.planner})"):
-        result = execute(problem, args.planner, seed=args.seed, faults=spec, **{k: v for k, v in limits.items() if v is not None})
+        given = {k: v for k, v in limits.items() if v is not None}
+        result = execute(problem, args.planner, seed=args.seed, faults=spec, **given)
     if args.json:
         Path(args.json).write_text(json.dumps(result.to_dict(), indent=1) + "\n")
     if args.render:

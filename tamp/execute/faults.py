@@ -162,9 +162,9 @@ class Intruder(FaultKind):
             xy = np.asarray(body.pose.position[:2])
             if np.linalg.norm(xy - np.asarray(target[:2])) < CLEARANCE:
                 continue  # the support of the placement (a tower's top block)
-            covered = any(o != name and o_body.movable and np.linalg.norm(np.asarray(o_body.pose.position[:2]) - xy) < 0.04
-                          and o_body.pose.position[2] > body.pose.position[2] + 0.01
-                          for o, o_body in scene.bodies.items())  # fmt: skip
+            covered = any(o != name and other.movable and other.pose.position[2] > body.pose.position[2] + 0.01
+                          and np.linalg.norm(np.asarray(other.pose.position[:2]) - xy) < 0.04
+                          for o, other in scene.bodies.items())  # fmt: skip
             if not covered:
                 out.append(name)
         return out
@@ -174,7 +174,8 @@ class Intruder(FaultKind):
         target = skill.motion.scene_after.body(placed).pose
         name = str(fx.rng.choice(self._candidates(skill)))
         lift = (_box_height(skill.scene, name) - (_box_height(skill.scene, placed) or 0.0)) / 2
-        world.set_body_pose(name, Pose((target.position[0], target.position[1], target.position[2] + lift + 0.002), target.quat))
+        x, y, z = target.position
+        world.set_body_pose(name, Pose((x, y, z + lift + 0.002), target.quat))
         return fx.record(self.name, name, f"put where {placed} is to be placed")
 
 

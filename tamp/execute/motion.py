@@ -45,7 +45,8 @@ class MotionPlanner:
     (the robot model, collision world and unreachable-target cache carry over: the robot's
     base and the set of bodies never change during an execution)."""
 
-    def __init__(self, scene: Scene, seed: int, options: VerifyOptions | None = None, lookahead: int = LOOKAHEAD) -> None:
+    def __init__(self, scene: Scene, seed: int, options: VerifyOptions | None = None,
+                 lookahead: int = LOOKAHEAD) -> None:  # fmt: skip
         self.options = options or VerifyOptions()
         self.lookahead = lookahead
         self.ctx = GeometryContext(scene, self.options, seed)
@@ -58,7 +59,8 @@ class MotionPlanner:
         verification = verify(self.ctx, scene, steps[: 1 + self.lookahead])
         seconds = time.perf_counter() - start
         if not verification.ok:
-            return SkillMotion(False, reason=f"no motion from the observed scene: {verification.message()}", seconds=seconds)
+            reason = f"no motion from the observed scene: {verification.message()}"
+            return SkillMotion(False, reason=reason, seconds=seconds)
         record = replay_data(self.ctx, verification)["steps"][0]
         return SkillMotion(True, record, verification.steps[0].scene_after, seconds=seconds)
 

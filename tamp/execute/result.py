@@ -157,7 +157,8 @@ class KeyFrame:
     def to_dict(self) -> dict[str, Any]:
         from tamp.verify.replay import scene_data  # the plan JSON's scene format
 
-        return {"caption": self.caption, "sim_time": round(self.sim_time, 4), "scene": scene_data(self.scene, self.fingers)}
+        scene = scene_data(self.scene, self.fingers)
+        return {"caption": self.caption, "sim_time": round(self.sim_time, 4), "scene": scene}
 
 
 @dataclass
@@ -218,8 +219,9 @@ class ExecutionResult:
     def summary(self) -> str:
         """``; execute P: STATUS, N skills, R replans, T retrials, F/G faults recovered, sim S s, wall W s``."""
         return (f"; execute {self.planner}: {self.status}, {self.skills_executed} skills, {self.replans} replans, "
-                f"{self.retrials} retrials, {self.backups} back-ups, {self.faults_recovered}/{self.faults_injected} faults "
-                f"recovered, sim {self.sim_time:.2f} s, wall {self.wall_time:.2f} s ({self.real_time_factor:.1f}x real time)")  # fmt: skip
+                f"{self.retrials} retrials, {self.backups} back-ups, "
+                f"{self.faults_recovered}/{self.faults_injected} faults recovered, sim {self.sim_time:.2f} s, "
+                f"wall {self.wall_time:.2f} s ({self.real_time_factor:.1f}x real time)")  # fmt: skip
 
     def to_dict(self) -> dict[str, Any]:
         return {

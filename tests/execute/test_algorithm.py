@@ -222,7 +222,8 @@ def test_tamp_execute_cli_goal_not_reached_exits_1(capsys):
 )
 def test_tamp_execute_cli_bad_input_is_one_line_exit_2(args, named):
     proc = subprocess.run(
-        [sys.executable, "-m", "tamp.cli", "execute", str(BLOCKS / "domain.pddl"), str(BLOCKS / "problems" / "tower3.pddl"), *args],
+        [sys.executable, "-m", "tamp.cli", "execute", str(BLOCKS / "domain.pddl"),
+         str(BLOCKS / "problems" / "tower3.pddl"), *args],
         capture_output=True, text=True, cwd=ROOT, timeout=60,
     )  # fmt: skip
     assert proc.returncode == 2

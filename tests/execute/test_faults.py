@@ -53,7 +53,8 @@ def test_a_bad_spec_names_the_offending_item(text, named, why):
 def tower3():
     problem = tamp.load_problem(BLOCKS / "problems" / "tower3.pddl", BLOCKS / "domain.pddl", seed=0)
     steps = [Step("pick", ("green",)), Step("stack", ("green", "blue"))]
-    motion = MotionPlanner(problem.initial_scene, 0).next_motion(problem.initial_scene, steps, tamp.deadline.Deadline.after(30))
+    scene = problem.initial_scene
+    motion = MotionPlanner(scene, 0).next_motion(scene, steps, tamp.deadline.Deadline.after(30))
     assert motion.ok, motion.reason
     return problem, steps, motion
 
@@ -66,7 +67,8 @@ def _displaced(tower3, seed: int) -> tuple[float, list]:
     with PhysicsWorld(scene, seed=seed) as world:
         faults = Faults(FaultSpec.parse("displace=1,drop=1,intruder=1"), seed)
         faults.begin_skill(world, 0, steps[0], motion, scene)
-        moved = float(np.linalg.norm(np.subtract(world.pose("green").position[:2], scene.body("green").pose.position[:2])))
+        start = scene.body("green").pose.position[:2]
+        moved = float(np.linalg.norm(np.subtract(world.pose("green").position[:2], start)))
     return moved, faults
 
 
