@@ -22,6 +22,7 @@ missing (problem or instruction, planner, seed) runs (:mod:`tamp.compare.stream`
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
 from pathlib import Path
 
@@ -44,6 +45,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", default="compare-out", metavar="DIR", help="output folder (default compare-out/)")
     p.add_argument("--time-limit", type=float, default=None, metavar="S", help="time limit per run, passed to the planner")
     p.add_argument("--domain", metavar="DOMAIN", help="domain file for all problems (default: found beside each problem)")
+    p.add_argument("--execute", action="store_true",
+                   help="also execute each plan closed-loop in PyBullet physics: execution success beside plan success")
 
 
 def register(subparsers) -> argparse.ArgumentParser:
@@ -148,6 +151,8 @@ def _sweep(args, jobs: list) -> list[dict] | None:
     from tamp.errors import TampError
     from tamp.progress import shown
 
+    if args.execute:
+        jobs = [dataclasses.replace(job, execute=True) for job in jobs]
     try:
         sweep = Sweep(jobs, args.out, resume=args.resume)
     except TampError as err:

@@ -27,7 +27,9 @@ HEADERS = {
     "llm_calls": "mean LLM calls",
     "geo_checks": "mean geo checks",
     "errors": "errors",
+    "exec_success": "execution success",
 }
+EXEC_COLUMN = "exec_success"  # shown after "success" when runs were executed (--execute)
 
 
 def _mean(values) -> float | None:
@@ -60,6 +62,8 @@ def summarize(rows: list[dict]) -> list[dict]:
                 "llm_calls": _mean(int(r["llm_calls"]) for r in runs),
                 "geo_checks": _mean(int(r["geo_samples"]) for r in runs),
                 "errors": len([r for r in runs if r["error"]]),
+                "exec_success": (sum(bool(r.get("exec_success")) for r in runs) / len(runs)
+                                 if any(r.get("executed") for r in runs) else None),  # fmt: skip
                 "messages": errors,
             }
         )
@@ -123,7 +127,7 @@ def summarize_families(rows: list[dict]) -> list[FamilySummary]:
 def _fmt(key: str, value) -> str:
     if value is None:
         return "-"
-    if key == "success":
+    if key in ("success", "exec_success"):
         return f"{100 * value:.0f}%"
     if key in ("subgoals",):
         return f"{value:.2f}"
@@ -134,9 +138,18 @@ def _fmt(key: str, value) -> str:
     return str(value)
 
 
+def columns(summary: list[dict]) -> tuple[str, ...]:
+    """:data:`COLUMNS`, with execution success after plan success when runs were executed."""
+    if not any(s.get(EXEC_COLUMN) is not None for s in summary):
+        return COLUMNS
+    at = COLUMNS.index("success") + 1
+    return (*COLUMNS[:at], EXEC_COLUMN, *COLUMNS[at:])
+
+
 def table(summary: list[dict]) -> str:
     """A plain-text table (the one printed on stdout)."""
-    return _text_table([[HEADERS[c] for c in COLUMNS]] + [[_fmt(c, s[c]) for c in COLUMNS] for s in summary])
+    cols = columns(summary)
+    return _text_table([[HEADERS[c] for c in cols]] + [[_fmt(c, s[c]) for c in cols] for s in summary])
 
 
 def family_table(families: list[FamilySummary]) -> str:
@@ -169,9 +182,10 @@ def markdown(summary: list[dict], rows: list[dict], families: list[FamilySummary
     if families:
         lines += ["## Success per instruction family", "", family_markdown(families).rstrip(), "",
                   "## Success per instruction", ""]  # fmt: skip
-    lines += ["| " + " | ".join(HEADERS[c] for c in COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
+    cols = columns(summary)
+    lines += ["| " + " | ".join(HEADERS[c] for c in cols) + " |", "|" + "---|" * len(cols)]
     for s in summary:
-        lines.append("| " + " | ".join(_fmt(c, s[c]) for c in COLUMNS) + " |")
+        lines.append("| " + " | ".join(_fmt(c, s[c]) for c in cols) + " |")
     messages = [(s["planner"], s["problem"], m) for s in summary for m in s["messages"]]
     if messages:
         lines += ["", "Errors:", ""]
@@ -179,6 +193,10 @@ def markdown(summary: list[dict], rows: list[dict], families: list[FamilySummary
     lines += ["", f"{len(rows)} runs. Success: the planner says solved, `tamp validate` accepts the steps against "
               "the formal goal and, for a problem with a scene, the plan carries geometry verified for these steps "
               "and the goal holds (by the predicate classifiers) in its final scene."]  # fmt: skip
+    if EXEC_COLUMN in cols:
+        lines += ["", "Execution success: the plan, executed closed-loop in PyBullet physics (`tamp execute`: "
+                  "observe, back up, retry, replan with the same planner), ends with the goal holding in the "
+                  "simulated scene; a run without a plan counts as a failure."]  # fmt: skip
     return "\n".join(lines) + "\n"
 
 

@@ -38,6 +38,7 @@ if TYPE_CHECKING:
 FIELDS = (
     "problem", "family", "scene", "planner", "seed", "success", "verdict", "solved", "subgoals", "length",
     "seconds", "llm_calls", "llm_tokens", "geo_samples", "geo_motion_plans", "status", "error",
+    "executed", "exec_success", "exec_replans", "exec_seconds", "exec_reason",
 )  # fmt: skip
 
 
@@ -81,6 +82,12 @@ class Run:
     geo_motion_plans: int = 0
     status: str = ""
     error: str = ""
+    # --execute: the plan run closed-loop in PyBullet physics (tamp.execute, Algorithm 1)
+    executed: bool = False
+    exec_success: bool = False  # the goal holds in the simulated scene at the end
+    exec_replans: int = 0
+    exec_seconds: float = 0.0
+    exec_reason: str = ""
 
     def row(self) -> dict:
         return asdict(self)
@@ -99,6 +106,7 @@ class Job:
     family: str = ""
     instruction: str | None = None
     goal: str | None = None
+    execute: bool = False  # also execute the plan in physics (``tamp compare --execute``)
 
     def name(self) -> str:
         return self.label or problem_label(self.problem_path)
@@ -267,6 +275,8 @@ def run_job(job: Job) -> dict:
             run.geo_samples, run.geo_motion_plans = geo.samples, geo.motion_plans
         verdict, completion = judge(problem, plan)
         run.success, run.verdict, run.subgoals = verdict is Verdict.SUCCESS, verdict.value, round(completion, 4)
+        if job.execute and problem.initial_scene is not None:
+            execute_plan(run, problem, name, options, plan)
     except Exception as exc:  # noqa: BLE001 -- a planner failure is a failed run, never a traceback
         run.seconds = round(time.perf_counter() - start, 4)
         message = getattr(exc, "message", None) or str(exc) or type(exc).__name__
@@ -275,6 +285,23 @@ def run_job(job: Job) -> dict:
         if os.environ.get("TAMP_COMPARE_DEBUG"):
             traceback.print_exc()
     return run.row()
+
+
+def execute_plan(run: Run, problem: Problem, planner: str, options: dict, plan: Plan) -> None:
+    """Execute ``plan`` closed-loop in physics (replans call ``planner``) into ``run``'s exec
+    columns, as SayCan reports execution success beside plan success. An unsolved plan is
+    not executed (it fails as a plan already)."""
+    import tamp
+
+    run.executed = True
+    if not plan.solved:
+        run.exec_reason = "no plan to execute"
+        return
+    start = time.perf_counter()
+    planner_options = {k: v for k, v in options.items() if k != "time_limit"}  # execute gives each call its budget
+    result = tamp.execute(problem, planner=planner, planner_options=planner_options, plan=plan)
+    run.exec_seconds = round(time.perf_counter() - start, 4)
+    run.exec_success, run.exec_replans, run.exec_reason = result.success, result.replans, result.reason
 
 
 # ---------------------------------------------------------------------- all runs

@@ -63,8 +63,9 @@ from tamp.execute.result import (
     SkillExecuted,
 )
 from tamp.model import Problem
-from tamp.plan import Step
-from tamp.planning import PLANNERS, plan
+from tamp.plan import Plan, Step
+from tamp.planning import PLANNERS
+from tamp.planning import plan as plan_task
 from tamp.validate import Evaluator
 
 if TYPE_CHECKING:  # physics imports pybullet
@@ -126,6 +127,7 @@ class _Run:
     max_retrials: int
     planner_options: dict
     plan_time_limit: float | None = PLAN_TIME_LIMIT
+    given: Plan | None = None  # the first plan, made by the caller
     logic: Logic = field(init=False)
     scene: "Scene | None" = None  # the last observation
     state: State = frozenset()
@@ -187,8 +189,11 @@ class _Run:
     def make_plan(self, attempt: int) -> list[Step] | None:
         """Plan(o, L_G) from the last observation, with any registered planner."""
         start = time.perf_counter()
-        result = plan(observed_problem(self.problem, self.scene, self.state), self.planner, seed=self.seed,
-                      time_limit=self.deadline.child(self.plan_time_limit), **self.planner_options)  # fmt: skip
+        if attempt == 0 and self.given is not None:
+            result = self.given
+        else:
+            result = plan_task(observed_problem(self.problem, self.scene, self.state), self.planner, seed=self.seed,
+                          time_limit=self.deadline.child(self.plan_time_limit), **self.planner_options)  # fmt: skip
         steps = [str(s) for s in result.steps] if result.solved else []
         self.trace.append(Planned(self.now, attempt, self.planner, bool(result.solved), steps, result.reason,
                                   round(time.perf_counter() - start, 4)))  # fmt: skip
@@ -279,6 +284,7 @@ def execute(
     time_limit: float | None = TIME_LIMIT,
     planner_options: dict | None = None,
     plan_time_limit: float | None = PLAN_TIME_LIMIT,
+    plan: Plan | None = None,
 ) -> ExecutionResult:
     """Execute ``problem``'s task in PyBullet physics with Algorithm 1: plan from the observed
     state, run each skill's policy, observe, back up, retry, replan.
@@ -286,6 +292,9 @@ def execute(
     ``faults``: a :class:`~tamp.execute.faults.FaultSpec` or its text; ``seed`` (default the
     problem's) seeds planning, physics and faults; ``time_limit``: wall s for everything,
     ``plan_time_limit`` for one planner call; ``planner_options`` go to the planner.
+    ``plan``: a plan already made by ``planner`` for the problem's initial scene (as
+    ``tamp compare --execute`` has one): it is the first plan instead of a planner call, if
+    solved (an unsolved one ends the run as finding no plan would); replans call the planner.
     """
     from tamp.errors import TampError
     from tamp.execute.physics import PhysicsWorld  # PyBullet only when executing
@@ -305,7 +314,7 @@ def execute(
     with PhysicsWorld(problem.initial_scene, seed=seed) as world:
         motions = MotionPlanner(problem.initial_scene, seed)
         run = _Run(problem, planner, seed, world, Faults(spec, seed), motions, deadline, max_retrials,
-                   dict(planner_options or {}), plan_time_limit)  # fmt: skip
+                   dict(planner_options or {}), plan_time_limit, given=plan)  # fmt: skip
         caption = "start"
         while True:
             if run.observe(caption):
