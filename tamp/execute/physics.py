@@ -36,7 +36,7 @@ import time as _time
 from dataclasses import dataclass, replace
 
 import numpy as np
-import pybullet as p
+from tamp.sim.bullet import pybullet as p
 
 from tamp.geometry.robot import FINGER_OPENING, TCP_LINK, TCP_OFFSET
 from tamp.geometry.scene import Body, Box, Compound, Cylinder, Grasp, Mesh, Scene, Sphere

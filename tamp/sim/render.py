@@ -10,7 +10,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import pybullet as p
+from tamp.sim.bullet import pybullet as p
 from PIL import Image, ImageDraw, ImageFont
 
 from tamp.errors import TampError

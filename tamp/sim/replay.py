@@ -10,7 +10,7 @@ from dataclasses import dataclass
 from typing import Iterator
 
 import numpy as np
-import pybullet as p
+from tamp.sim.bullet import pybullet as p
 
 from tamp.geometry.transforms import Pose
 from tamp.sim.world import PyBulletWorld

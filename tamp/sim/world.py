@@ -10,7 +10,7 @@ import os
 from pathlib import Path
 
 import numpy as np
-import pybullet as p
+from tamp.sim.bullet import pybullet as p
 import pybullet_data
 
 from tamp.geometry.scene import Body, Box, Compound, Cylinder, Mesh, Scene, Sphere

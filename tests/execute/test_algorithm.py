@@ -234,3 +234,16 @@ def test_tamp_execute_cli_bad_input_is_one_line_exit_2(args, named):
 def test_a_problem_without_scene_is_bad_input(capsys):
     code = main(["execute", str(BLOCKS / "domain.pddl"), str(BLOCKS / "problems" / "stack3.pddl")])
     assert code == 2 and "no :scene" in capsys.readouterr().err
+
+
+def test_tamp_execute_prints_only_the_executed_skills_on_stdout(tmp_path):
+    """PyBullet's C module prints a build banner on stdout at import; tamp.sim.bullet silences it."""
+    proc = subprocess.run(
+        [sys.executable, "-m", "tamp.cli", "execute", str(BLOCKS / "domain.pddl"),
+         str(BLOCKS / "problems" / "tower3.pddl"), "--seed", "0"],
+        capture_output=True, text=True, cwd=tmp_path, timeout=120,
+    )  # fmt: skip
+    assert proc.returncode == 0, proc.stderr
+    lines = proc.stdout.splitlines()
+    assert lines and all(line.startswith("(") and line.endswith(")") for line in lines), proc.stdout
+    assert "pybullet build time" not in proc.stdout
