@@ -1,9 +1,9 @@
 """``tamp demos DOMAIN_DIR --episodes N [--out DIR] [--seed S] [--resume] [--point-clouds] [--problems GLOB]``
-and ``tamp train-skills DOMAIN_DIR [--demos DIR] [--epochs E] [--out DIR]``.
+and ``tamp train-skills DOMAIN_DIR [--demos DIR] [--epochs E] [--out DIR] [--seed S] [--evaluate]``.
 
 ``demos`` records expert trajectories (verified plans executed in physics), one line per
 episode on stderr; ``train-skills`` fits per-skill policies and termination classifiers to
-them and prints held-out metrics on stdout. Exit 0 on success, 1 when no episode succeeded
+them and prints held-out metrics on stdout (``--evaluate``: of a saved checkpoint, no training). Exit 0 on success, 1 when no episode succeeded
 (demos), 2 on bad input. numpy, PyBullet and torch load only when a command runs.
 """
 
@@ -73,6 +73,8 @@ def register_train(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--epochs", type=int, default=200, metavar="E", help="training epochs per skill (default 200)")
     p.add_argument("--out", metavar="DIR", help="where to save the checkpoints (default DOMAIN_DIR/skills)")
     p.add_argument("--seed", type=int, default=0, metavar="S", help="initialisation and shuffling seed")
+    p.add_argument("--evaluate", action="store_true",
+                   help="train nothing: evaluate the checkpoint in --out on the demos' held-out episodes")  # fmt: skip
     p.set_defaults(func=train_command)
     return p
 
@@ -83,8 +85,19 @@ def train_command(args) -> int:
     if args.epochs < 1:
         print("tamp: error: --epochs must be positive", file=sys.stderr)
         return EXIT_INPUT
-    from tamp.learnskills.train import metrics_table, train_skills
+    from tamp.learnskills.train import evaluate_checkpoint, metrics_table, train_skills
 
+    if args.evaluate:
+        from pathlib import Path
+
+        root = Path(args.domain_dir)
+        try:
+            metrics = evaluate_checkpoint(args.out or root / "skills", args.demos or root / "demos")
+        except TampError as err:
+            print(err.render(), file=sys.stderr)
+            return EXIT_INPUT
+        print(metrics_table(metrics))
+        return EXIT_OK
     line = _command_line("train-skills", args, ["demos", "epochs", "out", "seed"])
     try:
         report = train_skills(args.domain_dir, args.demos, args.epochs, args.out, args.seed, line)

@@ -56,22 +56,24 @@ class TorchFK(torch.nn.Module):
     def forward(self, q: torch.Tensor) -> torch.Tensor:
         if q.shape[-1] != self.dof:
             raise ValueError(f"expected joint values of shape (..., {self.dof}), got {tuple(q.shape)}")
-        batch = q.shape[:-1]
         dtype = q.dtype if q.is_floating_point() else torch.float32
         q = q.to(dtype)
+        origins, skew, tail = self.origins.to(dtype), self.skew.to(dtype), self.tail.to(dtype)
         eye = torch.eye(3, dtype=dtype, device=q.device)
-        out = self.origins[0].to(dtype).expand(*batch, 4, 4)
+        # Rotation and translation apart: a joint's rotation leaves the translation as it is.
+        rotation = origins[0, :3, :3].expand(*q.shape[:-1], 3, 3)
+        position = origins[0, :3, 3].expand(*q.shape[:-1], 3)
         for j, qi in enumerate(self.indices):
-            angle = q[..., qi, None, None]
-            skew = self.skew[j].to(dtype)
-            rotation = eye + torch.sin(angle) * skew + (1.0 - torch.cos(angle)) * (skew @ skew)
-            local = torch.zeros(*batch, 4, 4, dtype=dtype, device=q.device)
-            local[..., :3, :3] = rotation
-            local[..., 3, 3] = 1.0
             if j > 0:
-                out = out @ self.origins[j].to(dtype)
-            out = out @ local
-        return out @ self.tail.to(dtype)
+                position = position + (rotation @ origins[j, :3, 3, None])[..., 0]
+                rotation = rotation @ origins[j, :3, :3]
+            angle = q[..., qi, None, None]
+            k = skew[j]
+            rotation = rotation @ (eye + torch.sin(angle) * k + (1.0 - torch.cos(angle)) * (k @ k))
+        position = position + (rotation @ tail[:3, 3, None])[..., 0]
+        rotation = rotation @ tail[:3, :3]
+        bottom = torch.tensor([0.0, 0.0, 0.0, 1.0], dtype=dtype, device=q.device).expand(*q.shape[:-1], 1, 4)
+        return torch.cat([torch.cat([rotation, position[..., None]], dim=-1), bottom], dim=-2)
 
     def position(self, q: torch.Tensor) -> torch.Tensor:
         """(..., 3) tcp positions."""
