@@ -1,0 +1,90 @@
+"""LearnedPolicy in real physics: the safety layer's fallbacks, and use_learned's swap of the registry."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+
+import tamp
+from tamp.execute.interfaces import POLICIES, Hooks
+from tamp.learnskills.model import LearnedSkills, Normaliser
+from tamp.learnskills.policy import LearnedPolicy, use_learned
+
+from .conftest import BLOCKS
+
+torch.set_num_threads(1)
+
+
+@pytest.fixture(scope="module")
+def learned(demos, tmp_path_factory):
+    from tamp.learnskills.train import train_skills
+
+    out = tmp_path_factory.mktemp("policy_skills")
+    train_skills(BLOCKS, demos[0], epochs=2, out=out, seed=0)
+    return LearnedSkills.load(out)
+
+
+def _run_first_pick(policy, seed: int = 1001):
+    from tamp.deadline import Deadline
+    from tamp.execute.motion import MotionPlanner
+    from tamp.execute.observe import observe
+    from tamp.execute.physics import PhysicsWorld
+    from tamp.execute.policies import termination_for
+
+    domain = tamp.load_domain(str(BLOCKS / "domain.pddl"))
+    problem = tamp.load_problem(str(BLOCKS / "problems" / "tower3.pddl"), domain, seed=seed)
+    plan = tamp.plan(problem, planner="bfs", seed=seed, time_limit=60)
+    step = plan.steps[0]
+    with PhysicsWorld(problem.initial_scene, seed=seed) as world:
+        scene, _ = observe(problem, world)
+        motion = MotionPlanner(problem.initial_scene, seed).next_motion(scene, plan.steps, Deadline.after(30))
+        run = policy.execute(world, step, motion.record, termination_for(step.skill), Hooks())
+        return run, world.held, step
+
+
+def test_unsafe_targets_fall_back_to_the_planned_motion(learned):
+    # A network whose every target is 1 rad away: the jump bound rejects all, the planned motion runs.
+    far = LearnedSkills(learned.root, learned.metadata, dict(learned.models))
+    pick = far.models["pick"]
+    far.models["pick"] = type(pick)(pick.skill, pick.input_size, pick.policy, pick.termination, pick.x_norm,
+                                     Normaliser(np.ones(7, np.float32), np.full(7, 1e-6, np.float32)))
+    run, held, step = _run_first_pick(LearnedPolicy(far))
+    assert run.ok and held == step.args[0]
+    d = run.details
+    assert d["learned_ticks"] == 0 and d["fallbacks"] == d["fallback_jump"] > 100
+
+
+def test_learned_policy_runs_with_counted_fallbacks(learned):
+    run, _, _ = _run_first_pick(LearnedPolicy(learned))
+    d = run.details
+    assert d["learned_ticks"] + d["fallbacks"] > 100
+    assert d["fallbacks"] == d["fallback_limits"] + d["fallback_jump"] + d["fallback_collision"]
+
+
+def test_collision_is_unsafe(learned):
+    from tamp.geometry.collision import CollisionWorld
+    from tamp.geometry.robot import RobotModel
+    from tamp.learnskills.policy import _LearnedRun
+
+    domain = tamp.load_domain(str(BLOCKS / "domain.pddl"))
+    scene = tamp.load_problem(str(BLOCKS / "problems" / "tower3.pddl"), domain, seed=1001).initial_scene
+    robot = RobotModel.load()
+    checker = CollisionWorld(robot, scene)
+    rng = np.random.default_rng(0)
+    q = next(q for q in robot.sample(rng, 200) if checker.check(q) is not None)
+    run = _LearnedRun.__new__(_LearnedRun)
+    run.max_step = 0.02
+    assert run.unsafe(q, q, checker) == "collision"
+    assert run.unsafe(np.asarray(scene.robot.q), np.asarray(scene.robot.q), checker) is None
+
+
+def test_use_learned_swaps_and_restores(learned):
+    before = POLICIES.get("pick")
+    with use_learned(learned):
+        assert isinstance(POLICIES.get("pick")(), LearnedPolicy)
+        assert POLICIES.get("place") is before  # not trained: untouched
+    assert POLICIES.get("pick") is before and POLICIES.get("stack") is before
+    with pytest.raises(tamp.TampError, match="no learned model for skill push"):
+        with use_learned(learned, ["push"]):
+            pass
