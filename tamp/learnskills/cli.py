@@ -3,8 +3,9 @@ and ``tamp train-skills DOMAIN_DIR [--demos DIR] [--epochs E] [--out DIR] [--see
 
 ``demos`` records expert trajectories (verified plans executed in physics), one line per
 episode on stderr; ``train-skills`` fits per-skill policies and termination classifiers to
-them and prints held-out metrics on stdout (``--evaluate``: of a saved checkpoint, no training). Exit 0 on success, 1 when no episode succeeded
-(demos), 2 on bad input. numpy, PyBullet and torch load only when a command runs.
+them and prints held-out metrics on stdout (``--evaluate``: of a saved checkpoint, no training).
+Exit 0 on success, 1 when no episode succeeded (demos), 2 on bad input. numpy, PyBullet and
+torch load only when a command runs.
 """
 
 from __future__ import annotations
@@ -37,12 +38,12 @@ def register(subparsers) -> None:
 def register_demos(subparsers) -> argparse.ArgumentParser:
     """Add ``demos`` to the ``tamp`` command's subparsers (sets ``func``)."""
     p = subparsers.add_parser("demos", help="record expert demonstrations: verified plans executed in physics")
-    p.add_argument("domain_dir", metavar="DOMAIN_DIR", help="a folder with domain.pddl and problems/*.pddl (with scenes)")
+    p.add_argument("domain_dir", metavar="DOMAIN_DIR", help="a folder with domain.pddl and problems/*.pddl")
     p.add_argument("--episodes", type=int, required=True, metavar="N")
     p.add_argument("--out", metavar="DIR", help="where to write the episodes (default DOMAIN_DIR/demos)")
     p.add_argument("--seed", type=int, default=1000, metavar="S", help="episode i uses seed S+i (default 1000; >= 10)")
     p.add_argument("--resume", action="store_true", help="keep the episodes already written in --out")
-    p.add_argument("--point-clouds", action="store_true", help="depth-camera point clouds at each skill's start and end")
+    p.add_argument("--point-clouds", action="store_true", help="depth point clouds at each skill's start and end")
     p.add_argument("--problems", default="*", metavar="GLOB", help="problem file names (stems) to use (default all)")
     p.set_defaults(func=demos_command)
     return p

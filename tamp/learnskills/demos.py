@@ -150,7 +150,8 @@ class _Recorder(Hooks):
 
     def arrays(self) -> dict[str, np.ndarray]:
         dtypes = {"skill": np.int16, "step": np.int16, "segment": np.int16, "phase": np.int8,
-                  "segment_end": np.uint8, "skill_end": np.uint8, "objects_mask": np.uint8, "time": np.float64}  # fmt: skip
+                  "segment_end": np.uint8, "skill_end": np.uint8, "objects_mask": np.uint8,
+                  "time": np.float64}  # fmt: skip
         shapes = {"q": (0, 7), "fingers": (0, 2), "target": (0, 7), "q_next": (0, 7), "tcp": (0, 7),
                   "objects": (0, self.k, 7), "objects_mask": (0, self.k)}  # fmt: skip
         out = {}

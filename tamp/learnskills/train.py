@@ -31,7 +31,7 @@ import torch
 from tamp.errors import TampError
 from tamp.learnskills.demos import load_episode, load_manifest
 from tamp.learnskills.fk import panda_fk
-from tamp.learnskills.model import DOF, LearnedSkills, SkillModel, episode_features, save
+from tamp.learnskills.model import LearnedSkills, SkillModel, episode_features, save
 
 TERMINAL_WINDOW = 4  # ticks (33 ms at 120 Hz control)
 HELD_OUT = 0.25  # fraction of episodes (by seed, the last ones) held out
@@ -205,7 +205,8 @@ def evaluate(model: SkillModel, data: SkillData, train_ticks: int = 0, loss: flo
 
 def train_skills(domain_dir: str | Path, demos: str | Path | None = None, epochs: int = 200,
                  out: str | Path | None = None, seed: int = 0, command: str = "") -> TrainReport:  # fmt: skip
-    """Train one π and one f_T per skill on the demos of ``domain_dir``; save to ``out`` (default DOMAIN_DIR/skills)."""
+    """Train one π and one f_T per skill on the demos of ``domain_dir`` (default ``DOMAIN_DIR/demos``);
+    save them to ``out`` (default ``DOMAIN_DIR/skills``)."""
     torch.manual_seed(seed)
     start = time.perf_counter()
     demos = Path(demos) if demos is not None else Path(domain_dir) / "demos"
@@ -226,7 +227,8 @@ def train_skills(domain_dir: str | Path, demos: str | Path | None = None, epochs
              "lambda": LAMBDA, "terminal_window": TERMINAL_WINDOW, "command": command,
              "train_seeds": _seeds(manifest, train),
              "held_out_seeds": _seeds(manifest, held), "metrics": {n: m.to_dict() for n, m in metrics.items()},
-             "features": "objects in the tcp frame (K x 7), their mask (K), fingers (2), q (7), q - q_prev (7)"}  # fmt: skip
+             "features": "objects in the tcp frame (K x 7), their mask (K), fingers (2), q (7), q - q_prev (7)",
+             }  # fmt: skip
     size = save(target, models, extra)
     return TrainReport(target, metrics, size, time.perf_counter() - start)
 
@@ -258,6 +260,3 @@ def metrics_table(metrics: dict[str, SkillMetrics]) -> str:
                     f"{m.runs_ended_early:>5} {m.runs_detected:>5}")  # fmt: skip
     return "\n".join(rows)
 
-
-__all__ = ["DOF", "SkillData", "SkillMetrics", "TrainReport", "evaluate_checkpoint", "fit", "metrics_table",
-           "train_skills"]  # fmt: skip
