@@ -106,5 +106,8 @@ def train_command(args) -> int:
         print(err.render(), file=sys.stderr)
         return EXIT_INPUT
     print(metrics_table(report.metrics))
+    unseen = [name for name in report.skills if name not in report.metrics]
+    if unseen:
+        print(f"no held-out runs (trained, not evaluated): {', '.join(unseen)}")
     print(f"saved {report.out} ({report.bytes} bytes, {report.seconds:.1f} s)")
     return EXIT_OK

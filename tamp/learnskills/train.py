@@ -79,9 +79,10 @@ class SkillMetrics:
 @dataclass
 class TrainReport:
     out: Path
-    metrics: dict[str, SkillMetrics]
+    metrics: dict[str, SkillMetrics]  # skills with held-out runs
     bytes: int
     seconds: float
+    skills: list[str]  # every skill trained
 
 
 def skill_data(episodes: list[tuple[int, dict]], skills: list[str]) -> dict[str, SkillData]:
@@ -230,7 +231,7 @@ def train_skills(domain_dir: str | Path, demos: str | Path | None = None, epochs
              "features": "objects in the tcp frame (K x 7), their mask (K), fingers (2), q (7), q - q_prev (7)",
              }  # fmt: skip
     size = save(target, models, extra)
-    return TrainReport(target, metrics, size, time.perf_counter() - start)
+    return TrainReport(target, metrics, size, time.perf_counter() - start, sorted(models))
 
 
 def evaluate_checkpoint(checkpoint: str | Path, demos: str | Path) -> dict[str, SkillMetrics]:
