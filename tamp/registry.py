@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib
+from contextlib import contextmanager
 from typing import Callable, Generic, Iterator, TypeVar
 
 from tamp.errors import TampError, did_you_mean
@@ -49,6 +50,23 @@ class Registry(Generic[T]):
             return item
 
         return decorator
+
+    @contextmanager
+    def overridden(self, items: dict[str, T]) -> Iterator[None]:
+        """Within the block, ``name`` finds ``items[name]`` (registered or not); the previous
+        entries are back afterwards (e.g. learned execution policies in place of the
+        hand-written ones for one run)."""
+        keys = {name.lower(): item for name, item in items.items()}
+        saved = {key: self._items.get(key) for key in keys}
+        self._items.update(keys)
+        try:
+            yield
+        finally:
+            for key, item in saved.items():
+                if item is None:
+                    self._items.pop(key, None)
+                else:
+                    self._items[key] = item
 
     def get(self, name: str) -> T:
         key = name.lower()

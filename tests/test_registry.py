@@ -45,3 +45,19 @@ def test_a_lazy_module_that_cannot_import_is_an_input_error():
     registry.register_lazy("ghost", "tamp_no_such_module")
     with pytest.raises(TampError, match="planner 'ghost' is unavailable: cannot import tamp_no_such_module"):
         registry.get("ghost")
+
+
+def test_overridden_swaps_entries_for_a_block_and_restores_them():
+    from tamp.registry import Registry
+
+    reg: Registry[int] = Registry("thing")
+    reg.register("a")(1)
+    with reg.overridden({"A": 10, "b": 20}):
+        assert reg.get("a") == 10 and reg.get("b") == 20
+    assert reg.get("a") == 1 and "b" not in reg
+    try:
+        with reg.overridden({"a": 5}):
+            raise RuntimeError
+    except RuntimeError:
+        pass
+    assert reg.get("a") == 1

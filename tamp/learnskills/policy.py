@@ -174,16 +174,5 @@ def use_learned(skills: LearnedSkills | str | Path, names: list[str] | None = No
     names = list(learned.models) if names is None else names
     for name in names:
         learned.skill(name)  # a TampError for a skill the checkpoint lacks, before anything changes
-    # The registry has no override: swap its entries (by skill name, as policy_for looks them up) and restore them.
-    items = POLICIES._items
-    saved = {name: items.get(name) for name in names}
-    try:
-        for name in names:
-            items[name] = lambda: LearnedPolicy(learned, max_step)
+    with POLICIES.overridden({name: (lambda: LearnedPolicy(learned, max_step)) for name in names}):
         yield learned
-    finally:
-        for name, item in saved.items():
-            if item is None:
-                items.pop(name, None)
-            else:
-                items[name] = item
