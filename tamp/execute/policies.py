@@ -117,9 +117,13 @@ class PlannedMotion(Policy):
         self.speed = {**SPEED, **(speed or {})}
         self.control_steps = control_steps
 
+    def start(self, world: "PhysicsWorld", step: "Step", termination: TerminationCondition, hooks: Hooks) -> "_Run":
+        """The bookkeeping of one execution (a subclass tracks segments its own way here)."""
+        return _Run(world, step, termination, hooks, self.control_steps)
+
     def execute(self, world: "PhysicsWorld", step: "Step", motion: dict, termination: TerminationCondition,
                 hooks: Hooks) -> SkillRun:  # fmt: skip
-        run = _Run(world, step, termination, hooks, self.control_steps)
+        run = self.start(world, step, termination, hooks)
         before = motion.get("scene", {}).get("held")
         held = before["body"] if before else world.held  # what the plan has in the hand before each segment
         for index, segment in enumerate(motion["segments"]):

@@ -63,29 +63,14 @@ class LearnedPolicy(PlannedMotion):
         self.skills = skills if isinstance(skills, LearnedSkills) else LearnedSkills.load(skills)
         self.max_step = max_step
 
-    def execute(self, world: "PhysicsWorld", step: "Step", motion: dict, termination: TerminationCondition,
-                hooks: Hooks) -> SkillRun:  # fmt: skip
+    def start(self, world: "PhysicsWorld", step: "Step", termination: TerminationCondition, hooks: Hooks) -> "_Run":
         model = self.skills.skill(step.skill)
         k = int(self.skills.metadata.get("max_arguments", 2))
         if model.input_size != feature_size(k):
             raise TampError(f"{self.skills.root}: skill {step.skill} takes {model.input_size} inputs, "
                             f"{k} argument slots give {feature_size(k)}")  # fmt: skip
-        run = _LearnedRun(world, step, termination, hooks, self.control_steps, model=model, k=k,
-                          max_step=self.max_step)  # fmt: skip
-        before = motion.get("scene", {}).get("held")
-        held = before["body"] if before else world.held
-        for index, segment in enumerate(motion["segments"]):
-            want = segment.get("held")
-            if want != held:
-                if held is not None and not run.release(held, index):
-                    break
-                if want is not None and not run.grasp(want, index, segment.get("grasp")):
-                    break
-            held = want
-            hooks.segment_started(world, step, segment, index)
-            if not run.follow(segment, index, self.speed.get(segment["kind"], DEFAULT_SPEED)):
-                break
-        return run.result()
+        return _LearnedRun(world, step, termination, hooks, self.control_steps, model=model, k=k,
+                           max_step=self.max_step)  # fmt: skip
 
 
 class _LearnedRun(_Run):
