@@ -34,7 +34,7 @@ import numpy as np
 
 from tamp.errors import TampError
 from tamp.execute.control import JointTrajectory
-from tamp.execute.interfaces import POLICIES, Hooks, SkillRun, Termination, TerminationCondition
+from tamp.execute.interfaces import POLICIES, Hooks, Termination, TerminationCondition
 from tamp.execute.policies import CONTROL_STEPS, DEFAULT_SPEED, PlannedMotion, _Run
 from tamp.learnskills.model import LearnedSkills, SkillModel, feature_size, features
 
