@@ -11,19 +11,30 @@ import os
 import sys
 
 
+def _flush_c_stdio() -> None:
+    try:
+        import ctypes
+
+        ctypes.CDLL(None).fflush(None)
+    except (OSError, AttributeError):  # no C library to reach: the banner may show, nothing worse
+        pass
+
+
 def _import_quietly():
     if "pybullet" in sys.modules:
         return sys.modules["pybullet"]
     try:
         sys.stdout.flush()
-        fd = sys.stdout.fileno()
-    except (AttributeError, OSError, ValueError):  # a captured or replaced stdout has no descriptor
-        fd = 1
+    except (AttributeError, OSError, ValueError):  # a closed or replaced stdout
+        pass
+    fd = 1  # C's stdout, whatever sys.stdout is now (a progress display may have replaced it)
     saved = os.dup(fd)
     devnull = os.open(os.devnull, os.O_WRONLY)
     try:
         os.dup2(devnull, fd)
         import pybullet
+
+        _flush_c_stdio()  # into /dev/null: on a pipe, C's stdout buffer would print the banner at exit
     finally:
         os.dup2(saved, fd)
         os.close(saved)
