@@ -99,3 +99,31 @@ def test_limit_caps_the_faults_and_noise_is_recorded_once(tower3):
         q = [0.1] * 7
         assert noisy.arm_target(q) != q  # a moving reference is tracked with noise
         assert noisy.arm_target(q) == q  # a reference at rest exactly
+
+
+def test_an_unrecoverable_fault_ends_with_a_reason_not_a_hang():
+    """A block knocked off the table (onto the floor, out of every plan) ends the run as
+    failed, with the planner's reason and the fault recorded as not recovered."""
+    from tamp.execute.faults import FaultKind, register_fault
+    from tamp.execute.result import ExecutionStatus
+    from tamp.geometry.transforms import Pose
+
+    if "knock-off-test" not in FAULT_KINDS:
+
+        @register_fault
+        class KnockOff(FaultKind):
+            name = "knock-off-test"
+
+            def eligible(self, skill):
+                return skill.picked() is not None
+
+            def start(self, fx, world, skill):
+                world.set_body_pose(skill.picked(), Pose((1.6, 1.6, 0.3), (0.0, 0.0, 0.0, 1.0)))  # past the table's edge
+                return fx.record(self.name, skill.picked(), "knocked off the table")
+
+    problem = tamp.load_problem(BLOCKS / "problems" / "tower3.pddl", BLOCKS / "domain.pddl", seed=0)
+    result = tamp.execute(problem, faults="knock-off-test=1,limit=1", plan_time_limit=5, time_limit=60)
+    assert not result.success and result.status in (ExecutionStatus.NO_PLAN, ExecutionStatus.NO_APPLICABLE_SKILL)
+    assert result.reason and "\n" not in result.reason
+    assert [(f.kind, f.recovered) for f in result.faults] == [("knock-off-test", False)]
+    assert result.wall_time < 60
