@@ -42,14 +42,9 @@ from tamp.llmplan.parsing import DONE, Rejection
 from tamp.llmplan.state import Node
 
 
-def held_mass(run: Run, node: Node, goals: list[frozenset], posterior: list[float]) -> float:
-    """The posterior mass of the predicted goal sets that hold at ``node`` (0 when none does)."""
-    atoms = set(node.relations(run.problem, run.symbolic))
+def held_mass(atoms: set, goals: list[frozenset], posterior: list[float]) -> float:
+    """The posterior mass of the predicted goal sets that hold in ``atoms`` (0 when none does)."""
     return sum(p for g, p in zip(goals, posterior) if g <= atoms)
-
-
-def first_holds(run: Run, node: Node, goals: list[frozenset]) -> bool:
-    return goals[0] <= set(node.relations(run.problem, run.symbolic))
 
 
 def _propose(run: Run, node: Node, top_k: int, proposal: str, normalize: str, temperature: float, goals_text):
@@ -150,10 +145,11 @@ def text2motion(
     if not goals:
         return run.finish([], "no valid goal predicate set was predicted", extra)
     root = run.root()
-    if first_holds(run, root, goals):
+    atoms = set(root.relations(run.problem, run.symbolic))
+    if goals[0] <= atoms:
         return run.finish([], "", extra)
     frontier = [root]
-    fallback, fallback_mass = root, held_mass(run, root, goals, posterior)  # the best node if goals[0] is never reached
+    fallback, fallback_mass = root, held_mass(atoms, goals, posterior)  # the best node if goals[0] is never reached
     why = f"step limit of {max_steps} reached"
     for depth in range(max_steps):
         if run.out_of_time():
@@ -184,9 +180,10 @@ def text2motion(
             break
         children.sort(key=lambda n: -n.score)
         for child in children:  # the best-scored child where the first predicted goal set holds ends the search
-            if first_holds(run, child, goals):
+            atoms = set(child.relations(run.problem, run.symbolic))  # the classifiers run once per child
+            if goals[0] <= atoms:
                 return run.finish(child.steps, "", extra)
-            mass = held_mass(run, child, goals, posterior)
+            mass = held_mass(atoms, goals, posterior)
             if mass > fallback_mass:
                 fallback, fallback_mass = child, mass
         frontier = children[:beam]
