@@ -154,8 +154,11 @@ def plan_target(skills: list[str]) -> str:
     return ", ".join(repr(s) for s in [*skills, "done()"]) + "]"
 
 
-def examples_of(problem: Problem, plan: Plan, instance: Instance, scene: str, seed: int) -> list[Example]:
-    """The goal-set, next-skill and whole-plan examples of one verified plan."""
+def examples_of(problem: Problem, plan: Plan, instance: Instance, scene: str, seed: int,
+                rephrasings: list[Instance] = ()) -> list[Example]:  # fmt: skip
+    """The goal-set, next-skill and whole-plan examples of one verified plan; then, for each
+    of ``rephrasings`` (the instance in other phrasings), its goal-set and first next-skill
+    examples, from the same scenes and labels."""
     s = _strings(problem)
     relations = step_relations(problem, plan, s)
     skills = [s.vocab.surface(step.skill, step.args) for step in plan.steps]
@@ -179,6 +182,13 @@ def examples_of(problem: Problem, plan: Plan, instance: Instance, scene: str, se
         out.append(Example("next", prompt, target, options, **meta))
     whole = prompts.build(s.fewshot, "plan", s.objects, relations[0], instance.instruction)
     out.append(Example("plan", whole, plan_target(skills), gold=skills, **meta))
+    goals, first = out[0], out[1]
+    for other in rephrasings:
+        text = other.instruction
+        out.append(dataclasses.replace(goals, prompt=prompts.build(s.fewshot, "goals", s.objects, relations[0], text),
+                                       instruction=text))  # fmt: skip
+        out.append(dataclasses.replace(first, prompt=prompts.build(s.fewshot, "plan", s.objects, relations[0], text,
+                                                                   executed=[]), instruction=text))  # fmt: skip
     return out
 
 
@@ -246,13 +256,10 @@ def generate(domain_dir: str | Path, n_train: int, n_heldout: int, seed: int = 0
             if not result.steps:
                 stats.dropped_trivial += 1
                 continue
-            exs = examples_of(task_problem, result, instance, path.stem, scene_seed)
-            for other in [] if heldout else rephrase(family, instance, rng, phrasings):
-                if find_leaks([other.instruction], protected, names):
-                    stats.dropped_leak += 1
-                    continue
-                extra = examples_of(task_problem, result, other, path.stem, scene_seed)
-                exs += [e for e in extra if e.kind == "goals"] + [next(e for e in extra if e.kind == "next")]
+            others = [] if heldout else rephrase(family, instance, rng, phrasings)
+            kept = [o for o in others if not find_leaks([o.instruction], protected, names)]
+            stats.dropped_leak += len(others) - len(kept)
+            exs = examples_of(task_problem, result, instance, path.stem, scene_seed, kept)
             data[heldout].extend(exs)
             made += 1
             stats.by_family[instance.family] = stats.by_family.get(instance.family, 0) + 1
