@@ -12,3 +12,9 @@ class Parser(argparse.ArgumentParser):
     def error(self, message: str):
         self.print_usage(sys.stderr)
         self.exit(EXIT_INPUT, f"tamp: error: {message}\n")
+
+
+def input_error(message: str) -> int:
+    """Print a bad-input line (``tamp: error: MESSAGE``) on stderr; the exit code for it."""
+    print(f"tamp: error: {message}", file=sys.stderr)
+    return EXIT_INPUT

@@ -26,7 +26,7 @@ import dataclasses
 import sys
 from pathlib import Path
 
-from tamp.cli_parser import EXIT_INPUT, EXIT_OK, Parser
+from tamp.cli_parser import EXIT_INPUT, EXIT_OK, Parser, input_error
 from tamp.compare.backends import BACKENDS, BackendUnavailable
 DEFAULT_PLANNERS = "bfs,saycan,text2motion,hierarchical,llmp"
 
@@ -57,11 +57,6 @@ def register(subparsers) -> argparse.ArgumentParser:
     return p
 
 
-def _error(message: str) -> int:
-    print(f"tamp: error: {message}", file=sys.stderr)
-    return EXIT_INPUT
-
-
 def command(args) -> int:
     import tamp
     from tamp.compare.report import table, write_all
@@ -69,34 +64,34 @@ def command(args) -> int:
 
     planners = [p.strip() for p in args.planners.split(",") if p.strip()]
     if not planners:
-        return _error("--planners names no planner")
+        return input_error("--planners names no planner")
     if args.seeds < 1:
-        return _error("--seeds must be at least 1")
+        return input_error("--seeds must be at least 1")
     if args.workers < 1:
-        return _error("--workers must be at least 1")
+        return input_error("--workers must be at least 1")
     if args.retries < 0:
-        return _error("--retries must be at least 0")
+        return input_error("--retries must be at least 0")
     if args.address and args.backend != "ray":
-        return _error("--address needs --backend ray")
+        return input_error("--address needs --backend ray")
     try:  # before any problem loads: a missing optional package is set-up, not N failed runs
         BACKENDS[args.backend].check()
     except BackendUnavailable as exc:
-        return _error(str(exc))
+        return input_error(str(exc))
     if args.time_limit is not None and args.time_limit <= 0:
-        return _error("--time-limit must be positive")
+        return input_error("--time-limit must be positive")
     if args.domain is not None and not Path(args.domain).is_file():
-        return _error(f"{args.domain}: no such domain file")
+        return input_error(f"{args.domain}: no such domain file")
     if bool(args.problems) == bool(args.suite):
-        return _error("give problem files or --suite FILE (one of the two)")
+        return input_error("give problem files or --suite FILE (one of the two)")
     if args.suite:
         return _suite(args, planners)
     domains = {}
     for path in args.problems:
         if not Path(path).is_file():
-            return _error(f"{path}: no such problem file")
+            return input_error(f"{path}: no such problem file")
         domain_path = args.domain or find_domain(path)
         if domain_path is None:
-            return _error(f"{path}: no domain.pddl beside it or one folder up (use --domain)")
+            return input_error(f"{path}: no domain.pddl beside it or one folder up (use --domain)")
         try:  # load once here, so a broken file is bad input rather than N failed runs
             if str(domain_path) not in domains:
                 domains[str(domain_path)] = tamp.load_domain(str(domain_path))
@@ -123,7 +118,7 @@ def _suite(args, planners: list[str]) -> int:
     from tamp.compare.suite import check_suite, read_suite, suite_jobs
 
     if not Path(args.suite).is_file():
-        return _error(f"{args.suite}: no such suite file")
+        return input_error(f"{args.suite}: no such suite file")
     try:  # every row checked before any run: a bad goal is bad input, not N failed runs
         suite = read_suite(args.suite)
         check_suite(suite, args.domain, seed=0)

@@ -13,7 +13,7 @@ import json
 import sys
 from pathlib import Path
 
-from tamp.cli_parser import EXIT_FAIL, EXIT_INPUT, EXIT_OK
+from tamp.cli_parser import EXIT_FAIL, EXIT_OK, input_error
 
 
 def register(subparsers) -> argparse.ArgumentParser:
@@ -37,11 +37,6 @@ def register(subparsers) -> argparse.ArgumentParser:
     return p
 
 
-def _error(message: str) -> int:
-    print(f"tamp: error: {message}", file=sys.stderr)
-    return EXIT_INPUT
-
-
 def command(args) -> int:
     from tamp.execute.faults import FaultSpec
     from tamp.lang.loader import load_domain, load_problem
@@ -49,18 +44,18 @@ def command(args) -> int:
 
     for name in ("max_replans", "max_retrials"):
         if getattr(args, name) is not None and getattr(args, name) < 0:
-            return _error(f"--{name.replace('_', '-')} must be >= 0")
+            return input_error(f"--{name.replace('_', '-')} must be >= 0")
     if args.time_limit is not None and args.time_limit <= 0:
-        return _error("--time-limit must be positive")
+        return input_error("--time-limit must be positive")
     spec = FaultSpec.parse(args.faults)  # a TampError: tamp.cli prints its one line, exit 2
     if args.planner not in PLANNERS:
         raise PLANNERS.unknown(args.planner)
     domain = load_domain(Path(args.domain))
     problem = load_problem(Path(args.problem), domain, seed=args.seed)
     if problem.initial_scene is None:
-        return _error(f"{args.problem}: the problem has no :scene to execute in")
+        return input_error(f"{args.problem}: the problem has no :scene to execute in")
     if args.render and Path(args.render).suffix.lower() not in (".gif", ".png"):
-        return _error(f"cannot render to {args.render}: use a .gif or .png file name")
+        return input_error(f"cannot render to {args.render}: use a .gif or .png file name")
 
     from tamp.execute.algorithm import execute
     from tamp.progress import shown

@@ -11,7 +11,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from tamp.cli_parser import EXIT_INPUT, EXIT_OK, Parser
+from tamp.cli_parser import EXIT_INPUT, EXIT_OK, Parser, input_error
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -34,11 +34,9 @@ def command(args) -> int:
     from tamp.errors import TampError
 
     if not Path(args.domain_dir).is_dir():
-        print(f"tamp: error: {args.domain_dir}: not a folder", file=sys.stderr)
-        return EXIT_INPUT
+        return input_error(f"{args.domain_dir}: not a folder")
     if args.samples < 1 or args.epochs < 1:
-        print("tamp: error: --samples and --epochs must be positive", file=sys.stderr)
-        return EXIT_INPUT
+        return input_error("--samples and --epochs must be positive")
     from tamp.learn.train import metrics_table, train_domain
 
     try:

@@ -14,7 +14,7 @@ import argparse
 import shlex
 import sys
 
-from tamp.cli_parser import EXIT_FAIL, EXIT_INPUT, EXIT_OK
+from tamp.cli_parser import EXIT_FAIL, EXIT_INPUT, EXIT_OK, input_error
 
 
 def _command_line(argv0: str, args: argparse.Namespace, names: list[str]) -> str:
@@ -84,8 +84,7 @@ def train_command(args) -> int:
     from tamp.errors import TampError
 
     if args.epochs < 1:
-        print("tamp: error: --epochs must be positive", file=sys.stderr)
-        return EXIT_INPUT
+        return input_error("--epochs must be positive")
     from tamp.learnskills.train import evaluate_checkpoint, metrics_table, train_skills
 
     if args.evaluate:

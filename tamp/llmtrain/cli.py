@@ -17,7 +17,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from tamp.cli_parser import EXIT_INPUT, EXIT_OK, Parser
+from tamp.cli_parser import EXIT_INPUT, EXIT_OK, Parser, input_error
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -82,11 +82,9 @@ def command(args) -> int:
 
     domain_dir = Path(args.domain_dir)
     if not domain_dir.is_dir():
-        print(f"tamp: error: {args.domain_dir}: not a folder", file=sys.stderr)
-        return EXIT_INPUT
+        return input_error(f"{args.domain_dir}: not a folder")
     if min(args.examples, args.steps, args.batch, args.rank, args.threads) < 1 or args.heldout < 0:
-        print("tamp: error: --examples, --steps, --batch, --rank and --threads must be positive", file=sys.stderr)
-        return EXIT_INPUT
+        return input_error("--examples, --steps, --batch, --rank and --threads must be positive")
     try:
         return _run(args, domain_dir)
     except TampError as err:
