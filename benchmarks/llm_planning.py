@@ -1,4 +1,4 @@
-"""LLM planning against issue 8's targets: the six TableEnv tasks x seeds and the instruction suite.
+"""LLM planning against issue 8's targets: the six TableEnv tasks x seeds and the instruction suites.
 
 Every run goes through ``tamp compare``'s runner, so a success is a plan that passed full
 geometric verification and ``tamp.validate`` against the formal goal, judged by compare, not
@@ -8,9 +8,9 @@ normalisation when ``--normalize`` lists several): success on the tasks and on t
 beside it), and rejections for form (syntax, arity, unknown names, types: structured
 decoding must make these 0) and for preconditions; then each target, met or missed.
 
-    python benchmarks/llm_planning.py                          # 6 tasks x 10 seeds + the suite x 1 seed
+    python benchmarks/llm_planning.py                          # 6 tasks x 10 seeds + both suites x 1 seed
     python benchmarks/llm_planning.py --normalize mean,sum,pmi --seeds 3 --no-suite
-    python benchmarks/llm_planning.py --quick                  # smoke: 2 tasks x 1 seed, 3 suite rows
+    python benchmarks/llm_planning.py --quick                  # smoke: 2 tasks x 1 seed, 2 rows per suite
 
 Writes ``results.{csv,md,png}`` into ``--out`` (tasks) and ``--out/suite`` (the suite, with
 ``families.csv``). Exit 0 when every run completed (whatever its success), 1 if one crashed.
@@ -29,7 +29,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 TASKS = sorted(str(p) for p in (ROOT / "domains" / "tableenv" / "problems").glob("task*.pddl"))
-SUITE = ROOT / "domains" / "tableenv" / "eval" / "instructions.tsv"
+SUITES = [ROOT / "domains" / name / "eval" / "instructions.tsv" for name in ("tableenv", "blocks")]
 LLM_PLANNERS = "saycan,text2motion,hierarchical,llmp"
 # (planner, where, lowest success rate) from the issue; "suite-family" is every family of the suite
 TARGETS = [("text2motion", "tasks", 0.90), ("saycan", "tasks", 0.60), ("hierarchical", "tasks", 0.60),
@@ -52,8 +52,9 @@ def base(spec: str) -> str:
     return spec.split(":", 1)[0]
 
 
-def report(task_rows: list[dict], suite_rows: list[dict]) -> list[tuple[str, bool]]:
-    """The per-planner table, and (target text, met) pairs."""
+def report(task_rows: list[dict], suite_rows: list[dict], domain_of: dict[str, str] | None = None) -> list[tuple[str, bool]]:
+    """The per-planner table, and (target text, met) pairs. ``domain_of``: a suite row id's
+    domain, for the per-domain success line."""
     from tamp.compare.report import ALL, summarize_families
 
     families = summarize_families(suite_rows) if suite_rows else []
@@ -89,7 +90,18 @@ def report(task_rows: list[dict], suite_rows: list[dict]) -> list[tuple[str, boo
                 met.append((f"{planner} {where} success {value:.0%} >= {lowest:.0%}", value >= lowest))
         met.append((f"{planner} median run {median:.2f} s <= {MEDIAN_SECONDS:g} s", median <= MEDIAN_SECONDS))
         met.append((f"{planner} form rejections {form} == 0", form == 0))
+    by_domain = by_suite(suite_rows, domain_of or {})
+    if len({d for _, d in by_domain}) > 1:
+        print("\nsuite success by domain: " + ", ".join(f"{p} {d} {v:.0%}" for (p, d), v in by_domain.items()))
     return met
+
+
+def by_suite(rows: list[dict], domain_of: dict[str, str]) -> dict[tuple[str, str], float]:
+    """Success rate per (planner, domain of the suite row)."""
+    groups: dict[tuple[str, str], list[bool]] = {}
+    for r in rows:
+        groups.setdefault((r["planner"], domain_of.get(r["problem"], "?")), []).append(bool(r["success"]))
+    return {k: sum(v) / len(v) for k, v in groups.items()}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -101,13 +113,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--planners", default=LLM_PLANNERS, help=f"LLM planners (default {LLM_PLANNERS}); bfs is added")
     ap.add_argument("--normalize", default="", help="comma-separated option normalisations to compare (mean,sum,pmi)")
     ap.add_argument("--seeds", type=int, default=10, help="seeds 0..N-1 per task (default 10)")
-    ap.add_argument("--suite", default=str(SUITE), help="instruction suite TSV (default the TableEnv suite)")
+    ap.add_argument("--suite", action="append",
+                    help="instruction suite TSV, repeatable (default the TableEnv and the blocks suites: issue 8's benchmark)")
     ap.add_argument("--suite-seeds", type=int, default=1, help="seeds per suite row (default 1)")
     ap.add_argument("--no-suite", action="store_true", help="the six tasks only")
     ap.add_argument("--time-limit", type=float, default=60.0, help="seconds per run (default 60)")
     ap.add_argument("--workers", type=int, default=2, help="worker processes (default 2)")
     ap.add_argument("--out", default=str(ROOT / "compare-out" / "llm_planning"), help="output folder")
-    ap.add_argument("--quick", action="store_true", help="smoke run: tasks 1 and 5, one seed, three suite rows")
+    ap.add_argument("--quick", action="store_true", help="smoke run: tasks 1 and 5, one seed, two rows per suite")
     args = ap.parse_args(argv)
 
     planners = ["bfs", *[p.strip() for p in args.planners.split(",") if p.strip() and p.strip() != "bfs"]]
@@ -115,12 +128,15 @@ def main(argv: list[str] | None = None) -> int:
     tasks, seeds = (TASKS[0::4], [0]) if args.quick else (TASKS, list(range(args.seeds)))
     jobs = jobs_for(tasks, planners, seeds, args.time_limit)
     n_tasks = len(jobs)
+    domain_of: dict[str, str] = {}
     if not args.no_suite:
-        suite = read_suite(args.suite)
-        check_suite(suite)
-        if args.quick:
-            suite = dataclasses.replace(suite, rows=suite.rows[::21][:3])
-        jobs += suite_jobs(suite, planners, list(range(args.suite_seeds)), args.time_limit)
+        for path in args.suite or [str(p) for p in SUITES]:
+            suite = read_suite(path)
+            domain_of |= {row.id: Path(path).resolve().parent.parent.name for row in suite.rows}
+            check_suite(suite)
+            if args.quick:
+                suite = dataclasses.replace(suite, rows=suite.rows[::21][:2])
+            jobs += suite_jobs(suite, planners, list(range(args.suite_seeds)), args.time_limit)
     print(f"{len(jobs)} runs ({n_tasks} on the tasks), {args.workers} workers, time limit {args.time_limit:g} s", flush=True)
     start = time.perf_counter()
     done = [0]
@@ -137,7 +153,7 @@ def main(argv: list[str] | None = None) -> int:
         write_all(suite_rows, out / "suite")
     print(f"\n{len(rows)} runs in {time.perf_counter() - start:.0f} s; rows in {out}/results.csv"
           + (f" and {out}/suite/" if suite_rows else "") + "\n")  # fmt: skip
-    targets = report(task_rows, suite_rows)
+    targets = report(task_rows, suite_rows, domain_of)
     print()
     for text, ok in targets:
         print(f"{'met   ' if ok else 'MISSED'} {text}")

@@ -177,7 +177,7 @@ class Run:
         for none, or ``None`` (the default) for the domain's own (``<domain>/llm/adapter``)
         unless ``TAMP_LLM_ADAPTER=none``. A model with an adapter was trained on prompts
         without few-shot examples, so it gets none unless ``examples`` are given."""
-        from tamp.llmplan.prompts import FewShot, load_fewshot
+        from tamp.llmplan.prompts import FewShot, adapter_folder, adapter_shows_goals, load_fewshot
 
         self.deadline = Deadline.of(time_limit)  # the call's one clock: LLM calls and verification share it
         self.start = self.deadline.start
@@ -189,6 +189,8 @@ class Run:
         self.fewshot = load_fewshot(problem, examples)
         self.llm = LLMAccount(resolve_backend(backend, **_adapter_option(problem, backend, adapter)))
         self.adapted = bool(getattr(self.llm.model, "adapter", None))
+        # an adapter trained only on instruction-alone next-skill prompts is not shown goal sets
+        self.shows_goals = not self.adapted or adapter_shows_goals(adapter_folder(problem, self.llm.model.adapter))
         if self.adapted and examples is None:
             self.fewshot = FewShot(self.fewshot.header, [], self.fewshot.source)
         self.objects = objects_of(problem)

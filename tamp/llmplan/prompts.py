@@ -54,6 +54,35 @@ def adapter_path(problem: Problem) -> Path | None:
     return path if (path / "adapter_config.json").is_file() else None
 
 
+def adapter_folder(problem: Problem, adapter: str | None) -> Path | None:
+    """The folder of a model's ``adapter``: the attribute itself when it is one, else (a
+    replayed model names its adapter ``<folder>:<sha256 prefix>``) the domain's own adapter
+    when its weights have that hash."""
+    if not adapter:
+        return None
+    if Path(adapter).is_dir():
+        return Path(adapter)
+    own = adapter_path(problem)
+    if own is None or ":" not in adapter:
+        return None
+    from tamp.llm.local import adapter_sha
+
+    return own if adapter_sha(own).startswith(adapter.rpartition(":")[2]) else None
+
+
+def adapter_shows_goals(adapter: str | Path | None) -> bool:
+    """Whether the adapter was also trained on next-skill prompts that show a goal set
+    (``training.json``'s ``data.goal_shown`` > 0, see :mod:`tamp.llmtrain.data`)."""
+    if not adapter:
+        return False
+    try:
+        data = json.loads((Path(adapter) / "training.json").read_text())
+    except (OSError, ValueError):
+        return False
+    shown = data.get("data", {}).get("goal_shown", 0) if isinstance(data, dict) else 0
+    return isinstance(shown, (int, float)) and shown > 0
+
+
 def load_fewshot(problem: Problem, examples: str | Path | FewShot | None = None) -> FewShot:
     """The few-shot examples: ``examples`` (a path or :class:`FewShot`), else the domain's file, else none."""
     if isinstance(examples, FewShot):

@@ -99,7 +99,7 @@ def text2motion(
     backend: str | LanguageModel = "local",
     seed: int | None = None,
     time_limit: Deadline | float | None = 120.0,
-    max_steps: int = 10,
+    max_steps: int | None = None,
     top_k: int = 3,
     beam: int = 1,
     proposal: str = "score",
@@ -116,6 +116,8 @@ def text2motion(
     ``goals``: goal predicate sets given by the caller instead of predicted (text in the
     LLM's format, ``"[['on(red, rack)']]"``, or lists of such atom strings); parsed and
     checked the same way. ``proposal``: ``"score"`` or ``"generate"`` (module docstring).
+    ``max_steps``: the search depth; by default 10, or two steps per atom of the first
+    predicted set plus 4 when that is more (a pick and a place per atom, slack for the hook).
     ``feasibility``: a learned S_geo, ``fn(problem, scene, step) -> [0, 1]`` (e.g.
     :func:`tamp.learn.affordance`): proposals are ranked by S_llm x S_geo from the model and
     verified exactly in that order until the node has ``beam`` feasible children (for the
@@ -148,6 +150,8 @@ def text2motion(
     atoms = set(root.relations(run.problem, run.symbolic))
     if goals[0] <= atoms:
         return run.finish([], "", extra)
+    if max_steps is None:
+        max_steps = max(10, 2 * len(goals[0]) + 4)
     frontier = [root]
     fallback, fallback_mass = root, held_mass(atoms, goals, posterior)  # the best node if goals[0] is never reached
     why = f"step limit of {max_steps} reached"
@@ -159,8 +163,9 @@ def text2motion(
         for node in frontier:
             if run.out_of_time():
                 break
-            # an adapted model learned next skills from the instruction alone (tamp train-llm's prompts)
-            shown_goals = None if run.adapted else extra["predicted_goals"]
+            shown_goals = extra["predicted_goals"]
+            if run.adapted:  # an adapter learned next skills given one goal set, or from the instruction alone
+                shown_goals = shown_goals[:1] if run.shows_goals else None
             proposals = _propose(run, node, top_k, proposal, normalize, temperature, shown_goals)
             accepted = 0
             if feasibility is not None:

@@ -38,6 +38,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--data", metavar="FILE", action="append",
                    help="read the examples from FILE (written by --save-data; repeatable) instead of generating")
     p.add_argument("--save-data", metavar="FILE", help="also write the generated examples to FILE (JSON lines)")
+    p.add_argument("--init", metavar="DIR",
+                   help="start from this adapter (same base model and rank) instead of a fresh LoRA: continued training")
     p.add_argument("--baseline", action="store_true", help="also report the metrics of the base model without the adapter")
     p.add_argument("--threads", type=int, default=2, help="torch threads (default 2)")
     p.add_argument("--evaluate-only", action="store_true",
@@ -117,7 +119,7 @@ def _run(args, domain_dir: Path) -> int:
     config = TrainConfig(steps=args.steps, batch=args.batch, lr=args.lr, rank=args.rank, alpha=2 * args.rank,
                          seed=args.seed, max_minutes=args.max_minutes, threads=args.threads)  # fmt: skip
     tokenizer, model = base_model(cached_folder())
-    peft_model, result = train(model, tokenizer, dataset.train, config)
+    peft_model, result = train(model, tokenizer, dataset.train, config, init=args.init)
     save_adapter(peft_model, out, MODEL_ID)
     del peft_model, model
     stats = dataset.stats
@@ -133,10 +135,12 @@ def _run(args, domain_dir: Path) -> int:
                  "train_seeds": sorted({e.seed for e in dataset.train}),
                  "heldout_seeds": sorted({e.seed for e in dataset.heldout}),
                  "families": [f.name for f in templates.families],
+                 "goal_shown": goal_shown_fraction(dataset.train),
                  **dataclasses.asdict(stats),
                  # every training instruction, so a later benchmark file can be checked against them
                  "train_instructions": sorted({e.instruction for e in dataset.train})},  # fmt: skip
         "seed": args.seed,
+        **({"init": _init_record(Path(args.init))} if args.init else {}),
         "command": "tamp train-llm " + " ".join(sys.argv[2:] if sys.argv[1:2] == ["train-llm"] else sys.argv[1:]),
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
         "git_commit": _git_commit(domain_dir),
@@ -182,6 +186,27 @@ def _evaluate_only(args, out: Path, dataset) -> int:
     file.write_text(json.dumps(manifest, indent=2) + "\n")
     print(f"updated {file}")
     return EXIT_OK
+
+
+def goal_shown_fraction(examples) -> float:
+    """The fraction of next-skill examples whose prompt shows a goal set."""
+    nexts = [e for e in examples if e.kind == "next"]
+    return round(sum("Goal predicate set:" in e.prompt for e in nexts) / len(nexts), 3) if nexts else 0.0
+
+
+def _init_record(folder: Path) -> dict:
+    """What a continued run started from: the adapter's hash and its own training record."""
+    from tamp.llm.local import adapter_sha
+
+    try:
+        before = json.loads((folder / "training.json").read_text())
+    except (OSError, ValueError):
+        before = {}
+    keep = ("command", "data_command", "date", "git_commit", "training", "heldout_metrics")
+    record = {k: before[k] for k in keep if k in before}
+    if "training" in record:
+        record["training"] = {k: v for k, v in record["training"].items() if k != "losses"}
+    return {"adapter_sha": adapter_sha(folder)[:12], **record}
 
 
 def _relative(path: str, folder: Path) -> str:

@@ -11,6 +11,12 @@ domain's header and no few-shot examples):
   skills, and the next skill as the list continuation;
 - ``plan``: the whole plan as the continuation of ``Robot action sequence: [``.
 
+With ``goal_shown`` (a fraction of the instances, ``GOAL_SHOWN``), the ``next`` and ``plan``
+prompts also show the reached goal set (``Goal predicate set: [['atom', ...]]``), as
+Text2Motion shows its predicted set: the model learns next skills both from the
+instruction alone (SayCan) and given a goal set (Text2Motion). ``training.json`` records
+the fraction, which tells the planners the adapter knows both forms.
+
 Training scenes use seeds from ``TRAIN_SEED`` on, held-out ones from ``HELDOUT_SEED`` on;
 the benchmark's seeds (0-9) are never used.
 """
@@ -37,6 +43,7 @@ from tamp.llmtrain.templates import Instance, Templates, instantiate, load_templ
 TRAIN_SEED = 1000
 HELDOUT_SEED = 5000
 PLAN_TIME_LIMIT = 20.0  # seconds of BFS + verification per instance; slower instances are dropped
+GOAL_SHOWN = 0.5  # the fraction of instances whose next/plan prompts show the goal set
 
 
 @dataclass
@@ -155,10 +162,11 @@ def plan_target(skills: list[str]) -> str:
 
 
 def examples_of(problem: Problem, plan: Plan, instance: Instance, scene: str, seed: int,
-                rephrasings: list[Instance] = ()) -> list[Example]:  # fmt: skip
+                rephrasings: list[Instance] = (), goal_shown: bool = False) -> list[Example]:  # fmt: skip
     """The goal-set, next-skill and whole-plan examples of one verified plan; then, for each
     of ``rephrasings`` (the instance in other phrasings), its goal-set and first next-skill
-    examples, from the same scenes and labels."""
+    examples, from the same scenes and labels. ``goal_shown``: the next-skill and plan
+    prompts show the reached goal set (see the module doc)."""
     s = _strings(problem)
     relations = step_relations(problem, plan, s)
     skills = [s.vocab.surface(step.skill, step.args) for step in plan.steps]
@@ -168,10 +176,12 @@ def examples_of(problem: Problem, plan: Plan, instance: Instance, scene: str, se
     candidates = sorted({s.vocab.atom_surface(f) for f in s.symbolic.task.facts})
     out = [Example("goals", prompts.build(s.fewshot, "goals", s.objects, relations[0], instance.instruction),
                    goal_target(atoms), candidates, gold=atoms, **meta)]  # fmt: skip
+    shown = [atoms] if goal_shown else None
     state = s.symbolic.init
     for k in range(len(skills) + 1):
         executed = skills[:k]
-        prompt = prompts.build(s.fewshot, "plan", s.objects, relations[k], instance.instruction, executed=executed)
+        prompt = prompts.build(s.fewshot, "plan", s.objects, relations[k], instance.instruction, goals=shown,
+                               executed=executed)  # fmt: skip
         applicable = [s.vocab.surface(a.skill, a.args) for a in s.symbolic.applicable(state)]
         options = prompts.next_options(executed, applicable, done=True)
         if k < len(skills):
@@ -180,7 +190,7 @@ def examples_of(problem: Problem, plan: Plan, instance: Instance, scene: str, se
         else:
             target = prompts.next_options(executed, [], done=True)[-1]
         out.append(Example("next", prompt, target, options, **meta))
-    whole = prompts.build(s.fewshot, "plan", s.objects, relations[0], instance.instruction)
+    whole = prompts.build(s.fewshot, "plan", s.objects, relations[0], instance.instruction, goals=shown)
     out.append(Example("plan", whole, plan_target(skills), gold=skills, **meta))
     goals, first = out[0], out[1]
     for other in rephrasings:
@@ -188,7 +198,7 @@ def examples_of(problem: Problem, plan: Plan, instance: Instance, scene: str, se
         out.append(dataclasses.replace(goals, prompt=prompts.build(s.fewshot, "goals", s.objects, relations[0], text),
                                        instruction=text))  # fmt: skip
         out.append(dataclasses.replace(first, prompt=prompts.build(s.fewshot, "plan", s.objects, relations[0], text,
-                                                                   executed=[]), instruction=text))  # fmt: skip
+                                                                   goals=shown, executed=[]), instruction=text))  # fmt: skip
     return out
 
 
@@ -239,7 +249,7 @@ def generate(domain_dir: str | Path, n_train: int, n_heldout: int, seed: int = 0
                 continue
             path = rng.choice(fitting)
             problem = load_problem(path, domain, seed=scene_seed)
-            instance = instantiate(family, problem, templates.classes, rng, heldout)
+            instance = instantiate(family, problem, templates.classes, rng, heldout, templates.lexicon)
             if instance is None:
                 continue
             if find_leaks([instance.instruction], protected, names):
@@ -256,10 +266,11 @@ def generate(domain_dir: str | Path, n_train: int, n_heldout: int, seed: int = 0
             if not result.steps:
                 stats.dropped_trivial += 1
                 continue
-            others = [] if heldout else rephrase(family, instance, rng, phrasings)
+            others = [] if heldout else rephrase(family, instance, rng, phrasings, templates.lexicon)
             kept = [o for o in others if not find_leaks([o.instruction], protected, names)]
             stats.dropped_leak += len(others) - len(kept)
-            exs = examples_of(task_problem, result, instance, path.stem, scene_seed, kept)
+            exs = examples_of(task_problem, result, instance, path.stem, scene_seed, kept,
+                              goal_shown=rng.random() < GOAL_SHOWN)  # fmt: skip
             data[heldout].extend(exs)
             made += 1
             stats.by_family[instance.family] = stats.by_family.get(instance.family, 0) + 1
@@ -331,5 +342,5 @@ def merge(datasets: list[Dataset]) -> Dataset:
                    datasets[0].templates if datasets else "")  # fmt: skip
 
 
-__all__ = ["drop_leaks", "load", "merge", "save", "Dataset", "DataStats", "Example", "HELDOUT_SEED", "TRAIN_SEED", "examples_of", "generate", "goal_target",
+__all__ = ["GOAL_SHOWN", "drop_leaks", "load", "merge", "save", "Dataset", "DataStats", "Example", "HELDOUT_SEED", "TRAIN_SEED", "examples_of", "generate", "goal_target",
            "plan_target", "step_relations", "with_goal"]  # fmt: skip

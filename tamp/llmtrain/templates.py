@@ -15,14 +15,24 @@ The file is ``<domain folder>/llm/instructions.json``::
         "heldout": ["..."]}]}
 
 Roles: an object role binds one object of ``type`` (distinct from the other roles'), which
-must satisfy ``holds`` (an atom of the initial state, ``?`` standing for the object) and be
-in ``class``. A set role (``set``: a class name, or ``others``) binds every object of
+must satisfy ``holds`` (an atom of the initial state, ``?`` standing for the object and
+``{y}`` for another object role's: ``"(on ? {y})"``) and be in ``class``. A set role (``set``: a class name, or ``others``) binds every object of
 ``type`` in that class (``all``: every one; ``others``: every one not bound to an object role) that
 satisfies ``holds``; ``min`` (default 1)
 is its least size. In ``goal``, ``{x}`` is an object role's object; ``{S:TEXT}`` repeats
 TEXT for each member of set S (``?`` the member, ``@`` the surface it is on initially) and
 ``{S:pairs:TEXT}`` for each unordered pair (``?1``, ``?2``). Phrasings use ``{x}`` only.
 ``heldout`` phrasings are never trained on; they give the held-out metrics.
+
+An optional lexicon varies the words: ``"aliases"`` maps an object name to descriptions
+(``"red": ["scarlet", "cherry-red"]``) and ``"phrases"`` a literal phrase of the phrasings
+to alternatives (``"the rack": ["the ledge"]``); each ``{x}`` and each phrase is replaced
+by one with probability ``"alias_rate"`` (default 0.3). ``"heldout_aliases"`` and
+``"heldout_phrases"`` are used for held-out instances only, so the metrics also measure
+descriptions training never showed (keep an evaluation suite's own words there)::
+
+    "aliases": {"red": ["scarlet"]}, "heldout_aliases": {"red": ["brick-red"]},
+    "phrases": {"the rack": ["the ledge"]}, "alias_rate": 0.3
 """
 
 from __future__ import annotations
@@ -71,11 +81,41 @@ class Family:
         return not any(fnmatch.fnmatch(stem, p) for p in self.exclude_scenes)
 
 
+@dataclass(frozen=True)
+class Lexicon:
+    """Alternative words for objects (``aliases``) and literal phrases (``phrases``), split
+    into training and held-out lists."""
+
+    aliases: dict[str, list[str]] = field(default_factory=dict)
+    phrases: dict[str, list[str]] = field(default_factory=dict)
+    heldout_aliases: dict[str, list[str]] = field(default_factory=dict)
+    heldout_phrases: dict[str, list[str]] = field(default_factory=dict)
+    rate: float = 0.3
+
+    def render(self, text: str, objects: dict[str, str], rng: random.Random, heldout: bool = False) -> str:
+        """``text`` with each ``{x}`` its object (or, at ``rate``, one of its aliases) and each
+        listed phrase (at ``rate``) one of its alternatives."""
+        aliases = self.heldout_aliases if heldout else self.aliases
+        phrases = self.heldout_phrases if heldout else self.phrases
+
+        def word(m: re.Match) -> str:
+            name = objects[m.group(1)]
+            options = aliases.get(name, [])
+            return rng.choice(options) if options and rng.random() < self.rate else name
+
+        text = _FIELD.sub(word, text)
+        for phrase, options in phrases.items():
+            if options and phrase in text and rng.random() < self.rate:
+                text = text.replace(phrase, rng.choice(options))
+        return text
+
+
 @dataclass
 class Templates:
     families: list[Family]
     classes: dict[str, list[str]]
     source: str
+    lexicon: Lexicon = field(default_factory=Lexicon)
 
 
 @dataclass(frozen=True)
@@ -114,7 +154,21 @@ def load_templates(path: str | Path) -> Templates:
     names = [f.name for f in families]
     if len(set(names)) != len(names):
         raise _bad(path, "family names must be unique")
-    return Templates(families, {k: [str(o) for o in v] for k, v in classes.items()}, str(path))
+    return Templates(families, {k: [str(o) for o in v] for k, v in classes.items()}, str(path), _lexicon(path, data))
+
+
+def _lexicon(path: Path, data: dict) -> Lexicon:
+    maps = {}
+    for key in ("aliases", "phrases", "heldout_aliases", "heldout_phrases"):
+        value = data.get(key, {})
+        if not isinstance(value, dict) or not all(isinstance(v, list) and all(isinstance(w, str) for w in v)
+                                                  for v in value.values()):  # fmt: skip
+            raise _bad(path, f'"{key}" must map names to lists of strings')
+        maps[key] = {str(k): list(v) for k, v in value.items()}
+    rate = data.get("alias_rate", 0.3)
+    if not isinstance(rate, (int, float)) or not 0 <= rate <= 1:
+        raise _bad(path, '"alias_rate" must be a number from 0 to 1')
+    return Lexicon(**maps, rate=float(rate))
 
 
 def _family(path: Path, index: int, data, classes: dict) -> Family:
@@ -145,6 +199,10 @@ def _family(path: Path, index: int, data, classes: dict) -> Family:
         roles.append(role)
     known = {r.name for r in roles}
     objects = {r.name for r in roles if r.set is None}
+    for r in roles:
+        for m in _FIELD.finditer(r.holds or ""):
+            if r.set is not None or m.group(1) not in objects or m.group(1) == r.name or m.group(3) is not None:
+                raise _bad(path, f"{where}: role {r.name!r}'s holds uses {m.group(0)}, which is not another object role")
     for m in _FIELD.finditer(data["goal"]):
         if m.group(1) not in known:
             raise _bad(path, f"{where}: the goal uses an unknown role {{{m.group(1)}}}")
@@ -174,13 +232,18 @@ def bindings(family: Family, problem: Problem, classes: dict[str, list[str]]) ->
     choices = []
     for r in singles:
         objs = [o for o in problem.objects_of_type(r.type) if o in problem.objects]
-        objs = [o for o in objs if (r.klass is None or o in classes[r.klass]) and (r.holds is None or _holds(problem, r.holds, o))]
+        free = r.holds is None or "{" in r.holds  # a holds naming other roles is checked per binding
+        objs = [o for o in objs if (r.klass is None or o in classes[r.klass]) and (free or _holds(problem, r.holds, o))]
         choices.append(objs)
     out = []
     for combo in itertools.product(*choices):
         if len(set(combo)) != len(combo):
             continue
         binding: dict[str, object] = dict(zip((r.name for r in singles), combo))
+        # a ``holds`` naming other roles (``(on ? {y})``) is checked once they are bound
+        if not all(_holds(problem, _FIELD.sub(lambda m: binding[m.group(1)], r.holds), binding[r.name])
+                   for r in singles if r.holds and "{" in r.holds):  # fmt: skip
+            continue
         ok = True
         for r in family.roles:
             if r.set is None:
@@ -208,14 +271,16 @@ def goal_text(family: Family, problem: Problem, binding: dict[str, object]) -> s
         members = [value] if isinstance(value, str) else list(value)
         if m.group(2):
             return " ".join(m.group(3).replace("?1", a).replace("?2", b) for a, b in itertools.combinations(members, 2))
-        return " ".join(m.group(3).replace("@", _surface_of(problem, o)).replace("?", o) for o in members)
+        text = m.group(3)
+        return " ".join((text.replace("@", _surface_of(problem, o)) if "@" in text else text).replace("?", o) for o in members)
 
     return _FIELD.sub(field_, family.goal)
 
 
 def instantiate(family: Family, problem: Problem, classes: dict[str, list[str]], rng: random.Random,
-                heldout: bool = False) -> Instance | None:  # fmt: skip
-    """A random binding and phrasing (a held-out one when ``heldout``), or None when none fits."""
+                heldout: bool = False, lexicon: Lexicon | None = None) -> Instance | None:  # fmt: skip
+    """A random binding and phrasing (a held-out one when ``heldout``; words varied by
+    ``lexicon``), or None when none fits."""
     options = bindings(family, problem, classes)
     texts = family.heldout if heldout else family.phrasings
     if not options or not texts:
@@ -223,17 +288,21 @@ def instantiate(family: Family, problem: Problem, classes: dict[str, list[str]],
     binding = rng.choice(options)
     phrasing = rng.choice(texts)
     objects = {k: v for k, v in binding.items() if isinstance(v, str)}
-    instruction = _FIELD.sub(lambda m: objects[m.group(1)], phrasing)
+    instruction = (lexicon or Lexicon(rate=0.0)).render(phrasing, objects, rng, heldout)
     return Instance(family.name, family.saycan, instruction, goal_text(family, problem, binding), objects, heldout)
 
 
-def rephrase(family: Family, instance: Instance, rng: random.Random, k: int) -> list[Instance]:
+def rephrase(family: Family, instance: Instance, rng: random.Random, k: int,
+             lexicon: Lexicon | None = None) -> list[Instance]:  # fmt: skip
     """Up to ``k`` copies of ``instance`` in other training phrasings of its family (same
-    binding, so the same goal): cheap extra goal-set examples for an instance already planned."""
-    others = [t for t in family.phrasings if _FIELD.sub(lambda m: instance.binding[m.group(1)], t) != instance.instruction]
+    binding, so the same goal; words varied by ``lexicon``): cheap extra goal-set examples
+    for an instance already planned."""
+    plain = lambda t: _FIELD.sub(lambda m: instance.binding[m.group(1)], t)  # noqa: E731
+    others = [t for t in family.phrasings if plain(t) != instance.instruction]
     chosen = rng.sample(others, min(k, len(others)))
-    return [dataclasses.replace(instance, instruction=_FIELD.sub(lambda m: instance.binding[m.group(1)], t)) for t in chosen]
+    lexicon = lexicon or Lexicon(rate=0.0)
+    return [dataclasses.replace(instance, instruction=lexicon.render(t, instance.binding, rng)) for t in chosen]
 
 
-__all__ = ["FILE", "Family", "Instance", "Role", "Templates", "bindings", "goal_text", "instantiate", "load_templates",
+__all__ = ["FILE", "Family", "Instance", "Lexicon", "Role", "Templates", "bindings", "goal_text", "instantiate", "load_templates",
            "rephrase"]

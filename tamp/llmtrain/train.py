@@ -78,16 +78,32 @@ def base_model(folder: Path):
     return tokenizer, model
 
 
-def lora_model(model, config: TrainConfig):
-    from peft import LoraConfig, get_peft_model
+def lora_model(model, config: TrainConfig, init: str | Path | None = None):
+    """``model`` wrapped with fresh LoRA matrices, or with those of the adapter ``init``
+    (continued training; its rank must be ``config.rank``)."""
+    from peft import LoraConfig, PeftModel, get_peft_model
 
-    lora = LoraConfig(r=config.rank, lora_alpha=config.alpha, lora_dropout=config.dropout,
-                      target_modules=list(TARGET_MODULES), bias="none", task_type="CAUSAL_LM")  # fmt: skip
-    return get_peft_model(model, lora)
+    if init is None:
+        lora = LoraConfig(r=config.rank, lora_alpha=config.alpha, lora_dropout=config.dropout,
+                          target_modules=list(TARGET_MODULES), bias="none", task_type="CAUSAL_LM")  # fmt: skip
+        return get_peft_model(model, lora)
+    from tamp.llm.local import resolve_adapter
+
+    folder = resolve_adapter(str(init))  # a folder that is not an adapter is a clear error
+    if folder is None:
+        raise TampError(f"--init {init}: no adapter to start from")
+    saved = json.loads((folder / "adapter_config.json").read_text())
+    if saved.get("r") != config.rank:
+        raise TampError(f"--init {folder}: its LoRA rank is {saved.get('r')}, not --rank {config.rank}")
+    try:
+        return PeftModel.from_pretrained(model, str(folder), is_trainable=True)
+    except (ValueError, RuntimeError, KeyError) as exc:  # tensors of another base model
+        raise TampError(f"--init {folder}: does not fit the base model ({exc})") from None
 
 
-def train(model, tokenizer, examples: list[Example], config: TrainConfig, log=sys.stderr) -> tuple[object, TrainResult]:
-    """Train LoRA on ``examples``; returns (the peft model, the result)."""
+def train(model, tokenizer, examples: list[Example], config: TrainConfig, log=sys.stderr,
+          init: str | Path | None = None) -> tuple[object, TrainResult]:  # fmt: skip
+    """Train LoRA on ``examples`` (from the adapter ``init`` when given); returns (the peft model, the result)."""
     import torch
 
     from tamp.llm.local import resolve_dtype
@@ -108,7 +124,7 @@ def train(model, tokenizer, examples: list[Example], config: TrainConfig, log=sy
         raise TampError("every training example is longer than the token limit")
     with warnings.catch_warnings():  # peft's and transformers' deprecation notices are not the user's concern
         warnings.simplefilter("ignore")
-        peft_model = lora_model(model, config)
+        peft_model = lora_model(model, config, init)
     peft_model.train()
     params = [p for p in peft_model.parameters() if p.requires_grad]
     optim = torch.optim.AdamW(params, lr=config.lr, weight_decay=0.0)

@@ -61,6 +61,13 @@ def test_examples_equal_the_planner_prompts(model, task, family, seed):
             assert not hasattr(node, "kind"), node  # a Rejection would mean the plan does not replay
         else:
             assert example.target == prompts.next_options(executed, [], done=True)[-1] == ", 'done()'"
+    # with the goal shown (Text2Motion's prompts), the same prompts carry the reached goal set
+    shown = examples_of(task_problem, plan, instance, task, seed, goal_shown=True)
+    assert shown[0] == goals and len(shown) == len(examples)
+    for example, plain in zip(shown[1:], examples[1:]):
+        assert example.target == plain.target and example.prompt != plain.prompt
+        assert example.prompt == plain.prompt.replace("Robot action sequence: [",
+                                                      f"Goal predicate set: [{goals.target[:-1]}]\nRobot action sequence: [")
     root = run.root()
     assert goals.prompt == prompts.build(fs, "goals", run.objects, run.relations_text(root), instance.instruction)
     assert goals.prompt.endswith("Goal predicate set: [")

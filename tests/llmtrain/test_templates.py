@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import random
 import subprocess
@@ -108,3 +109,41 @@ def test_rephrasings_keep_the_binding_and_goal_and_use_only_training_phrasings()
         heldout = {h.replace("{x}", instance.binding["x"]).replace("{y}", instance.binding["y"]) for h in family.heldout}
         assert other.instruction not in heldout
     assert len(rephrase(family, instance, random.Random(4), 100)) == len(family.phrasings) - 1
+
+
+@pytest.mark.parametrize("name", ["tableenv", "blocks"])
+def test_lexicon_splits_training_and_heldout_words_and_keeps_the_suite_words_out_of_training(name):
+    import re
+
+    from tamp.llmtrain.leakage import protected_instructions
+
+    t = load_templates(ROOT / "domains" / name)
+    lex = dataclasses.replace(t.lexicon, rate=1.0)  # every {x} and listed phrase is replaced
+    rng = random.Random(0)
+    for obj, words in lex.aliases.items():
+        assert lex.render("the {x} box", {"x": obj}, rng) in {f"the {w} box" for w in words}
+        if obj in lex.heldout_aliases:
+            assert lex.render("the {x} box", {"x": obj}, rng, heldout=True) in {f"the {w} box" for w in lex.heldout_aliases[obj]}
+            assert not set(lex.heldout_aliases[obj]) & set(words), f"{obj}: a held-out alias is also a training one"
+    plain = dataclasses.replace(t.lexicon, rate=0.0)
+    assert plain.render("Put {x} on the table.", {"x": "red"}, rng) == "Put red on the table."
+    # an evaluation suite's descriptions ("lemon-coloured") are never trained on: training
+    # aliases appear in no protected instruction
+    protected = [p.lower() for p in protected_instructions(ROOT / "domains" / name)]
+    for word in (w for words in lex.aliases.values() for w in words):
+        assert not any(re.search(rf"\b{re.escape(word.lower())}\b", p) for p in protected), word
+
+
+def test_a_holds_may_name_another_role_and_bindings_respect_it(tmp_path):
+    t = load_templates(ROOT / "domains" / "blocks")
+    domain = tamp.load_domain(ROOT / "domains" / "blocks" / "domain.pddl")
+    problem = tamp.load_problem(ROOT / "domains" / "blocks" / "problems" / "stack5.pddl", domain)
+    family = next(f for f in t.families if f.name == "top-of-onto")
+    options = bindings(family, problem, t.classes)
+    on = {tuple(a.args) for a in problem.init if a.predicate == "on"}
+    assert options and all((b["x"], b["y"]) in on for b in options)
+    clear = {a.args[0] for a in problem.init if a.predicate == "clear"}
+    assert {(b["x"], b["y"]) for b in options} == {(x, y) for x, y in on if clear - {x, y}}
+    bad = {"families": [{**GOOD["families"][0], "roles": {"x": {"type": "box", "holds": "(on ? {q})"}}}]}
+    with pytest.raises(TampError, match="not another object role"):
+        load_templates(_write(tmp_path, bad).parent.parent)

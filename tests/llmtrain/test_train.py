@@ -99,3 +99,47 @@ def test_cli_reports_a_bad_adapter_in_one_line(tiny, tmp_path):
     assert r.returncode == 2, (r.stdout, r.stderr)
     assert "does not match model" in r.stderr and "Traceback" not in r.stderr
     assert len(r.stderr.strip().splitlines()) == 1
+
+
+def test_continued_training_starts_from_the_given_adapter(tiny, tmp_path):
+    from safetensors.torch import load_file
+
+    from tamp.llmtrain.train import lora_model
+
+    data, tokenizer, _, out = tiny
+    with pytest.raises(TampError, match="its LoRA rank is 8, not --rank 4"):
+        lora_model(None, TrainConfig(rank=4), init=out)
+    with pytest.raises(TampError, match="not an adapter folder"):
+        lora_model(None, TrainConfig(), init=tmp_path / "missing")
+    _, model = base_model(cached_folder())
+    # at learning rate 0 the continued adapter is the one it started from, tensor for tensor
+    peft_model, result = train(model, tokenizer, data.train, TrainConfig(steps=1, batch=2, lr=0.0), log=None, init=out)
+    again = save_adapter(peft_model, tmp_path / "again", MODEL_ID)
+    before, after = load_file(str(out / "adapter_model.safetensors")), load_file(str(again / "adapter_model.safetensors"))
+    assert result.steps == 1 and before.keys() == after.keys()
+    assert all(bool((before[k] == after[k]).all()) for k in before)
+
+
+def test_planners_show_goal_sets_only_to_adapters_trained_with_them(tmp_path):
+    from tamp.llmplan.prompts import adapter_shows_goals
+
+    assert not adapter_shows_goals(None) and not adapter_shows_goals(tmp_path)  # no training.json
+    (tmp_path / "training.json").write_text(json.dumps({"data": {"goal_shown": 0.0}}))
+    assert not adapter_shows_goals(tmp_path)
+    (tmp_path / "training.json").write_text(json.dumps({"data": {"goal_shown": 0.48}}))
+    assert adapter_shows_goals(tmp_path)
+    (tmp_path / "training.json").write_text("{broken")
+    assert not adapter_shows_goals(tmp_path)
+
+
+def test_a_replayed_model_finds_the_domain_adapter_by_its_hash():
+    import tamp
+    from tamp.llm.local import adapter_sha
+    from tamp.llmplan.prompts import adapter_folder
+
+    table = ROOT / "domains" / "tableenv"
+    problem = tamp.load_problem(table / "problems" / "task1-all-on-rack.pddl", tamp.load_domain(table / "domain.pddl"))
+    own = table / "llm" / "adapter"
+    assert adapter_folder(problem, f"adapter:{adapter_sha(own)[:12]}") == own.resolve()
+    assert adapter_folder(problem, "adapter:000000000000") is None  # another adapter's hash
+    assert adapter_folder(problem, str(own)) == own and adapter_folder(problem, None) is None
