@@ -79,6 +79,10 @@ class Hooks:
 class TerminationCondition(ABC):
     """f_T: whether a segment of a skill has ended, and how."""
 
+    def begin(self, step: "Step", motion: dict) -> None:
+        """Called by the policy before the skill's first segment (``motion``: its plan JSON
+        step record); a condition that must know, e.g., which segment is the last reads it here."""
+
     @abstractmethod
     def check(self, world: "PhysicsWorld", tick: Tick) -> Termination:
         """RUNNING to continue; anything else ends the segment (REACHED, CONTACT, GRASPED and

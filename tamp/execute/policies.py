@@ -124,6 +124,7 @@ class PlannedMotion(Policy):
     def execute(self, world: "PhysicsWorld", step: "Step", motion: dict, termination: TerminationCondition,
                 hooks: Hooks) -> SkillRun:  # fmt: skip
         run = self.start(world, step, termination, hooks)
+        termination.begin(step, motion)
         before = motion.get("scene", {}).get("held")
         held = before["body"] if before else world.held  # what the plan has in the hand before each segment
         for index, segment in enumerate(motion["segments"]):
@@ -249,6 +250,7 @@ class _Run:
         if len(trajectory) > MAX_TRAJECTORY:
             stride = int(np.ceil(len(trajectory) / MAX_TRAJECTORY))
             trajectory = trajectory[::stride] + ([trajectory[-1]] if (len(trajectory) - 1) % stride else [])
+        self.details.update(getattr(self.termination, "details", {}))  # e.g. a learned f_T's counts
         ok = self.last in SUCCESS
         return SkillRun(ok, "" if ok else self.reason, self.last, world.time - self.start, trajectory, self.details)
 

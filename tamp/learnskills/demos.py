@@ -171,6 +171,9 @@ class _LabelledTermination(TerminationCondition):
     def reason(self) -> str:
         return getattr(self.inner, "reason", "")
 
+    def begin(self, step, motion: dict) -> None:
+        self.inner.begin(step, motion)
+
     def check(self, world: "PhysicsWorld", tick: Tick) -> Termination:
         result = self.inner.check(world, tick)
         self.recorder.labelled(tick, result)

@@ -47,6 +47,20 @@ MAX_STEP = 0.02  # rad per tick and joint: ~7x the expert's largest commanded ch
 ENV = "TAMP_LEARNED_SKILLS"
 
 
+def observation(world: "PhysicsWorld", args: list[str], k: int, last_q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(the skill model's input now, the joints ``q``): the argument bodies in the tcp frame
+    (``k`` slots), fingers, q, and q's change since ``last_q``, as :mod:`tamp.learnskills.demos` records them."""
+    q = np.asarray(world.q())
+    objects = np.zeros((k, 7))
+    mask = np.zeros(k)
+    for i, name in enumerate(args[:k]):
+        local = world.hand_to_object(name)
+        objects[i] = (*local.position, *local.quat)
+        mask[i] = 1.0
+    x = features(objects[None], mask[None], np.asarray(world.fingers())[None], q[None], (q - last_q)[None])
+    return x[0], q
+
+
 class LearnedPolicy(PlannedMotion):
     """π from a trained skill model (``skills``: a :class:`LearnedSkills`, or its folder; default
     ``$TAMP_LEARNED_SKILLS``), the planned motion as the fallback of its safety layer."""
@@ -98,17 +112,8 @@ class _LearnedRun(_Run):
         return self.checker
 
     def observation(self) -> np.ndarray:
-        world = self.world
-        q = np.asarray(world.q())
-        objects = np.zeros((self.k, 7))
-        mask = np.zeros(self.k)
-        for i, name in enumerate(self.args):
-            local = world.hand_to_object(name)
-            objects[i] = (*local.position, *local.quat)
-            mask[i] = 1.0
-        x = features(objects[None], mask[None], np.asarray(world.fingers())[None], q[None], (q - self.last_q)[None])
-        self.last_q = q
-        return x[0]
+        x, self.last_q = observation(self.world, self.args, self.k, self.last_q)
+        return x
 
     def unsafe(self, proposal: np.ndarray, q: np.ndarray, checker: "CollisionWorld") -> str | None:
         """Why ``proposal`` may not be commanded from ``q`` (None: it may)."""
@@ -151,13 +156,20 @@ POLICIES.register(LearnedPolicy.name)(LearnedPolicy)
 
 
 @contextmanager
-def use_learned(skills: LearnedSkills | str | Path, names: list[str] | None = None,
-                max_step: float = MAX_STEP) -> Iterator[LearnedSkills]:  # fmt: skip
+def use_learned(skills: LearnedSkills | str | Path, names: list[str] | None = None, max_step: float = MAX_STEP,
+                policy: bool = True, termination: bool = False) -> Iterator[LearnedSkills]:  # fmt: skip
     """Within the block, ``tamp.execute`` runs the trained skills (``names``: a subset) with
-    :class:`LearnedPolicy`; the default policies are back afterwards."""
+    :class:`LearnedPolicy` (``policy``) and/or their learned f_T (``termination``,
+    :class:`~tamp.learnskills.termination.LearnedTermination`); the defaults are back afterwards."""
+    from tamp.execute.interfaces import TERMINATIONS
+    from tamp.learnskills.termination import LearnedTermination
+
     learned = skills if isinstance(skills, LearnedSkills) else LearnedSkills.load(skills)
     names = list(learned.models) if names is None else names
     for name in names:
         learned.skill(name)  # a TampError for a skill the checkpoint lacks, before anything changes
-    with POLICIES.overridden({name: (lambda: LearnedPolicy(learned, max_step)) for name in names}):
+    k = int(learned.metadata.get("max_arguments", 2))
+    policies = {name: (lambda: LearnedPolicy(learned, max_step)) for name in names} if policy else {}
+    terminations = {name: (lambda m=learned.skill(name): LearnedTermination(m, k)) for name in names} if termination else {}
+    with POLICIES.overridden(policies), TERMINATIONS.overridden(terminations):
         yield learned

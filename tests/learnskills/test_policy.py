@@ -25,7 +25,7 @@ def learned(demos, tmp_path_factory):
     return LearnedSkills.load(out)
 
 
-def _run_first_pick(policy, seed: int = 1001):
+def _run_first_pick(policy, seed: int = 1001, termination=None):
     from tamp.deadline import Deadline
     from tamp.execute.motion import MotionPlanner
     from tamp.execute.observe import observe
@@ -39,7 +39,8 @@ def _run_first_pick(policy, seed: int = 1001):
     with PhysicsWorld(problem.initial_scene, seed=seed) as world:
         scene, _ = observe(problem, world)
         motion = MotionPlanner(problem.initial_scene, seed).next_motion(scene, plan.steps, Deadline.after(30))
-        run = policy.execute(world, step, motion.record, termination_for(step.skill), Hooks())
+        f_t = termination if termination is not None else termination_for(step.skill)
+        run = policy.execute(world, step, motion.record, f_t, Hooks())
         return run, world.held, step
 
 
@@ -88,3 +89,27 @@ def test_use_learned_swaps_and_restores(learned):
     with pytest.raises(tamp.TampError, match="no learned model for skill push"):
         with use_learned(learned, ["push"]):
             pass
+
+
+def test_learned_termination_decides_only_the_last_segment_and_counts_its_calls(learned):
+    from tamp.execute.interfaces import TERMINATIONS, Termination
+    from tamp.execute.policies import PlannedMotion
+    from tamp.learnskills.termination import LearnedTermination
+
+    pick = learned.skill("pick")
+    # always "ended": the last segment ends at its first tick, before the hand-written f_T would
+    early = LearnedTermination(pick, 2, threshold=0.0)
+    run, held, step = _run_first_pick(PlannedMotion(), termination=early)
+    d = run.details
+    assert run.ok and held == step.args[0]  # the grasp (hand-written) happened; only the end came early
+    assert d["learned_ft_ticks"] == 1 and d["learned_ft_ended"] == 1 and d["learned_ft_early"] == 1
+    assert d["learned_ft_early_error"] > 0.015  # the arm was not yet at the last waypoint
+    # never "ended": the hand-written timeout ends the skill, a failure, not a hang
+    never = LearnedTermination(pick, 2, threshold=2.0)
+    run, _, _ = _run_first_pick(PlannedMotion(), termination=never)
+    assert not run.ok and run.termination == Termination.TIMEOUT
+    assert run.details["learned_ft_ended"] == 0 and run.details["learned_ft_late_ticks"] > 0
+    with use_learned(learned, policy=False, termination=True):
+        assert isinstance(TERMINATIONS.get("pick")(), LearnedTermination)
+        assert POLICIES.get("pick")().name != "learned"
+    assert not isinstance(TERMINATIONS.get("pick")(), LearnedTermination)
