@@ -47,6 +47,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--domain", metavar="DOMAIN", help="domain file for all problems (default: found beside each problem)")
     p.add_argument("--execute", action="store_true",
                    help="also execute each plan closed-loop in PyBullet physics: execution success beside plan success")
+    p.add_argument("--skills", default="planned", metavar="LIST",
+                   help="with --execute, comma-separated skill variants, each its own rows: planned (hand-designed), "
+                        "learned (learned π), learned-ft (learned π and f_T; from DOMAIN_FOLDER/learned/skills); default planned")
 
 
 def register(subparsers) -> argparse.ArgumentParser:
@@ -147,7 +150,14 @@ def _sweep(args, jobs: list) -> list[dict] | None:
     from tamp.progress import shown
 
     if args.execute:
-        jobs = [dataclasses.replace(job, execute=True) for job in jobs]
+        from tamp.compare.runner import SKILL_VARIANTS
+
+        variants = [v.strip() for v in args.skills.split(",") if v.strip()]
+        unknown = [v for v in variants if v not in SKILL_VARIANTS]
+        if unknown or not variants:
+            input_error(f"--skills: unknown variant {unknown[0] if unknown else '(none)'!r}; choose from {', '.join(SKILL_VARIANTS)}")
+            return None
+        jobs = [dataclasses.replace(job, execute=True, skills=v) for job in jobs for v in variants]
     try:
         sweep = Sweep(jobs, args.out, resume=args.resume)
     except TampError as err:

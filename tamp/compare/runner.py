@@ -93,6 +93,11 @@ class Run:
         return asdict(self)
 
 
+# --skills: the hand-designed skills, the learned π (behind its safety layer), or learned π and f_T
+# (``<domain folder>/learned/skills``, written by ``tamp train-skills``); each is a row of its own
+SKILL_VARIANTS = {"planned": "", "learned": "+learned-pi", "learned-ft": "+learned-pi+fT"}
+
+
 @dataclass(frozen=True)
 class Job:
     """``goal`` / ``instruction`` (a suite row's) replace the problem's; ``label`` names the run."""
@@ -107,9 +112,14 @@ class Job:
     instruction: str | None = None
     goal: str | None = None
     execute: bool = False  # also execute the plan in physics (``tamp compare --execute``)
+    skills: str = "planned"  # which π / f_T execute it: one of SKILL_VARIANTS (``--skills``)
 
     def name(self) -> str:
         return self.label or problem_label(self.problem_path)
+
+    def row_planner(self) -> str:
+        """The planner as its row names it: executed with learned skills, the variant is added."""
+        return self.planner + (SKILL_VARIANTS.get(self.skills, f"+{self.skills}") if self.execute else "")
 
 
 def find_domain(problem_path: str | Path) -> Path | None:
@@ -227,7 +237,7 @@ def job_problem(job: Job) -> Problem:
 
 def _run(job: Job, **fields) -> Run:
     scene = problem_label(job.problem_path) if job.label else ""
-    return Run(job.name(), job.planner, job.seed, family=job.family, scene=scene, **fields)
+    return Run(job.name(), job.row_planner(), job.seed, family=job.family, scene=scene, **fields)
 
 
 def planner_spec(spec: str) -> tuple[str, dict]:
@@ -276,7 +286,7 @@ def run_job(job: Job) -> dict:
         verdict, completion = judge(problem, plan)
         run.success, run.verdict, run.subgoals = verdict is Verdict.SUCCESS, verdict.value, round(completion, 4)
         if job.execute and problem.initial_scene is not None:
-            execute_plan(run, problem, name, options, plan)
+            execute_plan(run, problem, name, options, plan, job.skills, Path(job.domain_path).parent)
     except Exception as exc:  # noqa: BLE001 -- a planner failure is a failed run, never a traceback
         run.seconds = round(time.perf_counter() - start, 4)
         message = getattr(exc, "message", None) or str(exc) or type(exc).__name__
@@ -287,10 +297,14 @@ def run_job(job: Job) -> dict:
     return run.row()
 
 
-def execute_plan(run: Run, problem: Problem, planner: str, options: dict, plan: Plan) -> None:
+def execute_plan(run: Run, problem: Problem, planner: str, options: dict, plan: Plan, skills: str = "planned",
+                 domain_dir: Path | None = None) -> None:  # fmt: skip
     """Execute ``plan`` closed-loop in physics (replans call ``planner``) into ``run``'s exec
-    columns, as SayCan reports execution success beside plan success. An unsolved plan is
-    not executed (it fails as a plan already)."""
+    columns, as SayCan reports execution success beside plan success; ``skills`` (a
+    :data:`SKILL_VARIANTS` key) picks the hand-designed or the domain's learned π / f_T.
+    An unsolved plan is not executed (it fails as a plan already)."""
+    import contextlib
+
     import tamp
 
     run.executed = True
@@ -299,7 +313,13 @@ def execute_plan(run: Run, problem: Problem, planner: str, options: dict, plan: 
         return
     start = time.perf_counter()
     planner_options = {k: v for k, v in options.items() if k != "time_limit"}  # execute gives each call its budget
-    result = tamp.execute(problem, planner=planner, planner_options=planner_options, plan=plan)
+    learned = contextlib.nullcontext()
+    if skills != "planned":
+        from tamp.learnskills.policy import use_learned
+
+        learned = use_learned(Path(domain_dir or ".") / "learned" / "skills", termination=skills == "learned-ft")
+    with learned:
+        result = tamp.execute(problem, planner=planner, planner_options=planner_options, plan=plan)
     run.exec_seconds = round(time.perf_counter() - start, 4)
     run.exec_success, run.exec_replans, run.exec_reason = result.success, result.replans, result.reason
 

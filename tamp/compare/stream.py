@@ -36,7 +36,7 @@ def run_key(row: dict) -> RunKey:
 
 
 def job_key(job: Job) -> RunKey:
-    return (job.name(), problem_label(job.problem_path) if job.label else "", job.planner, str(job.seed))
+    return (job.name(), problem_label(job.problem_path) if job.label else "", job.row_planner(), str(job.seed))
 
 
 def _typed(row: dict[str, str]) -> dict:

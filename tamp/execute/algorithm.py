@@ -263,9 +263,9 @@ class _Run:
                 retreats += 1  # a skill that ended pressing on something: judge it once free
                 holds = self.logic.goal_holds(self.state)
             missed = self.logic.unmet_effects(step, before, self.state)
+            learned = {k: v for k, v in run.details.items() if k.startswith(("learned_", "fallback"))}
             self.trace.insert(at, SkillExecuted(started, i, str(step), run.ok, str(run.termination), run.reason,
-                                            duration, not missed, missed,
-                                            round(motion.seconds, 4)))  # fmt: skip
+                                            duration, not missed, missed, round(motion.seconds, 4), learned))  # fmt: skip
             if holds:
                 return ExecutionStatus.SUCCESS, ""
             if not missed:

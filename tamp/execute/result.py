@@ -140,6 +140,7 @@ class SkillExecuted(Event):
     effects_hold: bool = False
     unmet_effects: list[str] = field(default_factory=list)
     motion_seconds: float = 0.0  # wall s spent verifying its motion from the observed scene
+    learned: dict[str, float] = field(default_factory=dict)  # a learned π's / f_T's counts (fallbacks, early ends)
 
 
 # ---------------------------------------------------------------------- the result

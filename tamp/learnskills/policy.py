@@ -12,10 +12,13 @@ asks the skill's network for the next joint target, and commands it only when it
 - collision-free in the project's FCL checker (:class:`~tamp.geometry.collision.CollisionWorld`)
   against the scene as simulated when the segment started, with the held object.
 
-Otherwise it commands the planned reference for that tick (a fallback). The segment's f_T is
+Otherwise it commands the planned reference for that tick (a fallback). So does a segment
+still running :data:`SETTLE_GRACE` after its planned duration: the reference is then at rest
+at the segment's end, and the planned motion settles the arm there (``fallback_settle``;
+imitation alone drifts near the goal, where few expert ticks differ). The segment's f_T is
 the given one (by default REACHED at the segment's last waypoint), the feed-forward velocity
 the reference's. ``SkillRun.details`` adds ``learned_ticks``, ``fallbacks`` and the fallbacks
-by reason (``fallback_limits``, ``fallback_jump``, ``fallback_collision``).
+by reason (``fallback_limits``, ``fallback_jump``, ``fallback_collision``, ``fallback_settle``).
 
 Registered as ``"learned"`` in :data:`~tamp.execute.interfaces.POLICIES` (built from the
 checkpoint folder in ``$TAMP_LEARNED_SKILLS``); :func:`use_learned` puts it in place of the
@@ -44,6 +47,7 @@ if TYPE_CHECKING:
     from tamp.plan import Step
 
 MAX_STEP = 0.02  # rad per tick and joint: ~7x the expert's largest commanded change
+SETTLE_GRACE = 0.25  # s past a segment's planned duration before the planned motion settles the arm
 ENV = "TAMP_LEARNED_SKILLS"
 
 
@@ -96,7 +100,8 @@ class _LearnedRun(_Run):
         self.args = [a for a in self.step.args if a in self.world.bodies][:k]
         self.checker: "CollisionWorld | None" = None
         self.last_q = np.asarray(self.world.q())
-        self.details.update(learned_ticks=0, fallbacks=0, fallback_limits=0, fallback_jump=0, fallback_collision=0)
+        self.details.update(learned_ticks=0, fallbacks=0, fallback_limits=0, fallback_jump=0, fallback_collision=0,
+                            fallback_settle=0)  # fmt: skip
 
     def _checker(self) -> "CollisionWorld":
         """The FCL checker set to the scene as simulated now (held object included)."""
@@ -136,7 +141,9 @@ class _LearnedRun(_Run):
             x = self.observation()
             q = self.last_q
             proposal = self.model.target(x[None], q[None])[0].astype(float)
-            why = self.unsafe(proposal, q, checker)
+            # past its time (the reference at rest at the segment's end) the planned motion settles the arm
+            overdue = world.time - started > traj.duration + SETTLE_GRACE
+            why = "settle" if overdue else self.unsafe(proposal, q, checker)
             if why is None:
                 command = proposal
                 self.details["learned_ticks"] += 1

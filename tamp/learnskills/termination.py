@@ -10,8 +10,9 @@ timeout): a classifier that never fires ends in the hand-written timeout, not in
 Per skill run, ``details`` (merged into :attr:`SkillRun.details`) says how many ticks the
 classifier was asked (``learned_ft_ticks``), whether it ended the skill
 (``learned_ft_ended``), whether it did so while the hand-written f_T still said RUNNING
-(``learned_ft_early``, a false-early termination, with the arm's largest joint error to
-the segment's last waypoint then, ``learned_ft_early_error`` rad), and the ticks it kept
+and the arm was farther than the hand-written tolerance from the segment's last waypoint
+(``learned_ft_early``, a false-early termination, with that largest joint error,
+``learned_ft_early_error`` rad), and the ticks it kept
 the skill running after the hand-written f_T had ended it (``learned_ft_late_ticks``).
 """
 
@@ -31,6 +32,7 @@ if TYPE_CHECKING:
     from tamp.plan import Step
 
 THRESHOLD = 0.5
+TOLERANCE = 0.015  # rad: an end this close to the last waypoint is not early (the hand-written f_T's tolerance)
 PHASES = ("grasp", "release")  # contact-decided: always the hand-written f_T's
 
 
@@ -76,9 +78,10 @@ class LearnedTermination(TerminationCondition):
         d["learned_ft_ticks"] += 1
         if float(self.model.ended(x[None])[0]) >= self.threshold:
             d["learned_ft_ended"] = 1
-            if hand == Termination.RUNNING:
-                d["learned_ft_early"] = 1
-                d["learned_ft_early_error"] = float(np.abs(self.last_q - tick.segment["waypoints"][-1]).max())
+            error = float(np.abs(self.last_q - tick.segment["waypoints"][-1]).max())
+            if hand == Termination.RUNNING and error > getattr(self.inner, "tolerance", TOLERANCE):
+                d["learned_ft_early"] = 1  # ended away from the end: the arm was still on its way
+                d["learned_ft_early_error"] = error
             return Termination.REACHED
         if hand != Termination.RUNNING:
             d["learned_ft_late_ticks"] += 1

@@ -35,3 +35,30 @@ def test_execution_success_is_the_mean_over_runs_and_shown_only_when_executed():
     assert "Execution success:" in markdown([s], rows)
     (plain,) = summarize([_row("b", True, False, False)])
     assert plain["exec_success"] is None and "execution success" not in table([plain])
+
+
+def test_learned_skill_variants_are_rows_of_their_own(tmp_path):
+    import subprocess
+    import sys
+
+    from tamp.compare.stream import job_key, run_key
+
+    base = Job(str(TABLE / "problems" / "task1-all-on-rack.pddl"), str(TABLE / "domain.pddl"), "bfs", 0, None, execute=True)
+    learned = Job(base.problem_path, base.domain_path, "bfs", 0, None, execute=True, skills="learned-ft")
+    row = run_job(learned)
+    assert row["planner"] == "bfs+learned-pi+fT" and row["executed"] and row["error"] == "", row
+    assert row["success"]  # planning is the same; execution ran with the committed learned π and f_T
+    assert job_key(learned) == run_key(row) != job_key(base)  # --resume tells the variants apart
+    # a domain without a learned checkpoint: an error row naming it, not a crash
+    blocks = ROOT / "domains" / "blocks"
+    (tmp_path / "problems").mkdir()
+    (tmp_path / "domain.pddl").write_text((blocks / "domain.pddl").read_text())
+    (tmp_path / "problems" / "tower3.pddl").write_text((blocks / "problems" / "tower3.pddl").read_text())
+    missing = Job(str(tmp_path / "problems" / "tower3.pddl"), str(tmp_path / "domain.pddl"), "bfs", 0, None,
+                  execute=True, skills="learned")  # fmt: skip
+    row = run_job(missing)
+    assert "TampError" in row["error"] and "learned" in row["error"], row
+    r = subprocess.run([sys.executable, "-m", "tamp.cli", "compare", base.problem_path, "--execute", "--skills", "neural",
+                        "--out", str(tmp_path / "out")], capture_output=True, text=True, cwd=ROOT, timeout=120)  # fmt: skip
+    assert r.returncode == 2 and "unknown variant 'neural'" in r.stderr and "Traceback" not in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1

@@ -60,7 +60,7 @@ def test_learned_policy_runs_with_counted_fallbacks(learned):
     run, _, _ = _run_first_pick(LearnedPolicy(learned))
     d = run.details
     assert d["learned_ticks"] + d["fallbacks"] > 100
-    assert d["fallbacks"] == d["fallback_limits"] + d["fallback_jump"] + d["fallback_collision"]
+    assert d["fallbacks"] == sum(d[f"fallback_{why}"] for why in ("limits", "jump", "collision", "settle"))
 
 
 def test_collision_is_unsafe(learned):
@@ -113,3 +113,29 @@ def test_learned_termination_decides_only_the_last_segment_and_counts_its_calls(
         assert isinstance(TERMINATIONS.get("pick")(), LearnedTermination)
         assert POLICIES.get("pick")().name != "learned"
     assert not isinstance(TERMINATIONS.get("pick")(), LearnedTermination)
+
+
+def test_execute_reports_the_learned_counts_in_its_trace(learned):
+    domain = tamp.load_domain(str(BLOCKS / "domain.pddl"))
+    problem = tamp.load_problem(str(BLOCKS / "problems" / "tower3.pddl"), domain, seed=1002)
+    with use_learned(learned, termination=True):
+        result = tamp.execute(problem, "bfs", seed=1002, time_limit=120)
+    skills = [e for e in result.trace if e.event == "skill"]
+    assert skills and all("learned_ticks" in e.learned and "learned_ft_ticks" in e.learned for e in skills)
+    assert all(e.learned["learned_ticks"] + e.learned["fallbacks"] > 0 for e in skills)
+    traced = [e for e in result.to_dict()["trace"] if e.get("event") == "skill"]
+    assert traced and "learned_ft_ended" in traced[0]["learned"]
+
+
+@pytest.mark.parametrize("domain, skills", [("blocks", ["pick", "stack"]), ("tableenv", ["pick", "place"])])
+def test_the_committed_checkpoints_load_for_their_domain(domain, skills):
+    from tamp.learnskills.model import feature_size
+
+    root = BLOCKS.parent / domain / "learned" / "skills"
+    learned = LearnedSkills.load(root)
+    assert sorted(learned.models) == skills
+    k = int(learned.metadata["max_arguments"])
+    assert all(learned.skill(s).input_size == feature_size(k) for s in skills)
+    assert sum(f.stat().st_size for f in root.iterdir()) < 1_000_000  # small enough to commit
+    for s in skills:
+        assert learned.metadata["metrics"][s]["termination_accuracy"] >= 0.95
