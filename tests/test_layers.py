@@ -34,7 +34,7 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
     ("api", ("tamp",)),
     ("llm", ("tamp.llm",)),
     ("llmplan", ("tamp.llmplan",)),
-    ("apps", ("tamp.compare", "tamp.learn", "tamp.llmtrain", "tamp.execute", "tamp.learnskills")),
+    ("apps", ("tamp.compare", "tamp.learn", "tamp.llmtrain", "tamp.execute", "tamp.learnskills", "tamp.learnpred")),
     ("cli", ("tamp.cli",)),
 ]
 

@@ -18,6 +18,7 @@ from tamp.geometry.initial_state import initial_atoms
 from tamp.geometry.scene import Box, Grasp, Scene
 from tamp.geometry.transforms import Pose
 from tamp.model import Atom, Problem
+from tamp.registry import Registry
 
 if TYPE_CHECKING:  # physics imports pybullet
     from tamp.execute.physics import PhysicsWorld
@@ -111,12 +112,26 @@ def classify(problem: Problem, scene: Scene) -> State:
     return frozenset((a.predicate, *a.args) for a in initial_atoms(problem, scene))
 
 
-def observe(problem: Problem, world: "PhysicsWorld") -> tuple[Scene, State]:
+#: Observe()'s ``predicates`` readings besides "geometric": name -> fn(problem, world, scene, geometric
+#: state) -> (state, [(atom, geometric, learned) where they differ]). "learned": tamp.learnpred.perceive.
+PERCEPTIONS: Registry = Registry("predicate reading")
+PERCEPTIONS.register_lazy("learned", "tamp.learnpred.perceive")
+
+
+def observe(problem: Problem, world: "PhysicsWorld", predicates: str = "geometric",
+            disagreements: list | None = None) -> tuple[Scene, State]:  # fmt: skip
     """The simulated scene, once at rest, read as a perception would report it (boxes
-    upright in their frames, resting bodies on their supports), and the atoms true in it."""
+    upright in their frames, resting bodies on their supports), and the atoms true in it.
+    ``predicates="learned"``: the learned classifiers' atoms instead (:data:`PERCEPTIONS`),
+    their disagreements with the geometric ones appended to ``disagreements``."""
     wait_for_rest(world)
     scene = settle(upright(world.observe()))
-    return scene, classify(problem, scene)
+    state = classify(problem, scene)
+    if predicates != "geometric":
+        state, differ = PERCEPTIONS.get(predicates)(problem, world, scene, state)
+        if disagreements is not None:
+            disagreements.extend(differ)
+    return scene, state
 
 
 def atoms_of(state: State) -> list[Atom]:

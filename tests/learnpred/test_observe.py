@@ -1,0 +1,63 @@
+"""Observe(predicates="learned") with the committed checkpoints."""
+
+from __future__ import annotations
+
+import pytest
+import tamp
+from tamp.errors import TampError
+
+from tests.learnpred.conftest import BLOCKS, TABLEENV
+
+
+@pytest.mark.parametrize("domain_dir,problem_file", [(TABLEENV, "task2-table-then-under"), (BLOCKS, "tower3")])
+def test_learned_observe_agrees_with_the_geometric_state(domain_dir, problem_file):
+    """TableEnv task2 as sampled (two boxes on the rack, one and the hook on the table); blocks
+    tower3 with red put on green (a stacked ``on``)."""
+    from tamp.execute.observe import observe
+    from tamp.execute.physics import PhysicsWorld
+    from tamp.geometry.transforms import Pose
+
+    domain = tamp.load_domain(str(domain_dir / "domain.pddl"))
+    problem = tamp.load_problem(str(domain_dir / "problems" / f"{problem_file}.pddl"), domain, seed=3)
+    scene = problem.initial_scene
+    if problem_file == "tower3":
+        x, y, _ = scene.body("green").pose.position
+        scene = scene.with_pose("red", Pose((x, y, 0.0755), scene.body("green").pose.quat))
+    with PhysicsWorld(scene, seed=3) as world:
+        _, geometric = observe(problem, world)
+        found: list = []
+        _, learned = observe(problem, world, predicates="learned", disagreements=found)
+    assert found == [] and learned == geometric
+    assert ("on", "red", "green") in learned if problem_file == "tower3" else ("on", "yellow", "rack") in learned
+
+
+def test_an_unknown_reading_is_an_error():
+    from tamp.execute.observe import observe
+    from tamp.execute.physics import PhysicsWorld
+
+    domain = tamp.load_domain(str(BLOCKS / "domain.pddl"))
+    problem = tamp.load_problem(str(BLOCKS / "problems" / "tower3.pddl"), domain, seed=3)
+    with PhysicsWorld(problem.initial_scene, seed=3) as world:
+        with pytest.raises(TampError, match="unknown predicate reading"):
+            observe(problem, world, predicates="learnt")
+
+
+def test_disagreements_are_recorded_as_atom_geometric_learned(tiny_checkpoint):
+    from tamp.execute.observe import observe
+    from tamp.execute.physics import PhysicsWorld
+    from tamp.learnpred.perceive import use_checkpoint
+
+    domain = tamp.load_domain(str(BLOCKS / "domain.pddl"))
+    problem = tamp.load_problem(str(BLOCKS / "problems" / "tower3.pddl"), domain, seed=3)
+    use_checkpoint("blocks", tiny_checkpoint[0])  # a few steps' training: it disagrees somewhere or not at all
+    try:
+        with PhysicsWorld(problem.initial_scene, seed=3) as world:
+            _, geometric = observe(problem, world)
+            found: list = []
+            _, learned = observe(problem, world, predicates="learned", disagreements=found)
+    finally:
+        use_checkpoint("blocks", None)
+    for atom, was, now in found:
+        assert atom[0] in ("on", "inhand") and was == (atom in geometric) and now == (atom in learned) and was != now
+    assert learned ^ geometric == {atom for atom, _, _ in found}
+    assert ("handempty",) in learned  # not a learned predicate: geometric
