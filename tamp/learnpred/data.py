@@ -22,8 +22,10 @@ ordered pair, ``inhand(a)``, ``under(a, rack)``) becomes one instance
 (:mod:`predicates`) on that state's scene. Balance: every positive is kept, and every
 negative with the hand by the object (the gripper open around a box before the grasp, just
 let go of it, holding another beside it: the hard ones); another negative is kept while a
-split's negatives of that predicate number under :data:`NEGATIVE_RATIO` times its
-positives plus :data:`NEGATIVE_SLACK` (counts carried across scene sets in the manifest).
+split's other negatives of that predicate number under :data:`NEGATIVE_RATIO` times its
+positives plus :data:`NEGATIVE_SLACK` (counts carried across scene sets in the manifest;
+the hard negatives do not count, else they would crowd out the rest: an ``under``
+classifier trained so calls boxes on the rack's top or beside it under).
 
 One ``part_NNNNN.npz`` per scene set (arrays: :data:`ARRAYS`) and ``manifest.json``,
 rewritten after every scene set, so ``--resume`` picks up where a run stopped.
@@ -295,7 +297,8 @@ def build(domain_dirs: list[str | Path], out: str | Path, train_seeds: list[int]
     settings = {"format": FORMAT, "predicates": list(LEARNED), "kinds": list(KINDS), "layout": layout(),
                 "cameras": cameras(),
                 "rearranged": REARRANGED, "random_waypoints": RANDOM_WAYPOINTS,
-                "negative_ratio": NEGATIVE_RATIO if balance else None, "hard_negatives": "hand by the object",
+                "negative_ratio": NEGATIVE_RATIO if balance else None,
+                "hard_negatives": "the hand by the object: all kept, outside the ratio",
                 "negative_slack": NEGATIVE_SLACK if balance else None}  # fmt: skip
     settings = json.loads(json.dumps(settings))  # as the manifest holds them (tuples as lists)
     manifest = {**settings, "domains": [str(Path(d)) for d in domain_dirs], "train_seeds": list(train_seeds),
@@ -328,6 +331,7 @@ def build(domain_dirs: list[str | Path], out: str | Path, train_seeds: list[int]
         states = scene_set(problem, seed, rng)
         rows: list[tuple] = []
         counts = {p: [0, 0] for p in LEARNED}
+        hard = {p: 0 for p in LEARNED}
         with Renderer(problem.initial_scene) as renderer:
             for f, state in enumerate(states):
                 items = state_instances(problem, renderer, state, rng)
@@ -337,8 +341,11 @@ def build(domain_dirs: list[str | Path], out: str | Path, train_seeds: list[int]
                     near_hand = bool(np.any(segments == 2))  # a hard negative: the hand is by the object
                     if balance and not (value or near_hand) and neg >= NEGATIVE_RATIO * pos + NEGATIVE_SLACK:
                         continue
-                    kept[split][name][int(value)] += 1
-                    counts[name][int(value)] += 1
+                    if value or not near_hand or not balance:  # hard negatives do not use up the others' share
+                        kept[split][name][int(value)] += 1
+                        counts[name][int(value)] += 1
+                    else:
+                        hard[name] += 1
                     rows.append((name, args, value, points, segments, f, state.kind))
         file = f"part_{zlib.crc32(key.encode()):08x}.npz"
         m = len(rows)
@@ -356,11 +363,11 @@ def build(domain_dirs: list[str | Path], out: str | Path, train_seeds: list[int]
         plan_states_n = sum(s.kind == "plan" for s in states)
         entry = {"key": key, "domain": str(domain_dir), "problem": path.stem, "seed": seed, "split": split,
                  "file": file, "states": len(states), "plan_states": plan_states_n, "instances": m,
-                 "kept": counts, "seconds": round(seconds, 2)}  # fmt: skip
+                 "kept": counts, "hard_negatives": hard, "seconds": round(seconds, 2)}  # fmt: skip
         manifest["sets"].append(entry)
         manifest["kept"] = kept
         _write_json(target / MANIFEST, manifest)
-        positives = ", ".join(f"{n} {c[1]}/{c[0] + c[1]}" for n, c in counts.items() if c[0] + c[1])
+        positives = ", ".join(f"{n} {c[1]}/{c[0] + c[1] + hard[n]}" for n, c in counts.items() if c[0] + c[1] + hard[n])
         print(f"{prefix}: {len(states)} states ({plan_states_n} along the plan), {m} instances "
               f"(positives {positives}), {seconds:.1f} s", file=log)  # fmt: skip
     manifest["kept"] = kept
