@@ -95,6 +95,9 @@ def summary(runs: list[Run], metadata: dict) -> list[tuple[str, bool]]:
         never = f"{ft_runs - total('learned_ft_ended')}/{ft_runs}" if ft_runs else "-"
         median = sorted(r.wall_time for r in mine)[len(mine) // 2]
         print(f"{variant:<16} {rate:>9.1%} {len(mine):>5} {fallback:>14} {early:>10} {never:>10} {median:>9.2f}")
+        if ticks:
+            reasons = ", ".join(f"{why} {total('fallback_' + why) / ticks:.2%}" for why in ("jump", "collision", "limits", "settle"))
+            print(f"{'':<16} fallbacks by reason (of all learned-policy ticks): {reasons}")
         if variant != "planned":
             met.append((f"{variant} execution success {rate:.1%} >= {TARGETS['success']:.0%}", rate >= TARGETS["success"]))
     print("\nper problem (success: planned / learned π / learned π + f_T):")

@@ -61,11 +61,13 @@ def _build_parser() -> argparse.ArgumentParser:
     from tamp.compare.cli import register as register_compare
     from tamp.execute.cli import register as register_execute
     from tamp.learn.cli import register as register_learn
+    from tamp.learnpred.cli import register as register_learnpred
     from tamp.learnskills.cli import register as register_learnskills
     from tamp.llmtrain.cli import register as register_train_llm
 
     register_learn(sub)
     register_learnskills(sub)
+    register_learnpred(sub)
     register_train_llm(sub)
     register_compare(sub)
     register_execute(sub)

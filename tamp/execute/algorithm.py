@@ -128,7 +128,9 @@ class _Run:
     planner_options: dict
     plan_time_limit: float | None = PLAN_TIME_LIMIT
     given: Plan | None = None  # the first plan, made by the caller
+    predicates: str = "geometric"  # Observe()'s reading: the geometric classifiers or a learned one
     logic: Logic = field(init=False)
+    disagreements: list = field(default_factory=list)  # (atom, geometric, learned) where a learned reading differs
     scene: "Scene | None" = None  # the last observation
     state: State = frozenset()
     trace: list[Event] = field(default_factory=list)
@@ -150,7 +152,7 @@ class _Run:
 
     def observe(self, caption: str | None = None) -> bool:
         """Observe(): read the scene, classify it, log it (a key frame with ``caption``); whether the goal holds."""
-        self.scene, self.state = observe(self.problem, self.world)
+        self.scene, self.state = observe(self.problem, self.world, self.predicates, self.disagreements)
         holds = self.logic.goal_holds(self.state)
         self.trace.append(Observed(self.now, [_show(a) for a in sorted(self.state)], holds))
         if caption is not None:
@@ -285,6 +287,7 @@ def execute(
     planner_options: dict | None = None,
     plan_time_limit: float | None = PLAN_TIME_LIMIT,
     plan: Plan | None = None,
+    predicates: str = "geometric",
 ) -> ExecutionResult:
     """Execute ``problem``'s task in PyBullet physics with Algorithm 1: plan from the observed
     state, run each skill's policy, observe, back up, retry, replan.
@@ -295,6 +298,9 @@ def execute(
     ``plan``: a plan already made by ``planner`` for the problem's initial scene (as
     ``tamp compare --execute`` has one): it is the first plan instead of a planner call, if
     solved (an unsolved one ends the run as finding no plan would); replans call the planner.
+    ``predicates``: how Observe() reads the state, ``"geometric"`` (the classifiers) or
+    ``"learned"`` (the point-cloud classifiers of ``DOMAIN/learned/predicates``, which then
+    drive the run; their disagreements with the geometric ones are in ``disagreements``).
     """
     from tamp.errors import TampError
     from tamp.execute.physics import PhysicsWorld  # PyBullet only when executing
@@ -314,7 +320,7 @@ def execute(
     with PhysicsWorld(problem.initial_scene, seed=seed) as world:
         motions = MotionPlanner(problem.initial_scene, seed)
         run = _Run(problem, planner, seed, world, Faults(spec, seed), motions, deadline, max_retrials,
-                   dict(planner_options or {}), plan_time_limit, given=plan)  # fmt: skip
+                   dict(planner_options or {}), plan_time_limit, given=plan, predicates=predicates)  # fmt: skip
         caption = "start"
         while True:
             if run.observe(caption):
@@ -363,4 +369,6 @@ def execute(
         joint_names=list(motions.ctx.robot.arm_joints),
         trace=run.trace,
         key_frames=run.key_frames,
+        predicates=predicates,
+        disagreements=[list(map(str, d)) for d in run.disagreements],
     )

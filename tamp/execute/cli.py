@@ -31,6 +31,9 @@ def register(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--max-replans", type=int, metavar="N", help="plans after the first (default 3)")
     p.add_argument("--max-retrials", type=int, metavar="M", help="runs of a step after its first (default 2)")
     p.add_argument("--time-limit", type=float, metavar="S", help="wall s for the whole run (default 300)")
+    p.add_argument("--predicates", choices=["geometric", "learned"], default="geometric",
+                   help="how Observe() reads the state: the geometric classifiers (default) or the learned point-cloud "
+                        "classifiers of DOMAIN_FOLDER/learned/predicates (disagreements go to the JSON)")
     p.add_argument("--json", metavar="OUT", help="write the execution result as JSON")
     p.add_argument("--render", metavar="OUT", help="draw the scene at the start and after every skill (.gif or .png)")
     p.set_defaults(func=command)
@@ -63,7 +66,7 @@ def command(args) -> int:
     limits = {"max_replans": args.max_replans, "max_retrials": args.max_retrials, "time_limit": args.time_limit}
     with shown(f"executing ({args.planner})"):
         given = {k: v for k, v in limits.items() if v is not None}
-        result = execute(problem, args.planner, seed=args.seed, faults=spec, **given)
+        result = execute(problem, args.planner, seed=args.seed, faults=spec, predicates=args.predicates, **given)
     if args.json:
         Path(args.json).write_text(json.dumps(result.to_dict(), indent=1) + "\n")
     if args.render:

@@ -186,6 +186,8 @@ class ExecutionResult:
     joint_names: list[str] = field(default_factory=list)
     trace: list[Event] = field(default_factory=list)
     key_frames: list[KeyFrame] = field(default_factory=list)
+    predicates: str = "geometric"  # how Observe() read the state
+    disagreements: list[list[str]] = field(default_factory=list)  # [atom, geometric, learned] per differing reading
 
     @property
     def success(self) -> bool:
@@ -250,6 +252,8 @@ class ExecutionResult:
             "faults": [f.to_dict() for f in self.faults],
             "joint_names": self.joint_names,
             "trajectory": [[round(t, 5), [round(v, 5) for v in q]] for t, q in self.trajectory],
+            "predicates": self.predicates,
+            "disagreements": self.disagreements,
             "trace": [e.to_dict() for e in self.trace],
             "key_frames": [k.to_dict() for k in self.key_frames],
         }

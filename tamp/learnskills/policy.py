@@ -39,7 +39,8 @@ from tamp.errors import TampError
 from tamp.execute.control import JointTrajectory
 from tamp.execute.interfaces import POLICIES, Hooks, Termination, TerminationCondition
 from tamp.execute.policies import CONTROL_STEPS, DEFAULT_SPEED, PlannedMotion, _Run
-from tamp.learnskills.model import LearnedSkills, SkillModel, feature_size, features
+from tamp.learnskills.model import LearnedSkills, SkillModel, feature_size
+from tamp.learnskills.observation import observation
 
 if TYPE_CHECKING:
     from tamp.execute.physics import PhysicsWorld
@@ -49,20 +50,6 @@ if TYPE_CHECKING:
 MAX_STEP = 0.02  # rad per tick and joint: ~7x the expert's largest commanded change
 SETTLE_GRACE = 0.25  # s past a segment's planned duration before the planned motion settles the arm
 ENV = "TAMP_LEARNED_SKILLS"
-
-
-def observation(world: "PhysicsWorld", args: list[str], k: int, last_q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(the skill model's input now, the joints ``q``): the argument bodies in the tcp frame
-    (``k`` slots), fingers, q, and q's change since ``last_q``, as :mod:`tamp.learnskills.demos` records them."""
-    q = np.asarray(world.q())
-    objects = np.zeros((k, 7))
-    mask = np.zeros(k)
-    for i, name in enumerate(args[:k]):
-        local = world.hand_to_object(name)
-        objects[i] = (*local.position, *local.quat)
-        mask[i] = 1.0
-    x = features(objects[None], mask[None], np.asarray(world.fingers())[None], q[None], (q - last_q)[None])
-    return x[0], q
 
 
 class LearnedPolicy(PlannedMotion):

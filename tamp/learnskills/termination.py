@@ -25,7 +25,7 @@ import numpy as np
 from tamp.execute.interfaces import Termination, TerminationCondition, Tick
 from tamp.execute.policies import SegmentTermination
 from tamp.learnskills.model import SkillModel
-from tamp.learnskills.policy import observation
+from tamp.learnskills.observation import observation
 
 if TYPE_CHECKING:
     from tamp.execute.physics import PhysicsWorld

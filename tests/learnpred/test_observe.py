@@ -61,3 +61,23 @@ def test_disagreements_are_recorded_as_atom_geometric_learned(tiny_checkpoint):
         assert atom[0] in ("on", "inhand") and was == (atom in geometric) and now == (atom in learned) and was != now
     assert learned ^ geometric == {atom for atom, _, _ in found}
     assert ("handempty",) in learned  # not a learned predicate: geometric
+
+
+def test_execute_with_learned_predicates_reads_the_state_with_them_and_reports_disagreements(tmp_path):
+    import json
+    import subprocess
+    import sys
+
+    domain = tamp.load_domain(str(BLOCKS / "domain.pddl"))
+    problem = tamp.load_problem(str(BLOCKS / "problems" / "tower3.pddl"), domain, seed=4)
+    result = tamp.execute(problem, "bfs", seed=4, predicates="learned", time_limit=120)
+    assert result.success and result.predicates == "learned"
+    assert all(len(d) == 3 for d in result.disagreements)  # the committed checkpoint: [atom, geometric, learned]
+    out = tmp_path / "run.json"
+    root = BLOCKS.parent.parent
+    r = subprocess.run([sys.executable, "-m", "tamp.cli", "execute", str(BLOCKS / "domain.pddl"), str(BLOCKS / "problems" / "tower3.pddl"),
+                        "--seed", "4", "--predicates", "learned", "--json", str(out)], capture_output=True, text=True, cwd=root,
+                       timeout=300)  # fmt: skip
+    assert r.returncode == 0, r.stderr
+    data = json.loads(out.read_text())
+    assert data["success"] and data["predicates"] == "learned" and data["disagreements"] == result.disagreements
