@@ -29,7 +29,6 @@ import sys
 import tempfile
 import time
 from pathlib import Path
-from unittest import mock
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
@@ -43,7 +42,7 @@ def part1(domains: list[Path], seeds: list[int], data_root: Path) -> tuple[bool,
     from tamp.learnpred.data import KINDS, Split, build, load
     from tamp.learnpred.perceive import load_checkpoint
     from tamp.learnpred.cli import checkpoint_dir
-    from tamp.learnpred.train import PredicateMetrics, balanced_accuracy, evaluate, metrics_table
+    from tamp.learnpred.train import evaluate, held_out_metrics, metrics_table
 
     ok, lines = True, []
     for domain_dir in domains:
@@ -53,11 +52,7 @@ def part1(domains: list[Path], seeds: list[int], data_root: Path) -> tuple[bool,
         build([domain_dir], data, [], seeds, resume=True, command=f"benchmarks/learned_predicates.py seeds {seeds}",
               balance=False)  # fmt: skip
         _, splits = load(data)
-        metrics = {}
-        for name, split in splits["held_out"].items():
-            accuracy, matrix = evaluate(learned.model(name), split)
-            metrics[name] = PredicateMetrics(name, 0, 0, len(split), int(split.label.sum()), accuracy, matrix,
-                                             balanced_accuracy(matrix))  # fmt: skip
+        metrics = held_out_metrics(learned, splits)
         print(f"\n{domain_dir.name}: held-out seeds {seeds[0]}-{seeds[-1]} ({time.perf_counter() - start:.0f} s), "
               f"checkpoint {checkpoint_dir(domain_dir).relative_to(ROOT)}")  # fmt: skip
         print(metrics_table(metrics, train=False))
@@ -81,27 +76,13 @@ def part1(domains: list[Path], seeds: list[int], data_root: Path) -> tuple[bool,
 
 
 def part2(domains: list[Path], seeds: list[int], quick: bool) -> None:
+    """Execute with the learned predicates driving Observe() (``tamp.execute(predicates="learned")``)."""
     import tamp
-    import tamp.execute.algorithm as algorithm
-    from tamp.execute.observe import observe
     from tamp.learnpred.data import ground, learned_predicates
 
     decided: dict[str, int] = {}
     differ: dict[str, int] = {}
     examples: list[str] = []
-
-    def learned_observe(problem, world):
-        found: list = []
-        scene, state = observe(problem, world, predicates="learned", disagreements=found)
-        for predicate in learned_predicates(problem):
-            decided[predicate.name] = decided.get(predicate.name, 0) + len(ground(problem, scene, predicate))
-        for atom, geometric, learned in found:
-            differ[atom[0]] = differ.get(atom[0], 0) + 1
-            if len(examples) < 8:
-                examples.append(f"  {problem.name} seed {problem.seed}: ({' '.join(atom)}) "
-                                f"geometric {geometric}, learned {learned}")  # fmt: skip
-        return scene, state
-
     runs = ok = 0
     start = time.perf_counter()
     for domain_dir in domains:
@@ -110,10 +91,18 @@ def part2(domains: list[Path], seeds: list[int], quick: bool) -> None:
         for path in paths[:1] if quick else paths:
             for seed in seeds:
                 problem = tamp.load_problem(str(path), domain, seed=seed)
-                with mock.patch.object(algorithm, "observe", learned_observe):
-                    result = tamp.execute(problem, "bfs", seed=seed)
+                result = tamp.execute(problem, "bfs", seed=seed, predicates="learned")
                 runs += 1
                 ok += bool(result.success)
+                observations = sum(1 for e in result.trace if e.event == "observe")
+                for predicate in learned_predicates(problem):  # the atoms each observation decides
+                    n = len(ground(problem, problem.initial_scene, predicate))
+                    decided[predicate.name] = decided.get(predicate.name, 0) + observations * n
+                for atom, geometric, learned in result.disagreements:
+                    name = atom.strip("()").split()[0]
+                    differ[name] = differ.get(name, 0) + 1
+                    if len(examples) < 8:
+                        examples.append(f"  {problem.name} seed {seed}: {atom} geometric {geometric}, learned {learned}")
                 print(f"  {domain_dir.name} {path.stem} seed {seed}: {'success' if result.success else result.reason}",
                       flush=True)  # fmt: skip
     total_decided, total_differ = sum(decided.values()), sum(differ.values())

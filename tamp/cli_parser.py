@@ -18,3 +18,19 @@ def input_error(message: str) -> int:
     """Print a bad-input line (``tamp: error: MESSAGE``) on stderr; the exit code for it."""
     print(f"tamp: error: {message}", file=sys.stderr)
     return EXIT_INPUT
+
+
+def command_line(words: list[str], args, names: list[str]) -> str:
+    """The shell command that repeats a run: ``words`` (``["tamp", "demos", DIR]``), then each
+    option in ``names`` that is set on ``args`` (a true flag bare, other values with their value)."""
+    import shlex
+
+    parts = list(words)
+    for name in names:
+        value = getattr(args, name)
+        flag = "--" + name.replace("_", "-")
+        if value is True:
+            parts.append(flag)
+        elif value not in (None, False):
+            parts += [flag, str(value)]
+    return shlex.join(parts)

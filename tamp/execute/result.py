@@ -187,7 +187,7 @@ class ExecutionResult:
     trace: list[Event] = field(default_factory=list)
     key_frames: list[KeyFrame] = field(default_factory=list)
     predicates: str = "geometric"  # how Observe() read the state
-    disagreements: list[list[str]] = field(default_factory=list)  # [atom, geometric, learned] per differing reading
+    disagreements: list[tuple[str, bool, bool]] = field(default_factory=list)  # ("(on a b)", geometric, learned) per differing reading
 
     @property
     def success(self) -> bool:
@@ -253,7 +253,7 @@ class ExecutionResult:
             "joint_names": self.joint_names,
             "trajectory": [[round(t, 5), [round(v, 5) for v in q]] for t, q in self.trajectory],
             "predicates": self.predicates,
-            "disagreements": self.disagreements,
+            "disagreements": [list(d) for d in self.disagreements],
             "trace": [e.to_dict() for e in self.trace],
             "key_frames": [k.to_dict() for k in self.key_frames],
         }

@@ -16,11 +16,10 @@ Registered by :func:`register` (as ``tamp.learnskills.cli``'s commands are); als
 from __future__ import annotations
 
 import argparse
-import shlex
 import sys
 from pathlib import Path
 
-from tamp.cli_parser import EXIT_INPUT, EXIT_OK, Parser, input_error
+from tamp.cli_parser import EXIT_INPUT, EXIT_OK, Parser, command_line, input_error
 
 DEFAULT_SEEDS = 20
 DEFAULT_HELD_OUT = 6
@@ -35,16 +34,9 @@ def checkpoint_dir(domain_dir: str | Path) -> Path:
 
 
 def _command_line(args: argparse.Namespace) -> str:
-    parts = ["tamp", "train-predicates", *args.domain_dirs]
-    for name in ("data", "out", "steps", "threads", "seeds", "held_out", "seed", "held_out_seed", "problems",
-                 "resume", "evaluate"):  # fmt: skip
-        value = getattr(args, name)
-        flag = "--" + name.replace("_", "-")
-        if value is True:
-            parts.append(flag)
-        elif value not in (None, False):
-            parts += [flag, str(value)]
-    return shlex.join(parts)
+    return command_line(["tamp", "train-predicates", *args.domain_dirs], args,
+                        ["data", "out", "steps", "threads", "seeds", "held_out", "seed", "held_out_seed", "problems",
+                         "resume", "evaluate"])  # fmt: skip
 
 
 def register(subparsers) -> argparse.ArgumentParser:
@@ -87,7 +79,7 @@ def train_command(args) -> int:
         torch.set_num_threads(args.threads)
         from tamp.learnpred.data import build, load
         from tamp.learnpred.model import LearnedPredicates
-        from tamp.learnpred.train import PredicateMetrics, balanced_accuracy, evaluate, metrics_table, train_predicates
+        from tamp.learnpred.train import held_out_metrics, metrics_table, train_predicates
 
         learned = LearnedPredicates.load(out) if args.evaluate else None  # a missing checkpoint before any work
         train_seeds = list(range(args.seed, args.seed + args.seeds))
@@ -97,11 +89,7 @@ def train_command(args) -> int:
         print(f"data: {data} ({len(manifest['sets'])} scene sets)", file=sys.stderr)
         if learned is not None:
             _, splits = load(data)
-            metrics = {}
-            for name, split in splits["held_out"].items():
-                accuracy, matrix = evaluate(learned.model(name), split)
-                metrics[name] = PredicateMetrics(name, 0, 0, len(split), int(split.label.sum()), accuracy, matrix,
-                                                 balanced_accuracy(matrix))  # fmt: skip
+            metrics = held_out_metrics(learned, splits)
             print(metrics_table(metrics, train=False))
             return EXIT_OK
         report = train_predicates(args.domain_dirs, data, out, args.steps, args.seed, args.threads, _command_line(args),

@@ -115,6 +115,16 @@ def confusion(truth: np.ndarray, predicted: np.ndarray) -> list[list[int]]:
     return [[int((~t & ~p).sum()), int((~t & p).sum())], [int((t & ~p).sum()), int((t & p).sum())]]
 
 
+def held_out_metrics(learned, splits: dict) -> dict[str, "PredicateMetrics"]:
+    """Accuracy and confusion of each of ``learned``'s predicates on ``splits["held_out"]``."""
+    metrics = {}
+    for name, split in splits["held_out"].items():
+        accuracy, matrix = evaluate(learned.model(name), split)
+        metrics[name] = PredicateMetrics(name, 0, 0, len(split), int(split.label.sum()), accuracy, matrix,
+                                         balanced_accuracy(matrix))  # fmt: skip
+    return metrics
+
+
 def evaluate(model: PredicateModel, data: Split, chunk: int = 2048) -> tuple[float, list[list[int]]]:
     """Accuracy and confusion matrix of ``model`` on ``data`` (probability 0.5)."""
     if len(data) == 0:

@@ -11,22 +11,9 @@ torch load only when a command runs.
 from __future__ import annotations
 
 import argparse
-import shlex
 import sys
 
-from tamp.cli_parser import EXIT_FAIL, EXIT_INPUT, EXIT_OK, input_error
-
-
-def _command_line(argv0: str, args: argparse.Namespace, names: list[str]) -> str:
-    parts = ["tamp", argv0, args.domain_dir]
-    for name in names:
-        value = getattr(args, name)
-        flag = "--" + name.replace("_", "-")
-        if value is True:
-            parts.append(flag)
-        elif value not in (None, False):
-            parts += [flag, str(value)]
-    return shlex.join(parts)
+from tamp.cli_parser import EXIT_FAIL, EXIT_INPUT, EXIT_OK, command_line, input_error
 
 
 def register(subparsers) -> None:
@@ -53,7 +40,7 @@ def demos_command(args) -> int:
     from tamp.errors import TampError
     from tamp.learnskills.demos import record
 
-    line = _command_line("demos", args, ["episodes", "out", "seed", "resume", "point_clouds", "problems"])
+    line = command_line(["tamp", "demos", args.domain_dir], args, ["episodes", "out", "seed", "resume", "point_clouds", "problems"])
     try:
         manifest = record(args.domain_dir, args.episodes, args.out, args.seed, args.resume, args.point_clouds,
                           args.problems, line)  # fmt: skip
@@ -98,7 +85,7 @@ def train_command(args) -> int:
             return EXIT_INPUT
         print(metrics_table(metrics))
         return EXIT_OK
-    line = _command_line("train-skills", args, ["demos", "epochs", "out", "seed"])
+    line = command_line(["tamp", "train-skills", args.domain_dir], args, ["demos", "epochs", "out", "seed"])
     try:
         report = train_skills(args.domain_dir, args.demos, args.epochs, args.out, args.seed, line)
     except TampError as err:

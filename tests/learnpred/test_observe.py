@@ -80,4 +80,5 @@ def test_execute_with_learned_predicates_reads_the_state_with_them_and_reports_d
                        timeout=300)  # fmt: skip
     assert r.returncode == 0, r.stderr
     data = json.loads(out.read_text())
-    assert data["success"] and data["predicates"] == "learned" and data["disagreements"] == result.disagreements
+    assert data["success"] and data["predicates"] == "learned"
+    assert data["disagreements"] == [list(d) for d in result.disagreements]
