@@ -50,6 +50,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--skills", default="planned", metavar="LIST",
                    help="with --execute, comma-separated skill variants, each its own rows: planned (hand-designed), "
                         "learned (learned π), learned-ft (learned π and f_T; from DOMAIN_FOLDER/learned/skills); default planned")
+    p.add_argument("--predicates", default="geometric", metavar="LIST",
+                   help="with --execute, comma-separated: geometric (the classifiers) and/or learned (the point-cloud "
+                        "classifiers of DOMAIN_FOLDER/learned/predicates) for Observe(), each its own rows; default geometric")
 
 
 def register(subparsers) -> argparse.ArgumentParser:
@@ -157,7 +160,13 @@ def _sweep(args, jobs: list) -> list[dict] | None:
         if unknown or not variants:
             input_error(f"--skills: unknown variant {unknown[0] if unknown else '(none)'!r}; choose from {', '.join(SKILL_VARIANTS)}")
             return None
-        jobs = [dataclasses.replace(job, execute=True, skills=v) for job in jobs for v in variants]
+        readings = [v.strip() for v in args.predicates.split(",") if v.strip()]
+        wrong = [v for v in readings if v not in ("geometric", "learned")]
+        if wrong or not readings:
+            input_error(f"--predicates: unknown reading {wrong[0] if wrong else '(none)'!r}; choose from geometric, learned")
+            return None
+        jobs = [dataclasses.replace(job, execute=True, skills=v, predicates=r)
+                for job in jobs for v in variants for r in readings]  # fmt: skip
     try:
         sweep = Sweep(jobs, args.out, resume=args.resume)
     except TampError as err:

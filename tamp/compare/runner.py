@@ -113,13 +113,17 @@ class Job:
     goal: str | None = None
     execute: bool = False  # also execute the plan in physics (``tamp compare --execute``)
     skills: str = "planned"  # which π / f_T execute it: one of SKILL_VARIANTS (``--skills``)
+    predicates: str = "geometric"  # how Observe() reads the state while executing (``--predicates``)
 
     def name(self) -> str:
         return self.label or problem_label(self.problem_path)
 
     def row_planner(self) -> str:
-        """The planner as its row names it: executed with learned skills, the variant is added."""
-        return self.planner + (SKILL_VARIANTS.get(self.skills, f"+{self.skills}") if self.execute else "")
+        """The planner as its row names it: executed with learned skills or predicates, the variant is added."""
+        if not self.execute:
+            return self.planner
+        reading = "" if self.predicates == "geometric" else f"+{self.predicates}-predicates"
+        return self.planner + SKILL_VARIANTS.get(self.skills, f"+{self.skills}") + reading
 
 
 def find_domain(problem_path: str | Path) -> Path | None:
@@ -286,7 +290,7 @@ def run_job(job: Job) -> dict:
         verdict, completion = judge(problem, plan)
         run.success, run.verdict, run.subgoals = verdict is Verdict.SUCCESS, verdict.value, round(completion, 4)
         if job.execute and problem.initial_scene is not None:
-            execute_plan(run, problem, name, options, plan, job.skills, Path(job.domain_path).parent)
+            execute_plan(run, problem, name, options, plan, job.skills, Path(job.domain_path).parent, job.predicates)
     except Exception as exc:  # noqa: BLE001 -- a planner failure is a failed run, never a traceback
         run.seconds = round(time.perf_counter() - start, 4)
         message = getattr(exc, "message", None) or str(exc) or type(exc).__name__
@@ -298,10 +302,11 @@ def run_job(job: Job) -> dict:
 
 
 def execute_plan(run: Run, problem: Problem, planner: str, options: dict, plan: Plan, skills: str = "planned",
-                 domain_dir: Path | None = None) -> None:  # fmt: skip
+                 domain_dir: Path | None = None, predicates: str = "geometric") -> None:  # fmt: skip
     """Execute ``plan`` closed-loop in physics (replans call ``planner``) into ``run``'s exec
     columns, as SayCan reports execution success beside plan success; ``skills`` (a
-    :data:`SKILL_VARIANTS` key) picks the hand-designed or the domain's learned π / f_T.
+    :data:`SKILL_VARIANTS` key) picks the hand-designed or the domain's learned π / f_T,
+    ``predicates`` Observe()'s reading (``geometric`` or ``learned``: the point-cloud classifiers).
     An unsolved plan is not executed (it fails as a plan already)."""
     import contextlib
 
@@ -319,7 +324,7 @@ def execute_plan(run: Run, problem: Problem, planner: str, options: dict, plan: 
 
         learned = use_learned(Path(domain_dir or ".") / "learned" / "skills", termination=skills == "learned-ft")
     with learned:
-        result = tamp.execute(problem, planner=planner, planner_options=planner_options, plan=plan)
+        result = tamp.execute(problem, planner=planner, planner_options=planner_options, plan=plan, predicates=predicates)
     run.exec_seconds = round(time.perf_counter() - start, 4)
     run.exec_success, run.exec_replans, run.exec_reason = result.success, result.replans, result.reason
 

@@ -62,3 +62,13 @@ def test_learned_skill_variants_are_rows_of_their_own(tmp_path):
                         "--out", str(tmp_path / "out")], capture_output=True, text=True, cwd=ROOT, timeout=120)  # fmt: skip
     assert r.returncode == 2 and "unknown variant 'neural'" in r.stderr and "Traceback" not in r.stderr
     assert len(r.stderr.strip().splitlines()) == 1
+
+
+def test_learned_predicates_are_a_row_of_their_own():
+    from tamp.compare.stream import job_key, run_key
+
+    job = Job(str(TABLE / "problems" / "task1-all-on-rack.pddl"), str(TABLE / "domain.pddl"), "bfs", 0, None,
+              execute=True, predicates="learned")  # fmt: skip
+    row = run_job(job)
+    assert row["planner"] == "bfs+learned-predicates" and row["executed"] and row["exec_success"], row
+    assert job_key(job) == run_key(row)
