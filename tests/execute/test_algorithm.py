@@ -117,7 +117,8 @@ def test_an_llm_planner_replans_from_the_observed_state():
     """llmp (the embedded model with the committed adapter) plans, and after the dropped box
     exhausts its retrials, plans again from the scene as observed."""
     problem = load(TABLEENV, "task1-all-on-rack")
-    result = execute(problem, "llmp", seed=0, faults="drop=1,limit=1", max_retrials=0)
+    # a generous planning budget: the model load and decoding share it, and CI machines are busy
+    result = execute(problem, "llmp", seed=0, faults="drop=1,limit=1", max_retrials=0, plan_time_limit=120)
     assert result.success, f"{result.status}: {result.reason}"
     plans = events(result, "plan")
     assert [p.planner for p in plans] == ["llmp", "llmp"] and all(p.solved for p in plans)

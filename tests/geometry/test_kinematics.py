@@ -102,10 +102,12 @@ def test_fk_batch_equals_single(panda_model):
 
 
 def test_fk_batch_is_vectorised(panda_model):
+    # one call for many configurations, each row the single-configuration FK (speed: benchmarks/geometry.py)
     Q = panda_model.sample(np.random.default_rng(2), 20_000)
-    start = time.perf_counter()
-    panda_model.fk_batch(Q)
-    assert time.perf_counter() - start < 1.0  # ~40 ms; a Python loop over N would take ~0.5 s
+    frames = panda_model.fk_batch(Q)
+    assert frames.shape == (len(Q), len(panda_model.links), 4, 4)
+    for i in (0, 7_777, len(Q) - 1):
+        np.testing.assert_allclose(frames[i], panda_model.fk_array(Q[i]), atol=1e-12)
 
 
 def test_tcp_frame(panda_model):
