@@ -370,5 +370,5 @@ def execute(
         trace=run.trace,
         key_frames=run.key_frames,
         predicates=predicates,
-        disagreements=[(f"({' '.join(atom)})", bool(was), bool(now)) for atom, was, now in run.disagreements],
+        disagreements=[(_show(atom), bool(was), bool(now)) for atom, was, now in run.disagreements],
     )

@@ -77,6 +77,10 @@ class SegmentTermination(TerminationCondition):
         self.reason = reason
         return termination
 
+    def overdue(self, tick: Tick) -> bool:
+        """Past ``timeout_factor`` times the allotted time plus ``slack``: a TIMEOUT."""
+        return tick.elapsed > self.timeout_factor * tick.allotted + self.slack
+
     def check(self, world: "PhysicsWorld", tick: Tick) -> Termination:
         kind, obj = tick.segment["kind"], tick.segment.get("held")
         if kind == "grasp":
@@ -99,7 +103,7 @@ class SegmentTermination(TerminationCondition):
                 error = np.abs(np.subtract(world.q(), tick.segment["waypoints"][-1]))
                 if error.max() <= self.tolerance:  # the reference is at rest there: no speed test (noise jitters it)
                     return self._end(Termination.REACHED)
-        if tick.elapsed > self.timeout_factor * tick.allotted + self.slack:
+        if self.overdue(tick):
             what = f"the {kind}" + (f" of {obj}" if obj and kind in ("grasp", "release") else "")
             late = f"{what} did not end within {tick.elapsed:.2f} s (allotted {tick.allotted:.2f} s)"
             return self._end(Termination.TIMEOUT, late)

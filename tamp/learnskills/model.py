@@ -24,6 +24,7 @@ import numpy as np
 import torch
 
 from tamp.errors import TampError
+from tamp.manifests import read_manifest
 
 METADATA = "skills.json"
 FORMAT = 1
@@ -145,16 +146,17 @@ class LearnedSkills:
         """Load every skill of ``root``; ``input_size`` (if given) must be what each model takes."""
         root = Path(root)
         path = root / METADATA
-        if not path.is_file():
-            raise TampError(f"{path}: no learned skills here (train some with: tamp train-skills DOMAIN_DIR)")
-        try:
-            meta = json.loads(path.read_text())
-        except json.JSONDecodeError as err:
-            raise TampError(f"{path}: not a learned-skills manifest ({err})") from None
+        meta = read_manifest(path, "no learned skills here (train some with: tamp train-skills DOMAIN_DIR)",
+                             "learned-skills manifest")  # fmt: skip
         models = {}
         for name, entry in meta.get("skills", {}).items():
             models[name] = _load_one(root, name, entry, input_size)
         return cls(root, meta, models)
+
+    @property
+    def max_arguments(self) -> int:
+        """The argument slots the models' observations hold (``tamp demos``' setting)."""
+        return int(self.metadata.get("max_arguments", 2))
 
     def skill(self, name: str) -> SkillModel:
         if name not in self.models:

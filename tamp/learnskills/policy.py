@@ -70,7 +70,7 @@ class LearnedPolicy(PlannedMotion):
 
     def start(self, world: "PhysicsWorld", step: "Step", termination: TerminationCondition, hooks: Hooks) -> "_Run":
         model = self.skills.skill(step.skill)
-        k = int(self.skills.metadata.get("max_arguments", 2))
+        k = self.skills.max_arguments
         if model.input_size != feature_size(k):
             raise TampError(f"{self.skills.root}: skill {step.skill} takes {model.input_size} inputs, "
                             f"{k} argument slots give {feature_size(k)}")  # fmt: skip
@@ -162,8 +162,8 @@ def use_learned(skills: LearnedSkills | str | Path, names: list[str] | None = No
     names = list(learned.models) if names is None else names
     for name in names:
         learned.skill(name)  # a TampError for a skill the checkpoint lacks, before anything changes
-    k = int(learned.metadata.get("max_arguments", 2))
     policies = {name: (lambda: LearnedPolicy(learned, max_step)) for name in names} if policy else {}
-    terminations = {name: (lambda m=learned.skill(name): LearnedTermination(m, k)) for name in names} if termination else {}
+    terminations = ({name: (lambda m=learned.skill(name): LearnedTermination(m, learned.max_arguments)) for name in names}
+                    if termination else {})  # fmt: skip
     with POLICIES.overridden(policies), TERMINATIONS.overridden(terminations):
         yield learned

@@ -32,7 +32,6 @@ if TYPE_CHECKING:
     from tamp.plan import Step
 
 THRESHOLD = 0.5
-TOLERANCE = 0.015  # rad: an end this close to the last waypoint is not early (the hand-written f_T's tolerance)
 PHASES = ("grasp", "release")  # contact-decided: always the hand-written f_T's
 
 
@@ -42,7 +41,7 @@ class LearnedTermination(TerminationCondition):
 
     name = "learned"
 
-    def __init__(self, model: SkillModel, k: int, inner: TerminationCondition | None = None,
+    def __init__(self, model: SkillModel, k: int, inner: SegmentTermination | None = None,
                  threshold: float = THRESHOLD) -> None:  # fmt: skip
         self.model, self.k, self.threshold = model, k, threshold
         self.inner = inner if inner is not None else SegmentTermination()
@@ -54,7 +53,7 @@ class LearnedTermination(TerminationCondition):
 
     @property
     def reason(self) -> str:
-        return self._reason or getattr(self.inner, "reason", "")
+        return self._reason or self.inner.reason
 
     @reason.setter
     def reason(self, text: str) -> None:
@@ -79,15 +78,14 @@ class LearnedTermination(TerminationCondition):
         if float(self.model.ended(x[None])[0]) >= self.threshold:
             d["learned_ft_ended"] = 1
             error = float(np.abs(self.last_q - tick.segment["waypoints"][-1]).max())
-            if hand == Termination.RUNNING and error > getattr(self.inner, "tolerance", TOLERANCE):
+            if hand == Termination.RUNNING and error > self.inner.tolerance:  # not merely a tick before the hand's end
                 d["learned_ft_early"] = 1  # ended away from the end: the arm was still on its way
                 d["learned_ft_early_error"] = error
             return Termination.REACHED
         if hand != Termination.RUNNING:
             d["learned_ft_late_ticks"] += 1
         # the hand-written timeout is only reached while it says RUNNING; held past REACHED, the same bound applies
-        limit = getattr(self.inner, "timeout_factor", 3.0) * tick.allotted + getattr(self.inner, "slack", 0.5)
-        if tick.elapsed > limit:
+        if self.inner.overdue(tick):
             self.reason = f"the learned f_T did not end the {tick.segment['kind']} within {tick.elapsed:.2f} s"
             return Termination.TIMEOUT
         return Termination.RUNNING
