@@ -145,6 +145,16 @@ def _suite(args, planners: list[str]) -> int:
     return EXIT_OK
 
 
+def _choices(text: str, allowed: list[str], flag: str, what: str) -> list[str] | None:
+    """The comma-separated names of ``text``, or None after printing the first one not ``allowed``."""
+    names = [v.strip() for v in text.split(",") if v.strip()]
+    wrong = [v for v in names if v not in allowed]
+    if wrong or not names:
+        input_error(f"{flag}: unknown {what} {wrong[0] if wrong else '(none)'!r}; choose from {', '.join(allowed)}")
+        return None
+    return names
+
+
 def _sweep(args, jobs: list) -> list[dict] | None:
     """Every job's row (streamed into ``--out``'s results.csv; ``--resume``: the rows there
     kept); None after printing why an existing results.csv cannot be resumed."""
@@ -154,16 +164,11 @@ def _sweep(args, jobs: list) -> list[dict] | None:
 
     if args.execute:
         from tamp.compare.runner import SKILL_VARIANTS
+        from tamp.execute.observe import readings as known_readings
 
-        variants = [v.strip() for v in args.skills.split(",") if v.strip()]
-        unknown = [v for v in variants if v not in SKILL_VARIANTS]
-        if unknown or not variants:
-            input_error(f"--skills: unknown variant {unknown[0] if unknown else '(none)'!r}; choose from {', '.join(SKILL_VARIANTS)}")
-            return None
-        readings = [v.strip() for v in args.predicates.split(",") if v.strip()]
-        wrong = [v for v in readings if v not in ("geometric", "learned")]
-        if wrong or not readings:
-            input_error(f"--predicates: unknown reading {wrong[0] if wrong else '(none)'!r}; choose from geometric, learned")
+        variants = _choices(args.skills, list(SKILL_VARIANTS), "--skills", "variant")
+        readings = _choices(args.predicates, known_readings(), "--predicates", "reading")
+        if variants is None or readings is None:
             return None
         jobs = [dataclasses.replace(job, execute=True, skills=v, predicates=r)
                 for job in jobs for v in variants for r in readings]  # fmt: skip

@@ -31,8 +31,8 @@ def register(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--max-replans", type=int, metavar="N", help="plans after the first (default 3)")
     p.add_argument("--max-retrials", type=int, metavar="M", help="runs of a step after its first (default 2)")
     p.add_argument("--time-limit", type=float, metavar="S", help="wall s for the whole run (default 300)")
-    p.add_argument("--predicates", choices=["geometric", "learned"], default="geometric",
-                   help="how Observe() reads the state: the geometric classifiers (default) or the learned point-cloud "
+    p.add_argument("--predicates", default="geometric", metavar="READING",
+                   help="how Observe() reads the state: geometric, the classifiers (default), or learned, the point-cloud "
                         "classifiers of DOMAIN_FOLDER/learned/predicates (disagreements go to the JSON)")
     p.add_argument("--json", metavar="OUT", help="write the execution result as JSON")
     p.add_argument("--render", metavar="OUT", help="draw the scene at the start and after every skill (.gif or .png)")
@@ -59,6 +59,10 @@ def command(args) -> int:
         return input_error(f"{args.problem}: the problem has no :scene to execute in")
     if args.render and Path(args.render).suffix.lower() not in (".gif", ".png"):
         return input_error(f"cannot render to {args.render}: use a .gif or .png file name")
+    from tamp.execute.observe import readings
+
+    if args.predicates not in readings():
+        return input_error(f"--predicates: unknown reading {args.predicates!r}; choose from {', '.join(readings())}")
 
     from tamp.execute.algorithm import execute
     from tamp.progress import shown

@@ -118,6 +118,11 @@ PERCEPTIONS: Registry = Registry("predicate reading")
 PERCEPTIONS.register_lazy("learned", "tamp.learnpred.perceive")
 
 
+def readings() -> list[str]:
+    """Observe()'s ``predicates`` values: ``geometric`` and every registered perception."""
+    return ["geometric", *PERCEPTIONS.names()]
+
+
 def observe(problem: Problem, world: "PhysicsWorld", predicates: str = "geometric",
             disagreements: list | None = None) -> tuple[Scene, State]:  # fmt: skip
     """The simulated scene, once at rest, read as a perception would report it (boxes

@@ -79,6 +79,11 @@ def test_execute_with_learned_predicates_reads_the_state_with_them_and_reports_d
                         "--seed", "4", "--predicates", "learned", "--json", str(out)], capture_output=True, text=True, cwd=root,
                        timeout=300)  # fmt: skip
     assert r.returncode == 0, r.stderr
+    bad = subprocess.run([sys.executable, "-m", "tamp.cli", "execute", str(BLOCKS / "domain.pddl"),
+                          str(BLOCKS / "problems" / "tower3.pddl"), "--predicates", "neural"],
+                         capture_output=True, text=True, cwd=root, timeout=120)  # fmt: skip
+    assert bad.returncode == 2 and "unknown reading 'neural'; choose from geometric, learned" in bad.stderr
+    assert len(bad.stderr.strip().splitlines()) == 1
     data = json.loads(out.read_text())
     assert data["success"] and data["predicates"] == "learned"
     assert data["disagreements"] == [list(d) for d in result.disagreements]
