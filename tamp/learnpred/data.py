@@ -45,6 +45,7 @@ from pathlib import Path
 import numpy as np
 
 from tamp.errors import TampError
+from tamp.manifests import read_manifest
 from tamp.geometry.robot import FINGER_OPENING
 from tamp.geometry.scene import Box, Grasp, Scene
 from tamp.geometry.transforms import Pose
@@ -261,13 +262,9 @@ def _seed_of(seed: int, domain: str, problem: str) -> int:
 
 
 def load_manifest(out: str | Path) -> dict:
-    path = Path(out) / MANIFEST
-    if not path.is_file():
-        raise TampError(f"{path}: no predicate data here (make some with: tamp train-predicates DOMAIN_DIR --data DIR)")
-    try:
-        return json.loads(path.read_text())
-    except json.JSONDecodeError as err:
-        raise TampError(f"{path}: not a predicate-data manifest ({err})") from None
+    return read_manifest(Path(out) / MANIFEST,
+                         "no predicate data here (make some with: tamp train-predicates DOMAIN_DIR --data DIR)",
+                         "predicate-data manifest")  # fmt: skip
 
 
 def build(domain_dirs: list[str | Path], out: str | Path, train_seeds: list[int], held_out_seeds: list[int],

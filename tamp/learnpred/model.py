@@ -36,6 +36,7 @@ import numpy as np
 import torch
 
 from tamp.errors import TampError
+from tamp.manifests import read_manifest
 
 METADATA = "predicates.json"
 TRAINING = "training.json"  # the command, data, seeds, metrics, date and commit of the run that made a checkpoint
@@ -176,12 +177,8 @@ class LearnedPredicates:
     def load(cls, root: str | Path) -> "LearnedPredicates":
         root = Path(root)
         path = root / METADATA
-        if not path.is_file():
-            raise TampError(f"{path}: no learned predicates here (train some with: tamp train-predicates DOMAIN_DIR)")
-        try:
-            meta = json.loads(path.read_text())
-        except json.JSONDecodeError as err:
-            raise TampError(f"{path}: not a learned-predicates manifest ({err})") from None
+        meta = read_manifest(path, "no learned predicates here (train some with: tamp train-predicates DOMAIN_DIR)",
+                             "learned-predicates manifest")  # fmt: skip
         if meta.get("format") != FORMAT:
             raise TampError(f"{path}: format {meta.get('format')}, this version reads {FORMAT}")
         mismatch = layout_mismatch(meta.get("layout"))

@@ -29,6 +29,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from tamp.errors import TampError
+from tamp.manifests import read_manifest
 from tamp.execute.interfaces import Hooks, Termination, TerminationCondition, Tick
 from tamp.geometry.transforms import Pose
 
@@ -306,13 +307,8 @@ def _write_json(path: Path, data: dict) -> None:
 
 
 def load_manifest(out: str | Path) -> dict:
-    path = Path(out) / MANIFEST
-    if not path.is_file():
-        raise TampError(f"{path}: no demonstrations manifest (record some with: tamp demos DOMAIN_DIR)")
-    try:
-        return json.loads(path.read_text())
-    except json.JSONDecodeError as err:
-        raise TampError(f"{path}: not a demonstrations manifest ({err})") from None
+    return read_manifest(Path(out) / MANIFEST, "no demonstrations manifest (record some with: tamp demos DOMAIN_DIR)",
+                         "demonstrations manifest")  # fmt: skip
 
 
 def record(domain_dir: str | Path, episodes: int, out: str | Path | None = None, seed: int = 1000,
