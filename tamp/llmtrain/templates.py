@@ -296,7 +296,9 @@ def rephrase(family: Family, instance: Instance, rng: random.Random, k: int,
              lexicon: Lexicon | None = None) -> list[Instance]:  # fmt: skip
     """Up to ``k`` copies of ``instance`` in other training phrasings of its family (same
     binding, so the same goal; words varied by ``lexicon``): cheap extra goal-set examples
-    for an instance already planned."""
+    for an instance already planned. A phrasing is "other" when its plain rendering differs
+    from the instance's text, so an instance whose words the lexicon varied may get its own
+    phrasing back in other words."""
     plain = lambda t: _FIELD.sub(lambda m: instance.binding[m.group(1)], t)  # noqa: E731
     others = [t for t in family.phrasings if plain(t) != instance.instruction]
     chosen = rng.sample(others, min(k, len(others)))
