@@ -21,6 +21,7 @@ Targets (printed, met or missed; the exit status does not depend on them): learn
 from __future__ import annotations
 
 import argparse
+import contextlib
 import sys
 import time
 import traceback
@@ -59,20 +60,17 @@ def run_one(problem_path: Path, seed: int, variant: str, checkpoint: Path, time_
     try:
         problem = tamp.load_problem(str(problem_path), tamp.load_domain(str(problem_path.parent.parent / "domain.pddl")),
                                     seed=seed)  # fmt: skip
+        skills = contextlib.nullcontext() if variant == "planned" else use_learned(checkpoint, termination=variant.endswith("fT"))
         start = time.perf_counter()
-        if variant == "planned":
+        with skills:
             result = tamp.execute(problem, "bfs", seed=seed, time_limit=time_limit)
-        else:
-            with use_learned(checkpoint, termination=variant.endswith("fT")):
-                result = tamp.execute(problem, "bfs", seed=seed, time_limit=time_limit)
         out.wall_time = time.perf_counter() - start
         out.success, out.status, out.reason = result.success, str(result.status), result.reason
         out.skills, out.retrials, out.replans = result.skills_executed, result.retrials, result.replans
-        for event in result.trace:
-            for key, value in (getattr(event, "learned", None) or {}).items():
+        for event in (e for e in result.trace if e.event == "skill"):
+            for key, value in event.learned.items():
                 out.counts[key] = out.counts.get(key, 0) + value
-            if getattr(event, "learned", None) and "learned_ft_ticks" in event.learned:
-                out.counts["ft_runs"] = out.counts.get("ft_runs", 0) + 1
+            out.counts["ft_runs"] = out.counts.get("ft_runs", 0) + ("learned_ft_ticks" in event.learned)
     except Exception as exc:  # a crash is reported, never hidden
         out.error = f"{type(exc).__name__}: {exc}"
         traceback.print_exc(file=sys.stderr)
