@@ -1,4 +1,5 @@
-"""The JSON manifest of a data or checkpoint folder, read with one clear error when it is missing or broken."""
+"""The JSON manifest of a data or checkpoint folder, and the checkpoints it lists, read with
+one clear error when they are missing or broken."""
 
 from __future__ import annotations
 
@@ -20,4 +21,18 @@ def read_manifest(path: str | Path, missing: str, kind: str) -> dict:
         raise TampError(f"{path}: not a {kind} ({err})") from None
 
 
-__all__ = ["read_manifest"]
+def load_checkpoint(file: Path, key: str, name: str, manifest: str) -> dict:
+    """The torch checkpoint ``file`` that ``manifest`` lists under ``name``; a :class:`TampError`
+    when it does not load, or when its ``key`` entry (the model's own name) is not ``name``."""
+    import torch  # here, not at module level: reading a manifest stays torch-free
+
+    try:
+        data = torch.load(file, map_location="cpu", weights_only=True)
+    except (OSError, RuntimeError, EOFError) as err:
+        raise TampError(f"{file}: cannot load this checkpoint ({err})") from None
+    if data.get(key) != name:
+        raise TampError(f"{file}: holds {key} {data.get(key)}, {manifest} lists it as {name}")
+    return data
+
+
+__all__ = ["load_checkpoint", "read_manifest"]

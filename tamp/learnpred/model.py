@@ -36,7 +36,7 @@ import numpy as np
 import torch
 
 from tamp.errors import TampError
-from tamp.manifests import read_manifest
+from tamp.manifests import load_checkpoint, read_manifest
 
 METADATA = "predicates.json"
 TRAINING = "training.json"  # the command, data, seeds, metrics, date and commit of the run that made a checkpoint
@@ -200,12 +200,7 @@ class LearnedPredicates:
 
 def _load_one(root: Path, name: str, entry: dict, meta: dict) -> PredicateModel:
     file = root / entry["checkpoint"]
-    try:
-        data = torch.load(file, map_location="cpu", weights_only=True)
-    except (OSError, RuntimeError, EOFError) as err:
-        raise TampError(f"{file}: cannot load this checkpoint ({err})") from None
-    if data.get("predicate") != name:
-        raise TampError(f"{file}: holds predicate {data.get('predicate')}, {METADATA} lists it as {name}")
+    data = load_checkpoint(file, "predicate", name, METADATA)
     mismatch = layout_mismatch(data.get("layout"))
     if mismatch:
         raise TampError(f"{file}: {mismatch}; retrain (tamp train-predicates)")

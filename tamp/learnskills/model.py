@@ -24,7 +24,7 @@ import numpy as np
 import torch
 
 from tamp.errors import TampError
-from tamp.manifests import read_manifest
+from tamp.manifests import load_checkpoint, read_manifest
 
 METADATA = "skills.json"
 FORMAT = 1
@@ -170,12 +170,7 @@ def _load_one(root: Path, name: str, entry: dict, input_size: int | None) -> Ski
     if input_size is not None and entry["input_size"] != input_size:
         raise TampError(f"{file}: skill {name} takes observations of size {entry['input_size']}, "
                         f"expected {input_size}")  # fmt: skip
-    try:
-        data = torch.load(file, map_location="cpu", weights_only=True)
-    except (OSError, RuntimeError, EOFError) as err:
-        raise TampError(f"{file}: cannot load this checkpoint ({err})") from None
-    if data.get("skill") != name:
-        raise TampError(f"{file}: holds skill {data.get('skill')}, {METADATA} lists it as {name}")
+    data = load_checkpoint(file, "skill", name, METADATA)
     if data.get("input_size") != entry["input_size"]:
         raise TampError(f"{file}: input size {data.get('input_size')}, {METADATA} says {entry['input_size']}")
     hidden = int(entry.get("hidden", HIDDEN))
