@@ -24,10 +24,14 @@ def read_manifest(path: str | Path, missing: str, kind: str) -> dict:
 def load_checkpoint(file: Path, key: str, name: str, manifest: str) -> dict:
     """The torch checkpoint ``file`` that ``manifest`` lists under ``name``; a :class:`TampError`
     when it does not load, or when its ``key`` entry (the model's own name) is not ``name``."""
+    import pickle
+
     import torch  # here, not at module level: reading a manifest stays torch-free
 
     try:
         data = torch.load(file, map_location="cpu", weights_only=True)
+    except pickle.UnpicklingError:  # torch's message is a paragraph about weights_only
+        raise TampError(f"{file}: cannot load this checkpoint (not a torch weights file)") from None
     except (OSError, RuntimeError, EOFError) as err:
         raise TampError(f"{file}: cannot load this checkpoint ({err})") from None
     if data.get(key) != name:
