@@ -21,9 +21,10 @@ def read_manifest(path: str | Path, missing: str, kind: str) -> dict:
         raise TampError(f"{path}: not a {kind} ({err})") from None
 
 
-def load_checkpoint(file: Path, key: str, name: str, manifest: str) -> dict:
+def load_checkpoint(file: Path, key: str | None = None, name: str | None = None, manifest: str = "") -> dict:
     """The torch checkpoint ``file`` that ``manifest`` lists under ``name``; a :class:`TampError`
-    when it does not load, or when its ``key`` entry (the model's own name) is not ``name``."""
+    when it does not load, or when its ``key`` entry (the model's own name) is not ``name``
+    (no such check when ``key`` is None: a bare state dict)."""
     import pickle
 
     import torch  # here, not at module level: reading a manifest stays torch-free
@@ -34,7 +35,7 @@ def load_checkpoint(file: Path, key: str, name: str, manifest: str) -> dict:
         raise TampError(f"{file}: cannot load this checkpoint (not a torch weights file)") from None
     except (OSError, RuntimeError, EOFError) as err:
         raise TampError(f"{file}: cannot load this checkpoint ({err})") from None
-    if data.get(key) != name:
+    if key is not None and data.get(key) != name:
         raise TampError(f"{file}: holds {key} {data.get(key)}, {manifest} lists it as {name}")
     return data
 

@@ -25,6 +25,7 @@ import torch
 from torch import nn
 
 from tamp.errors import TampError
+from tamp.manifests import load_checkpoint, read_manifest
 from tamp.learn.features import featurize
 
 METADATA = "feasibility.json"
@@ -120,23 +121,24 @@ class FeasibilityModel:
     @classmethod
     def load(cls, directory: str | Path) -> "FeasibilityModel":
         root = Path(directory)
-        path = root / METADATA
-        if not path.is_file():
-            raise TampError(f"{root}: no {METADATA} (train one with: tamp train-feasibility DOMAIN_DIR)")
-        meta = json.loads(path.read_text())
+        meta = read_manifest(root / METADATA, "no such file (train one with: tamp train-feasibility DOMAIN_DIR)",
+                             "feasibility model manifest")  # fmt: skip
         skills = {}
-        for name, entry in meta["skills"].items():
-            net = mlp(len(entry["features"]), entry.get("hidden", 64))
-            net.load_state_dict(torch.load(root / entry["checkpoint"], map_location="cpu", weights_only=True))
+        for name, entry in dict(meta.get("skills") or {}).items():
+            try:
+                file = root / entry["checkpoint"]
+                net = mlp(len(entry["features"]), entry.get("hidden", 64))
+                mean, std = (np.asarray(entry[k], dtype=np.float32) for k in ("mean", "std"))
+            except (KeyError, TypeError) as err:
+                raise TampError(f"{root / METADATA}: skill {name!r} has no valid {err} entry") from None
+            try:
+                net.load_state_dict(load_checkpoint(file))
+            except RuntimeError as err:  # the weights' shapes are not the network the manifest describes
+                first = str(err).strip().splitlines()[-1].strip()
+                raise TampError(f"{file}: does not match skill {name!r} in {METADATA} ({first})") from None
             net.eval()
-            skills[name] = SkillModel(
-                net,
-                np.asarray(entry["mean"], dtype=np.float32),
-                np.asarray(entry["std"], dtype=np.float32),
-                list(entry["features"]),
-                entry.get("hidden", 64),
-                entry.get("constant"),
-            )
+            skills[name] = SkillModel(net, mean, std, list(entry["features"]), entry.get("hidden", 64),
+                                      entry.get("constant"))  # fmt: skip
         return cls(skills, meta, seed=int(meta.get("seed", 0)))
 
 

@@ -13,7 +13,11 @@
    S_geo = geometric feasibility of the whole prefix (the prefix plus the skill is verified
    from the initial scene; the verifier's prefix cache makes that an extension of the
    node's verified chain). Nodes are ranked by the accumulated log(S_llm x S_geo); the best
-   ``beam`` survive. The successor scene is the verified scene after the step.
+   ``beam`` survive. The successor scene is the verified scene after the step. When none of
+   a node's k proposals is feasible (``proposal="score"``), the next ones in S_llm order are
+   verified until one is: a dead end only when no applicable skill is feasible (measured on
+   the suite: "put every box on the rack" was lost when the model's top 3 after picking the
+   hook were all infeasible).
 3. **Termination.** The search ends at the best-scored node where the first predicted goal
    set (by expected success) holds in its scene, by the predicate classifiers (without a
    scene: in the symbolic state). A predicted set contained in a better-ranked one is
@@ -48,7 +52,12 @@ def held_mass(atoms: set, goals: list[frozenset], posterior: list[float]) -> flo
 
 
 def _propose(run: Run, node: Node, top_k: int, proposal: str, normalize: str, temperature: float, goals_text):
-    """Up to ``top_k`` (step, S_llm) pairs for ``node``; ``done`` is never proposed (goals terminate)."""
+    """(step, S_llm) pairs for ``node``, best first; ``done`` is never proposed (goals terminate).
+
+    ``proposal="score"`` ranks every applicable skill (the search verifies the first
+    ``top_k``, and further ones only while none of those is feasible); ``"generate"``
+    gives at most ``top_k``.
+    """
     applicable = run.symbolic.applicable(node.symbolic)
     if not applicable:
         return []
@@ -81,8 +90,8 @@ def _propose(run: Run, node: Node, top_k: int, proposal: str, normalize: str, te
     if not any(math.isfinite(v) for v in values):
         return []
     p = softmax(values)
-    order = sorted(range(len(applicable)), key=lambda i: -p[i])[:top_k]
-    return [(applicable[i], p[i]) for i in order]
+    order = sorted(range(len(applicable)), key=lambda i: -p[i])
+    return [(applicable[i], p[i]) for i in order if math.isfinite(values[i])]
 
 
 def _learned_geo(run: Run, node: Node, proposals: list, feasibility: Callable) -> list:
@@ -91,6 +100,27 @@ def _learned_geo(run: Run, node: Node, proposals: list, feasibility: Callable) -
     scored = [item for item in scored if item[1] > 0]
     scored.sort(key=lambda item: -item[1])
     return scored
+
+
+def _expand(run: Run, node: Node, ranked: list, top_k: int, beam: int, feasibility: Callable | None, depth: int) -> list:
+    """The verified children of ``node``: its top-k proposals (S_geo = 1 when verified, 0 when
+    not), and the rest of the ranking, in order, only while none of those is feasible."""
+    children: list[Node] = []
+    for tier in (ranked[:top_k], ranked[top_k:]):
+        if children or run.out_of_time():
+            break
+        if feasibility is not None:
+            tier = _learned_geo(run, node, tier, feasibility)
+        for step, s_llm in tier:
+            if (feasibility is not None and len(children) >= beam) or run.out_of_time():
+                break  # learned S_geo: exact checks only until the node has its best `beam` children
+            child = run.extend(node, step, backtrack=True)
+            if isinstance(child, Rejection):
+                run.llm.reject(child, f"step {depth + 1}: geometry")
+                continue
+            child.score = node.score + math.log(max(s_llm, 1e-12))
+            children.append(child)
+    return children
 
 
 @register_planner("text2motion")
@@ -166,20 +196,8 @@ def text2motion(
             shown_goals = extra["predicted_goals"]
             if run.adapted:  # an adapter learned next skills given one goal set, or from the instruction alone
                 shown_goals = shown_goals[:1] if run.shows_goals else None
-            proposals = _propose(run, node, top_k, proposal, normalize, temperature, shown_goals)
-            accepted = 0
-            if feasibility is not None:
-                proposals = _learned_geo(run, node, proposals, feasibility)
-            for step, s_llm in proposals:
-                if feasibility is not None and accepted >= beam:
-                    break  # learned S_geo: exact checks only until the node has its best `beam` children
-                child = run.extend(node, step, backtrack=True)
-                if isinstance(child, Rejection):  # S_geo = 0
-                    run.llm.reject(child, f"step {depth + 1}: geometry")
-                    continue
-                child.score = node.score + math.log(max(s_llm, 1e-12))  # S_geo = 1
-                children.append(child)
-                accepted += 1
+            ranked = _propose(run, node, top_k, proposal, normalize, temperature, shown_goals)
+            children += _expand(run, node, ranked, top_k, beam, feasibility, depth)
         if not children:
             why = f"no feasible proposal at step {depth + 1}"
             break

@@ -125,3 +125,31 @@ def test_cli(tmp_path):
     assert (out / "feasibility.json").is_file() and list(out.glob("*.pt"))
     bad = subprocess.run([sys.executable, "-m", "tamp.learn.cli", str(tmp_path / "nope")], capture_output=True, text=True)
     assert bad.returncode == 2 and "Traceback" not in bad.stderr
+
+
+def test_load_broken_model(trained, tmp_path):
+    """A missing manifest, a garbage checkpoint, or weights of another shape: one TampError naming the file."""
+    from tamp.learn import FeasibilityModel
+
+    with pytest.raises(tamp.TampError, match="feasibility.json: no such file"):
+        FeasibilityModel.load(tmp_path / "none")
+    model, _ = trained
+    model.save(tmp_path / "ok")
+    meta = json.loads((tmp_path / "ok" / "feasibility.json").read_text())
+    skill = sorted(meta["skills"])[0]
+    file = tmp_path / "ok" / meta["skills"][skill]["checkpoint"]
+    good = file.read_bytes()
+    file.write_bytes(b"not weights")
+    with pytest.raises(tamp.TampError, match="not a torch weights file") as err:
+        FeasibilityModel.load(tmp_path / "ok")
+    assert str(file) in str(err.value)
+    file.write_bytes(good)
+    meta["skills"][skill]["features"] = meta["skills"][skill]["features"][:-1]  # one input fewer than the weights
+    (tmp_path / "ok" / "feasibility.json").write_text(json.dumps(meta))
+    with pytest.raises(tamp.TampError, match=f"does not match skill '{skill}'") as err:
+        FeasibilityModel.load(tmp_path / "ok")
+    assert "\n" not in str(err.value)
+    del meta["skills"][skill]["mean"]
+    (tmp_path / "ok" / "feasibility.json").write_text(json.dumps(meta))
+    with pytest.raises(tamp.TampError, match="has no valid 'mean' entry"):
+        FeasibilityModel.load(tmp_path / "ok")
