@@ -16,7 +16,8 @@ set S also reaches every hypothesis contained in S, so S succeeds with probabili
 ``sum(p(H) for H <= S)``. A set therefore ranks above every decoded set it contains: a
 likely set that misses one atom of a less likely larger set comes after it, because
 planning to the larger set satisfies both readings (and when the larger set cannot be
-planned, the planners move on to the next).
+planned, the planners move on to the next). Sets that already hold in the initial state come
+last (:func:`changes_first`).
 
 Option scores (``normalize``):
 
@@ -174,14 +175,27 @@ def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, 
     from tamp.search.statespace import reachable_states
 
     task = run.symbolic.task
-    prompt, null = run.prompt_pair("goals", run.root(), normalize)
+    root = run.root()
+    prompt, null = run.prompt_pair("goals", root, normalize)
     space = reachable_states(task)
     consistent = None
     if space is not None:
         index = task.fact_index
         consistent = lambda atoms: space.satisfiable([index[a] for a in atoms])  # noqa: E731
-    return decode_goal_sets(run.llm, prompt, null, list(task.facts), run.vocab.atom_surface, normalize=normalize,
-                            beam=beam, max_atoms=max_atoms, top=top, consistent=consistent)  # fmt: skip
+    decoded = decode_goal_sets(run.llm, prompt, null, list(task.facts), run.vocab.atom_surface, normalize=normalize,
+                               beam=beam, max_atoms=max_atoms, top=top, consistent=consistent)  # fmt: skip
+    return changes_first(decoded, set(root.relations(run.problem, run.symbolic)))
+
+
+def changes_first(decoded: GoalDecoding, now: set) -> GoalDecoding:
+    """``decoded`` with the sets that already hold in ``now`` (the initial state) after those
+    that do not, each group in its order. An instruction asks for a change; a set that holds
+    already would end the plan before its first step (in the suite benchmark at 318c929, 7 of
+    the 86 failed text2motion and llmp runs returned an empty plan that way). When every set
+    holds, the first one still wins: the instruction may ask for what is already so."""
+    order = sorted(range(len(decoded.sets)), key=lambda i: decoded.sets[i] <= now)
+    return GoalDecoding([decoded.sets[i] for i in order], [decoded.scores[i] for i in order], decoded.calls,
+                        [decoded.values[i] for i in order] if decoded.values else [])  # fmt: skip
 
 
 def undominated(sets: list[frozenset]) -> list[frozenset]:

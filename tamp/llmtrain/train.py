@@ -101,6 +101,29 @@ def lora_model(model, config: TrainConfig, init: str | Path | None = None):
         raise TampError(f"--init {folder}: does not fit the base model ({exc})") from None
 
 
+def return_freed_memory() -> bool:
+    """Make glibc's malloc hand freed tensor memory back to the system (``mallopt``).
+
+    Each step allocates and frees activations and logits of another size (the batch width
+    varies). glibc keeps freed blocks below its dynamic mmap threshold in the heap, and the
+    heap only grows: a training run went from 4 to 13 GB resident over 40 minutes, and two at
+    once ran out of memory. With a fixed 64 KiB mmap threshold and no trim threshold, 20
+    steps of the blocks run peaked at 4.5 GB instead of 7.6 GB, with identical losses
+    (measured 2026-12-15; the same as ``MALLOC_MMAP_THRESHOLD_=65536 MALLOC_TRIM_THRESHOLD_=0``).
+    False where there is no glibc (nothing changes there)."""
+    import ctypes
+    import ctypes.util
+
+    name = ctypes.util.find_library("c")
+    try:
+        libc = ctypes.CDLL(name or "libc.so.6")
+        mallopt = libc.mallopt
+    except (OSError, AttributeError):
+        return False
+    M_TRIM_THRESHOLD, M_MMAP_THRESHOLD = -1, -3  # malloc.h
+    return bool(mallopt(M_MMAP_THRESHOLD, 64 * 1024)) and bool(mallopt(M_TRIM_THRESHOLD, 0))
+
+
 def train(model, tokenizer, examples: list[Example], config: TrainConfig, log=sys.stderr,
           init: str | Path | None = None) -> tuple[object, TrainResult]:  # fmt: skip
     """Train LoRA on ``examples`` (from the adapter ``init`` when given); returns (the peft model, the result)."""
@@ -112,6 +135,7 @@ def train(model, tokenizer, examples: list[Example], config: TrainConfig, log=sy
         raise TampError("no training examples")
     torch.manual_seed(config.seed)
     torch.set_num_threads(config.threads)
+    return_freed_memory()
     rng = random.Random(config.seed)
     encoded, dropped = [], 0
     for e in examples:

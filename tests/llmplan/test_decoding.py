@@ -9,7 +9,7 @@ import pytest
 
 import tamp
 from tamp.llmplan.common import Run
-from tamp.llmplan.decoding import decode_goal_sets, option_values, predict_goal_sets
+from tamp.llmplan.decoding import by_expected_success, decode_goal_sets, option_values, predict_goal_sets
 from tamp.search.statespace import reachable_states
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -89,7 +89,11 @@ def test_decoded_goal_sets_are_well_formed_and_consistent(model, normalize):
     task = run.symbolic.task
     space = reachable_states(task)
     assert decoded.sets and decoded.calls >= 2
-    assert decoded.scores == sorted(decoded.scores, reverse=True)
+    now = set(run.root().relations(problem, run.symbolic))
+    holds = [g <= now for g in decoded.sets]
+    assert holds == sorted(holds)  # sets that already hold come last
+    ranked = by_expected_success(decoded.sets, decoded.scores)[0]  # within each group: by expected success
+    assert [i for i in ranked if not holds[i]] + [i for i in ranked if holds[i]] == list(range(len(holds)))
     for goal in decoded.sets:
         assert 1 <= len(goal) <= 3
         assert all(atom in task.fact_index for atom in goal)  # only grounded facts
@@ -145,3 +149,16 @@ def test_expected_success_ranks_a_set_above_the_sets_it_contains():
     assert order == [1, 0]
     assert by_expected_success([a, c], [0.0, -math.inf]) == ([0, 1], [1.0, 0.0])
     assert by_expected_success([], []) == ([], [])
+
+
+def test_sets_that_already_hold_come_after_those_that_need_a_change():
+    from tamp.llmplan.decoding import GoalDecoding, changes_first
+
+    now = {("on", "red", "table"), ("on", "blue", "table")}
+    held, change, partly = frozenset(now), frozenset({("on", "red", "rack")}), frozenset({("on", "red", "table"), ("inhand", "blue")})
+    decoded = changes_first(GoalDecoding([held, change, partly], [-1.0, -2.0, -3.0], 5, [0.5, 0.3, 0.2]), now)
+    assert decoded.sets == [change, partly, held] and decoded.scores == [-2.0, -3.0, -1.0]
+    assert decoded.values == [0.3, 0.2, 0.5] and decoded.calls == 5
+    only_held = changes_first(GoalDecoding([held, frozenset({("on", "red", "table")})], [-1.0, -2.0], 1, []), now)
+    assert only_held.sets[0] == held  # every set holds: the instruction may ask for what is already so
+

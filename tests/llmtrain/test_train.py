@@ -143,3 +143,12 @@ def test_a_replayed_model_finds_the_domain_adapter_by_its_hash():
     assert adapter_folder(problem, f"adapter:{adapter_sha(own)[:12]}") == own.resolve()
     assert adapter_folder(problem, "adapter:000000000000") is None  # another adapter's hash
     assert adapter_folder(problem, str(own)) == own and adapter_folder(problem, None) is None
+
+
+def test_training_returns_freed_memory_where_glibc_runs_it():
+    """glibc's mallopt accepts the thresholds (a training run otherwise grew to 13 GB)."""
+    import platform
+
+    from tamp.llmtrain.train import return_freed_memory
+
+    assert return_freed_memory() is (platform.libc_ver()[0] == "glibc")
