@@ -108,7 +108,7 @@ def return_freed_memory() -> bool:
     varies). glibc keeps freed blocks below its dynamic mmap threshold in the heap, and the
     heap only grows: a training run went from 4 to 13 GB resident over 40 minutes, and two at
     once ran out of memory. With a fixed 64 KiB mmap threshold and no trim threshold, 20
-    steps of the blocks run peaked at 4.5 GB instead of 7.6 GB, with identical losses
+    steps of the blocks run peaked at 4.7 GB instead of 7.6 GB, with identical losses
     (measured 2026-12-15; the same as ``MALLOC_MMAP_THRESHOLD_=65536 MALLOC_TRIM_THRESHOLD_=0``).
     False where there is no glibc (nothing changes there)."""
     import ctypes
