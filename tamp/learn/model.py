@@ -123,8 +123,11 @@ class FeasibilityModel:
         root = Path(directory)
         meta = read_manifest(root / METADATA, "no such file (train one with: tamp train-feasibility DOMAIN_DIR)",
                              "feasibility model manifest")  # fmt: skip
+        listed = meta.get("skills")
+        if not isinstance(listed, dict) or not listed:
+            raise TampError(f"{root / METADATA}: lists no skills (a 'skills' object, skill name -> entry)")
         skills = {}
-        for name, entry in dict(meta.get("skills") or {}).items():
+        for name, entry in listed.items():
             try:
                 file = root / entry["checkpoint"]
                 net = mlp(len(entry["features"]), entry.get("hidden", 64))

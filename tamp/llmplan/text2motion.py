@@ -91,7 +91,7 @@ def _propose(run: Run, node: Node, top_k: int, proposal: str, normalize: str, te
         return []
     p = softmax(values)
     order = sorted(range(len(applicable)), key=lambda i: -p[i])
-    return [(applicable[i], p[i]) for i in order if math.isfinite(values[i])]
+    return [(applicable[i], p[i]) for i in order]
 
 
 def _learned_geo(run: Run, node: Node, proposals: list, feasibility: Callable) -> list:

@@ -153,3 +153,7 @@ def test_load_broken_model(trained, tmp_path):
     (tmp_path / "ok" / "feasibility.json").write_text(json.dumps(meta))
     with pytest.raises(tamp.TampError, match="has no valid 'mean' entry"):
         FeasibilityModel.load(tmp_path / "ok")
+    del meta["skills"]
+    (tmp_path / "ok" / "feasibility.json").write_text(json.dumps(meta))
+    with pytest.raises(tamp.TampError, match="feasibility.json: lists no skills"):  # not an empty model
+        FeasibilityModel.load(tmp_path / "ok")

@@ -161,4 +161,3 @@ def test_sets_that_already_hold_come_after_those_that_need_a_change():
     assert decoded.values == [0.3, 0.2, 0.5] and decoded.calls == 5
     only_held = changes_first(GoalDecoding([held, frozenset({("on", "red", "table")})], [-1.0, -2.0], 1, []), now)
     assert only_held.sets[0] == held  # every set holds: the instruction may ask for what is already so
-
