@@ -18,7 +18,16 @@
    verified until one is: a dead end only when no applicable skill is feasible (measured on
    the suite: "put every box on the rack" was lost when the model's top 3 after picking the
    hook were all infeasible).
-3. **Termination.** The search ends at the best-scored node where the first predicted goal
+3. **Shooting first** (``shooting="first"``, the default; Text2Motion's *hybrid* planner):
+   before the search, the LLM decodes ``top_k`` whole plans (as the ``hierarchical``
+   planner does); the best-scored one that verifies geometrically and ends where the first
+   predicted goal set holds is returned, and the search runs only when none does.
+   Measured on the instruction suites with the committed adapters (2026-12-15): 71 of 112
+   instead of 68, no row lost (te-s6, bl-v6, bl-l6 gained: the whole-plan model also does
+   what the predicted set left out). ``shooting="fallback"`` (shoot only when the search
+   fails) gained nothing there, since the search fails exactly when the first set is out of
+   reach for both; ``"none"`` is the search alone.
+4. **Termination.** The search ends at the best-scored node where the first predicted goal
    set (by expected success) holds in its scene, by the predicate classifiers (without a
    scene: in the symbolic state). A predicted set contained in a better-ranked one is
    dropped first: reaching it would end the search before the better prediction holds.
@@ -123,6 +132,31 @@ def _expand(run: Run, node: Node, ranked: list, top_k: int, beam: int, feasibili
     return children
 
 
+def _shoot(run: Run, goal: frozenset, width: int, max_steps: int) -> Node | None:
+    """Shooting (Text2Motion's hybrid planner, first stage): ``width`` whole plans decoded
+    by the LLM (:func:`tamp.llmplan.hierarchical.decode_plans`), best first; the first that
+    verifies geometrically and ends where ``goal`` (the first predicted set) holds, by the
+    classifiers, is the answer. None when none does."""
+    from tamp.llmplan.hierarchical import decode_plans
+
+    for _, steps in decode_plans(run, width, max_steps, "sum"):
+        if not steps or run.out_of_time():
+            continue
+        node = run.root()
+        for step in steps:
+            node = run.extend(node, step, backtrack=True)
+            if isinstance(node, Rejection):
+                run.llm.reject(node, "shooting")
+                break
+        else:
+            if goal <= set(node.relations(run.problem, run.symbolic)):
+                return node
+    return None
+
+
+SHOOTING = ("none", "first", "fallback")
+
+
 @register_planner("text2motion")
 def text2motion(
     problem: Problem,
@@ -140,6 +174,7 @@ def text2motion(
     feasibility: Callable | None = None,
     examples=None,
     adapter: str | bool | None = None,
+    shooting: str = "first",
 ) -> Plan:
     """Text2Motion's integrated search (see the module docstring).
 
@@ -148,12 +183,15 @@ def text2motion(
     checked the same way. ``proposal``: ``"score"`` or ``"generate"`` (module docstring).
     ``max_steps``: the search depth; by default 10, or two steps per atom of the first
     predicted set plus 4 when that is more (a pick and a place per atom, slack for the hook).
+    ``shooting``: ``"first"``, ``"fallback"`` or ``"none"`` (module docstring, item 3).
     ``feasibility``: a learned S_geo, ``fn(problem, scene, step) -> [0, 1]`` (e.g.
     :func:`tamp.learn.affordance`): proposals are ranked by S_llm x S_geo from the model and
     verified exactly in that order until the node has ``beam`` feasible children (for the
     successor scenes and the returned plan), instead of running the motion planners for
     every proposal.
     """
+    if shooting not in SHOOTING:
+        raise TampError(f"text2motion shooting must be one of {', '.join(SHOOTING)}, not {shooting!r}")
     if proposal not in ("score", "generate"):
         raise TampError(f"text2motion proposal must be 'score' or 'generate', not {proposal!r}")
     check_normalize(normalize)
@@ -182,6 +220,12 @@ def text2motion(
         return run.finish([], "", extra)
     if max_steps is None:
         max_steps = max(10, 2 * len(goals[0]) + 4)
+    extra["shooting"] = shooting
+    if shooting == "first":
+        shot = _shoot(run, goals[0], top_k, max_steps)
+        if shot is not None:
+            extra["ended_at"] = "shooting"
+            return run.finish(shot.steps, "", extra)
     frontier = [root]
     fallback, fallback_mass = root, held_mass(atoms, goals, posterior)  # the best node if goals[0] is never reached
     why = f"step limit of {max_steps} reached"
@@ -210,6 +254,11 @@ def text2motion(
             if mass > fallback_mass:
                 fallback, fallback_mass = child, mass
         frontier = children[:beam]
+    if shooting == "fallback" and not run.out_of_time():
+        shot = _shoot(run, goals[0], top_k, max_steps)
+        if shot is not None:
+            extra["ended_at"] = "shooting"
+            return run.finish(shot.steps, "", extra)
     if fallback_mass > 0:
         extra["ended_at"] = "most posterior mass"
         return run.finish(fallback.steps, why, extra)

@@ -27,6 +27,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--phrasings", type=int, default=2, metavar="K",
                    help="per training instruction, also the goal-set and first next-skill examples of up to K other "
                         "phrasings of its family (default 2)")
+    p.add_argument("--goal-order", choices=("sorted", "mention"), default="sorted",
+                   help="how goal-set targets list their atoms: sorted (default; the committed adapters), or in the "
+                        "order the instruction names their objects; applies to --data files too")
     p.add_argument("--heldout", type=int, default=40, metavar="N", help="held-out instructions for the metrics (default 40)")
     p.add_argument("--steps", type=int, default=250, metavar="N", help="optimisation steps (default 250)")
     p.add_argument("--batch", type=int, default=8, metavar="B", help="examples per step (default 8)")
@@ -107,8 +110,9 @@ def _run(args, domain_dir: Path) -> int:
               f"{', '.join(args.data)}", file=sys.stderr)  # fmt: skip
     else:
         dataset = datamod.generate(domain_dir, args.examples, args.heldout, args.seed, phrasings=args.phrasings)
-        if args.save_data:
-            datamod.save(dataset, args.save_data)
+    dataset = datamod.order_goal_targets(dataset, args.goal_order, templates.lexicon.words())
+    if args.save_data and not args.data:
+        datamod.save(dataset, args.save_data)
     from tamp.llm.local import MODEL_ID, cached_folder
     from tamp.llmtrain.train import TrainConfig, base_model, save_adapter, train
 
@@ -135,7 +139,7 @@ def _run(args, domain_dir: Path) -> int:
                  "train_seeds": sorted({e.seed for e in dataset.train}),
                  "heldout_seeds": sorted({e.seed for e in dataset.heldout}),
                  "families": [f.name for f in templates.families],
-                 "goal_shown": goal_shown_fraction(dataset.train),
+                 "goal_shown": goal_shown_fraction(dataset.train), "goal_order": args.goal_order,
                  **dataclasses.asdict(stats),
                  # every training instruction, so a later benchmark file can be checked against them
                  "train_instructions": sorted({e.instruction for e in dataset.train})},  # fmt: skip

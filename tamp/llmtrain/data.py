@@ -5,7 +5,8 @@ gives, in the exact strings the LLM planners score (:mod:`tamp.llmplan.prompts`,
 domain's header and no few-shot examples):
 
 - ``goals``: the goal-set prompt and the disjunct of the goal's DNF that the verified plan
-  reaches, as ``['atom', ...]]``;
+  reaches, as ``['atom', ...]]``, its atoms sorted, or (``goal_order="mention"``) in the
+  order the instruction names their objects (:func:`mention_order`);
 - ``next``: at every step of the verified plan (and after its last, ``'done()'``) the plan
   prompt with the relationships of the verified scene at that step and the executed
   skills, and the next skill as the list continuation;
@@ -23,8 +24,11 @@ the benchmark's seeds (0-9) are never used.
 
 from __future__ import annotations
 
+import ast
 import dataclasses
+import math
 import random
+import re
 import sys
 import time
 from dataclasses import dataclass, field
@@ -44,6 +48,7 @@ TRAIN_SEED = 1000
 HELDOUT_SEED = 5000
 PLAN_TIME_LIMIT = 20.0  # seconds of BFS + verification per instance; slower instances are dropped
 GOAL_SHOWN = 0.5  # the fraction of instances whose next/plan prompts show the goal set
+GOAL_ORDERS = ("sorted", "mention")  # how a goal target lists its atoms (see order_goal_targets)
 
 
 @dataclass
@@ -151,6 +156,56 @@ def reached_goal(strings: Strings, steps: list[Step]) -> list[str]:
         state = strings.symbolic.apply(state, step)
     goals = [g for g in task.goals if g.holds(state)] or task.goals
     return sorted(strings.vocab.atom_surface(task.facts[i]) for i in goals[0].pos)
+
+
+def mention_order(atoms: list[str], instruction: str, objects: list[str],
+                  aliases: dict[str, list[str]] | None = None) -> list[str]:  # fmt: skip
+    """``atoms`` (surface text, ``'on(red, rack)'``) in the order ``instruction`` first names
+    their objects (by name or by one of its ``aliases``, the lexicon's other words for it):
+    by the earliest-named argument, then the other; atoms whose objects it does not name
+    come last, by the objects' scene order (``objects``), and atoms without objects after them.
+
+    The hypothesis: a goal set written in the instruction's order is a copy, while the sorted
+    order asks a 135M model to reorder what it read ("on(green, red); on(yellow, blue);
+    on(blue, purple)" was decoded as ``on(green, red)``, ``on(yellow, purple)``)."""
+    text = instruction.lower()
+    scene = {name: i for i, name in enumerate(objects)}
+
+    def named_at(name: str) -> float:
+        words = [name, *(aliases or {}).get(name, [])]
+        found = [re.search(r"(?<![\w-])" + re.escape(w.lower()) + r"(?![\w-])", text) for w in words]
+        return min((float(f.start()) for f in found if f), default=math.inf)
+
+    def key(atom: str):
+        args = [a.strip() for a in atom[atom.index("(") + 1 : atom.rindex(")")].split(",") if a.strip()]
+        named = sorted(named_at(a) for a in args) + [math.inf, math.inf]
+        return named[0], named[1], not args, [scene.get(a, len(scene)) for a in args], atom
+
+    return sorted(atoms, key=key)
+
+
+def order_goal_targets(dataset: Dataset, order: str, aliases: dict[str, list[str]] | None = None) -> Dataset:
+    """``dataset`` with each goal-set target listing its (sorted) gold atoms in ``order``:
+    ``sorted`` as generated, or ``mention`` (:func:`mention_order`, the objects read from the
+    prompt's scene-object line). Only the target changes; a saved file of either order
+    gives the same examples."""
+    if order not in GOAL_ORDERS:
+        raise TampError(f"goal order must be one of {', '.join(GOAL_ORDERS)}, not {order!r}")
+
+    def ordered(e: Example) -> Example:
+        if e.kind != "goals":
+            return e
+        atoms = sorted(e.gold)
+        if order == "mention":
+            line = next(l for l in e.prompt.splitlines() if l.startswith(OBJECTS_LINE))
+            atoms = mention_order(atoms, e.instruction, ast.literal_eval(line[len(OBJECTS_LINE):]), aliases)
+        return dataclasses.replace(e, target=goal_target(atoms))
+
+    return dataclasses.replace(dataset, train=[ordered(e) for e in dataset.train],
+                               heldout=[ordered(e) for e in dataset.heldout])  # fmt: skip
+
+
+OBJECTS_LINE = "Available scene objects: "  # as tamp.llmplan.prompts.build writes it
 
 
 def goal_target(atoms: list[str]) -> str:
@@ -342,5 +397,5 @@ def merge(datasets: list[Dataset]) -> Dataset:
                    datasets[0].templates if datasets else "")  # fmt: skip
 
 
-__all__ = ["GOAL_SHOWN", "drop_leaks", "load", "merge", "save", "Dataset", "DataStats", "Example", "HELDOUT_SEED", "TRAIN_SEED", "examples_of", "generate", "goal_target",
+__all__ = ["GOAL_SHOWN", "drop_leaks", "load", "merge", "save", "Dataset", "DataStats", "Example", "HELDOUT_SEED", "TRAIN_SEED", "examples_of", "generate", "goal_target", "mention_order", "order_goal_targets", "GOAL_ORDERS",
            "plan_target", "step_relations", "with_goal"]  # fmt: skip

@@ -109,6 +109,11 @@ class Lexicon:
                 text = text.replace(phrase, rng.choice(options))
         return text
 
+    def words(self) -> dict[str, list[str]]:
+        """Every alias of each object, training and held-out (what an instruction may call it)."""
+        names = {**self.aliases, **self.heldout_aliases}
+        return {n: [*self.aliases.get(n, []), *self.heldout_aliases.get(n, [])] for n in names}
+
 
 @dataclass
 class Templates:

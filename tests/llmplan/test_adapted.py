@@ -63,6 +63,29 @@ def test_adapted_planner_solves(replay, planner, task):
     check_solved(problem, plan)
 
 
+SHOOTING_CASES = (  # (task, given goal sets or None, whether shooting may answer)
+    ("task1-all-on-rack.pddl", None, True),
+    ("task1-all-on-rack.pddl", "[['under(red, rack)']]", False),  # no whole plan for "all on the rack" ends there
+)
+
+
+@pytest.mark.parametrize("task, goals, shot", SHOOTING_CASES)
+def test_text2motion_shoots_first_and_takes_only_a_plan_that_reaches_the_predicted_set(replay, task, goals, shot):
+    """Text2Motion's hybrid: a whole plan from the LLM is the answer only when it verifies and
+    ends where the first predicted set holds; otherwise the search plans to that set."""
+    problem = load(task)
+    plan = tamp.plan(problem, "text2motion", backend=replay, seed=0, time_limit=120, goals=goals)
+    details = plan.stats["llm"].details
+    assert details["shooting"] == "first"
+    assert (details.get("ended_at") == "shooting") == shot, details.get("ended_at")
+    if shot:
+        check_solved(problem, plan)
+    else:  # the model's best whole plan (hierarchical's answer) is feasible, but misses the given set
+        whole = tamp.plan(problem, "hierarchical", backend=replay, seed=0, time_limit=120)
+        check_solved(problem, whole)
+        assert [str(s) for s in plan.steps] != [str(s) for s in whole.steps]
+
+
 def test_live_adapted_llmp():
     """The real adapted model, loaded by name as a user's run loads it."""
     problem = load("task5-two-to-rack.pddl", seed=3)
@@ -81,6 +104,9 @@ def record() -> None:
         for planner in PLANNERS:
             plan = tamp.plan(load(task), planner, backend=model, seed=0, time_limit=120)
             print(task, planner, plan.status, plan.reason[:160], [str(s) for s in plan.steps])
+    for task, goals, _ in SHOOTING_CASES:
+        plan = tamp.plan(load(task), "text2motion", backend=model, seed=0, time_limit=120, goals=goals)
+        print(task, goals, plan.status, plan.stats["llm"].details.get("ended_at"), [str(s) for s in plan.steps])
 
 
 if __name__ == "__main__" and sys.argv[1:] == ["record"]:

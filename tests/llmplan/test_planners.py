@@ -28,10 +28,10 @@ CASES = {  # id: (planner, options)
     "text2motion": ("text2motion", dict(max_steps=6, top_k=2, beam=1)),
     "hierarchical": ("hierarchical", dict(top_k=2, max_steps=4)),
     "llmp": ("llmp", dict(top_k=2, time_limit=60)),
-    # the search with goal sets given (the 135M model rarely predicts a valid set)
-    "text2motion-given-goals": ("text2motion", dict(max_steps=4, top_k=2, beam=2,
+    # the search alone (no shooting) with goal sets given (the 135M model rarely predicts a valid set)
+    "text2motion-given-goals": ("text2motion", dict(max_steps=4, top_k=2, beam=2, shooting="none",
                                                     goals="[['on(red, rack)', 'on(green, rack)']]")),
-    "text2motion-generate": ("text2motion", dict(max_steps=2, top_k=2, proposal="generate",
+    "text2motion-generate": ("text2motion", dict(max_steps=2, top_k=2, proposal="generate", shooting="none",
                                                  goals="[['on(red, rack)', 'on(green, rack)']]")),
 }
 

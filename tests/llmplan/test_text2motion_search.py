@@ -24,7 +24,7 @@ def test_a_node_whose_top_k_are_all_infeasible_widens_instead_of_ending(model):
     problem = tamp.load_problem(TABLEENV / "problems" / "task4-out-of-reach.pddl",
                                 tamp.load_domain(TABLEENV / "domain.pddl"), seed=0)  # fmt: skip
     plan = tamp.plan(problem, "text2motion", backend=model, seed=0, goals="[['on(red, rack)']]", top_k=1, beam=1,
-                     max_steps=2, time_limit=120, adapter=False)  # fmt: skip
+                     max_steps=2, time_limit=120, adapter=False, shooting="none")  # fmt: skip
     first = [r for r in plan.stats["llm"].rejections if r["where"] == "step 1: geometry"]
     assert [r["text"] for r in first] == ["pick(red)", "pick(blue)"]  # the top-1 choice and the next were infeasible
     assert [str(s) for s in plan.steps][:1] == ["(pick hook)"]

@@ -6,6 +6,7 @@ its prompts, built from its own relationships and executed skills, must equal th
 
 from __future__ import annotations
 
+import ast
 import random
 from pathlib import Path
 
@@ -15,7 +16,7 @@ import tamp
 from tamp.llm.local import LocalModel
 from tamp.llmplan import prompts
 from tamp.llmplan.common import Run
-from tamp.llmtrain.data import examples_of, with_goal
+from tamp.llmtrain.data import Dataset, DataStats, examples_of, mention_order, order_goal_targets, with_goal
 from tamp.llmtrain.templates import instantiate, load_templates
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -83,3 +84,42 @@ def test_examples_equal_the_planner_prompts(model, task, family, seed):
     assert goals.gold in reached
     assert goals.target == "[" + ", ".join(repr(a) for a in goals.gold) + "]]"
     assert all(a in goals.options for a in goals.gold)
+
+
+def test_goal_order_mention_follows_the_instruction_not_the_alphabet():
+    """``--goal-order mention``: atoms in the order their objects are named (by name or a
+    lexicon alias), unnamed objects last in scene order; ``sorted`` leaves targets as made."""
+    scene = ["table", "rack", "red", "green", "blue", "yellow", "purple"]
+    atoms = sorted(["on(green, red)", "on(yellow, blue)", "on(blue, purple)"])
+    assert mention_order(atoms, "on(green, red); on(yellow, blue); on(blue, purple)", scene) == [
+        "on(green, red)", "on(yellow, blue)", "on(blue, purple)"]
+    tower = sorted(["on(blue, yellow)", "on(green, blue)", "on(red, green)"])
+    assert mention_order(tower, "From the bottom up: yellow, blue, green, red.", scene) == [
+        "on(blue, yellow)", "on(green, blue)", "on(red, green)"]
+    every = ["handempty()", "on(blue, rack)", "on(green, rack)", "on(red, rack)"]
+    assert mention_order(every, "Put every box on the shelf.", scene) == [
+        "on(red, rack)", "on(green, rack)", "on(blue, rack)", "handempty()"]
+    named = ["on(blue, rack)", "on(red, table)"]
+    assert mention_order(named, "Leave the scarlet box and rack the navy one.", scene,
+                         {"red": ["scarlet"], "blue": ["navy"]}) == ["on(red, table)", "on(blue, rack)"]
+    assert mention_order(["on(b1, b10)", "on(b10, b2)"], "b10 goes on b2, then b1 on b10.", ["b1", "b2", "b10"]) == [
+        "on(b10, b2)", "on(b1, b10)"]
+
+    t = load_templates(TABLE)
+    domain = tamp.load_domain(TABLE / "domain.pddl")
+    problem = tamp.load_problem(TABLE / "problems" / "task3-three-to-rack.pddl", domain, seed=1000)
+    fam = next(f for f in t.families if f.name == "three-named-to-rack")
+    instance = instantiate(fam, problem, t.classes, random.Random(3))
+    task_problem = with_goal(problem, instance, "test")
+    plan = tamp.plan(task_problem, "bfs", seed=1000)
+    made = examples_of(task_problem, plan, instance, "task3-three-to-rack", 1000)
+    data = Dataset(made, [], DataStats(), "test")
+    assert order_goal_targets(data, "sorted").train == made
+    goals = order_goal_targets(data, "mention", t.lexicon.words()).train[0]
+    words = instance.instruction.lower()
+    listed = ast.literal_eval(goals.target[:-1])
+    boxes = [a.split("(")[1].split(",")[0] for a in listed]  # on(box, rack): the named box first
+    positions = [min((words.find(w.lower()) for w in [o, *t.lexicon.words().get(o, [])] if w.lower() in words),
+                     default=len(words)) for o in boxes]
+    assert len(listed) == 3 and positions == sorted(positions) and sorted(listed) == made[0].gold
+    assert goals.prompt == made[0].prompt and order_goal_targets(data, "mention").train[1:] == made[1:]
