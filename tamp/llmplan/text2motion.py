@@ -22,11 +22,13 @@
    before the search, the LLM decodes ``top_k`` whole plans (as the ``hierarchical``
    planner does); the best-scored one that verifies geometrically and ends where the first
    predicted goal set holds is returned, and the search runs only when none does.
-   Measured on the instruction suites with the committed adapters (2026-12-15): 71 of 112
-   instead of 68, no row lost (te-s6, bl-v6, bl-l6 gained: the whole-plan model also does
-   what the predicted set left out). ``shooting="fallback"`` (shoot only when the search
-   fails) gained nothing there, since the search fails exactly when the first set is out of
-   reach for both; ``"none"`` is the search alone.
+   Measured on the instruction suites with the committed adapters (2026-12-15, README): 70
+   of 112 rows instead of 68 (te-s6, bl-v6, bl-l6 gained: the whole-plan model also does
+   what an incomplete predicted set left out; te-l3 lost, its search running on after
+   shooting's geometric samples), and the six tasks x 10 seeds 98% -> 100%.
+   ``shooting="fallback"`` (shoot only when the search fails) changed no suite row, since
+   where the search misses the first set the shot plans miss it too; ``"none"`` is the
+   search alone.
 4. **Termination.** The search ends at the best-scored node where the first predicted goal
    set (by expected success) holds in its scene, by the predicate classifiers (without a
    scene: in the symbolic state). A predicted set contained in a better-ranked one is
@@ -132,14 +134,14 @@ def _expand(run: Run, node: Node, ranked: list, top_k: int, beam: int, feasibili
     return children
 
 
-def _shoot(run: Run, goal: frozenset, width: int, max_steps: int) -> Node | None:
+def _shoot(run: Run, goal: frozenset, width: int, max_steps: int, normalize: str) -> Node | None:
     """Shooting (Text2Motion's hybrid planner, first stage): ``width`` whole plans decoded
     by the LLM (:func:`tamp.llmplan.hierarchical.decode_plans`), best first; the first that
     verifies geometrically and ends where ``goal`` (the first predicted set) holds, by the
     classifiers, is the answer. None when none does."""
     from tamp.llmplan.hierarchical import decode_plans
 
-    for _, steps in decode_plans(run, width, max_steps, "sum"):
+    for _, steps in decode_plans(run, width, max_steps, normalize):
         if not steps or run.out_of_time():
             continue
         node = run.root()
@@ -176,7 +178,7 @@ def text2motion(
     adapter: str | bool | None = None,
     shooting: str = "first",
 ) -> Plan:
-    """Text2Motion's integrated search (see the module docstring).
+    """Text2Motion's hybrid planner: shooting, then the integrated search (module docstring).
 
     ``goals``: goal predicate sets given by the caller instead of predicted (text in the
     LLM's format, ``"[['on(red, rack)']]"``, or lists of such atom strings); parsed and
@@ -222,7 +224,7 @@ def text2motion(
         max_steps = max(10, 2 * len(goals[0]) + 4)
     extra["shooting"] = shooting
     if shooting == "first":
-        shot = _shoot(run, goals[0], top_k, max_steps)
+        shot = _shoot(run, goals[0], top_k, max_steps, normalize)
         if shot is not None:
             extra["ended_at"] = "shooting"
             return run.finish(shot.steps, "", extra)
@@ -255,7 +257,7 @@ def text2motion(
                 fallback, fallback_mass = child, mass
         frontier = children[:beam]
     if shooting == "fallback" and not run.out_of_time():
-        shot = _shoot(run, goals[0], top_k, max_steps)
+        shot = _shoot(run, goals[0], top_k, max_steps, normalize)
         if shot is not None:
             extra["ended_at"] = "shooting"
             return run.finish(shot.steps, "", extra)
