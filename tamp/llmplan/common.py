@@ -1,8 +1,9 @@
 """What the LLM planners share: the backend and its accounting, geometry, and the final check.
 
 Every plan an LLM planner returns as solved has passed full geometric verification (from
-the initial scene, with the run's prefix cache) and ``tamp.validate`` against the
-problem's formal goal. ``plan.stats.llm`` (:class:`tamp.stats.LLMUsage`) reports calls, tokens,
+the initial scene, with the run's prefix cache), ``tamp.validate`` against the
+problem's formal goal, and the formal goal in its verified final scene by the predicate
+classifiers (:meth:`Run.goal_in_scene`). ``plan.stats.llm`` (:class:`tamp.stats.LLMUsage`) reports calls, tokens,
 seconds and every rejected proposal with its reason; ``plan.stats.geometry`` and ``plan.geometry`` are
 filled as :mod:`tamp.verify.planner` fills them.
 """
@@ -22,7 +23,7 @@ from tamp.progress import tick
 from tamp.stats import LLMUsage
 from tamp.llmplan.decoding import option_values
 from tamp.llmplan.parsing import Rejection, Vocabulary
-from tamp.llmplan.state import Node, Symbolic, objects_of
+from tamp.llmplan.state import Node, Symbolic, objects_of, scene_atoms
 
 MAX_REJECTIONS = 200  # kept in stats (the count is exact)
 
@@ -288,6 +289,20 @@ class Run:
         return Node(steps, nxt, chain[-1].scene_after, chain, node.score)
 
     # -- the result -------------------------------------------------------------------------
+    def goal_in_scene(self, plan: Plan) -> bool:
+        """Whether the formal goal holds, by the predicate classifiers, in the scene ``plan``
+        ends in (its verified final scene; the initial scene for no steps). Checked because
+        a skill's symbolic effects can claim what its motion did not bring about: on the
+        suite, a text2motion plan that validated left the classifiers without a goal atom,
+        and ``tamp compare`` counted it a miss while the planner said solved."""
+        from tamp.validate import Evaluator
+        from tamp.verify.replay import scene_from_data
+
+        geometry = plan.geometry
+        scene = scene_from_data(geometry["final_scene"], geometry.get("robot")) if geometry else self.scene
+        atoms = frozenset(scene_atoms(self.problem, scene))
+        return bool(Evaluator(self.problem).holds(self.problem.goal, atoms, {}))
+
     def finish(self, steps: list[Step], why_not: str = "", extra: dict | None = None, verified: Plan | None = None) -> Plan:
         """The plan: solved only when it verifies geometrically and reaches the formal goal.
 
@@ -326,6 +341,11 @@ class Run:
                 plan.geometry = replay_data(self.ctx, verification)
             elif plan.solved:  # the empty plan of a goal that already holds
                 plan.geometry = None
+            if plan.solved and not self.goal_in_scene(plan):
+                plan.solved, plan.status = False, PlanStatus.GOAL_NOT_REACHED
+                plan.reason = (why_not + "; " if why_not else "") + (
+                    "the plan validates symbolically, but the goal does not hold in its verified final scene "
+                    "(by the predicate classifiers)")  # fmt: skip
             if reuse:  # the search's own verification: its counts, not this run's (unused) context
                 plan.stats.geometry = verified.stats.geometry
                 return plan

@@ -66,3 +66,24 @@ def test_text2motion_reaching_a_predicted_set_that_is_not_the_goal_is_not_solved
     assert not plan.solved and plan.status == "goal-not-reached"
     assert [str(s) for s in plan.steps] == ["(pick red)", "(place red rack)"]  # the predicted set was reached
     assert "does not reach the goal" in plan.reason
+
+
+CLEAR_AND_PUSH = [Step("pick", ("yellow",)), Step("place", ("yellow", "table")), Step("pick", ("blue",)),
+                  Step("place", ("blue", "table")), Step("pick", ("hook",)), Step("push", ("cyan", "hook", "rack"))]
+
+
+def test_a_plan_whose_final_scene_misses_the_goal_is_not_solved(model):
+    """The domain's pull has no symbolic effect, so pulling cyan back out from under the rack
+    still validates; in the verified final scene (seed 0) the classifiers see it is not under."""
+    import dataclasses
+
+    from tamp.lang import parse_formula
+
+    problem = dataclasses.replace(load("task2-table-then-under.pddl"), goal=parse_formula("(under cyan rack)"))
+    pushed = Run(problem, "text2motion", model, 0, 60).finish(list(CLEAR_AND_PUSH))
+    assert pushed.solved, pushed.reason
+    steps = [*CLEAR_AND_PUSH, Step("pull", ("cyan", "hook"))]
+    assert tamp.validate(problem, Plan(steps, "x", True, "solved")).valid  # symbolically the goal still holds
+    plan = Run(problem, "text2motion", model, 0, 60).finish(list(steps))
+    assert not plan.solved and plan.status == "goal-not-reached"
+    assert "verified final scene" in plan.reason
