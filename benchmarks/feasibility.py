@@ -48,7 +48,8 @@ def oracle_goals(problem) -> list[list[str]]:
 def run(problem, planner: str, backend, seed: int, learned) -> dict:
     options = {"seed": seed, "backend": backend}
     if planner == "text2motion":
-        options.update(goals=oracle_goals(problem), max_steps=8, top_k=3, beam=1)
+        # the search alone: shooting verifies whole plans exactly, which the learned S_geo would not rank
+        options.update(goals=oracle_goals(problem), max_steps=8, top_k=3, beam=1, shooting="none")
         if learned is not None:
             options["feasibility"] = learned
     elif learned is not None:
