@@ -31,6 +31,8 @@ from itertools import product
 from pathlib import Path
 from typing import TYPE_CHECKING, Callable
 
+from tamp.verify.outcome import final_state, goal_holds, verified_geometry
+
 if TYPE_CHECKING:
     from tamp.model import Problem
     from tamp.plan import Plan
@@ -166,38 +168,8 @@ def goal_scores(problem, state) -> tuple[bool, float]:
     """(goal holds, sub-goal completion) in ``state`` (a set of ground atom tuples)."""
     from tamp.validate import Evaluator
 
-    ev = Evaluator(problem)
     state = frozenset(state)
-    return bool(ev.holds(problem.goal, state, {})), _completion(ev, problem.goal, state, {})
-
-
-def scene_state(problem, scene) -> frozenset:
-    from tamp.geometry.initial_state import initial_atoms
-
-    return frozenset((a.predicate, *a.args) for a in initial_atoms(problem, scene))
-
-
-def final_state(problem, plan) -> frozenset:
-    """The state the plan leaves: classified from its verified final scene, or simulated symbolically."""
-    if verified_geometry(plan):
-        from tamp.verify.replay import scene_from_data
-
-        geometry = plan.geometry
-        return scene_state(problem, scene_from_data(geometry["final_scene"], geometry["robot"]))
-    if problem.initial_scene is not None and not plan.steps:
-        return scene_state(problem, problem.initial_scene)
-    from tamp.validate import simulate
-
-    states, _ = simulate(problem, plan.steps)
-    return states[-1]  # the last state reached (up to the first inapplicable step)
-
-
-def verified_geometry(plan: Plan) -> bool:
-    """The plan carries replay geometry for exactly its steps (as geometric verification writes it)."""
-    geometry = getattr(plan, "geometry", None)
-    if not geometry or geometry.get("final_scene") is None:
-        return False
-    return [s.get("step") for s in geometry.get("steps", [])] == [str(s) for s in plan.steps]
+    return goal_holds(problem, state), _completion(Evaluator(problem), problem.goal, state, {})
 
 
 def judge(problem: Problem, plan: Plan) -> tuple[Verdict, float]:

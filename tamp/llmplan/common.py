@@ -23,7 +23,7 @@ from tamp.progress import tick
 from tamp.stats import LLMUsage
 from tamp.llmplan.decoding import option_values
 from tamp.llmplan.parsing import Rejection, Vocabulary
-from tamp.llmplan.state import Node, Symbolic, objects_of, scene_atoms
+from tamp.llmplan.state import Node, Symbolic, objects_of
 
 MAX_REJECTIONS = 200  # kept in stats (the count is exact)
 
@@ -291,17 +291,13 @@ class Run:
     # -- the result -------------------------------------------------------------------------
     def goal_in_scene(self, plan: Plan) -> bool:
         """Whether the formal goal holds, by the predicate classifiers, in the scene ``plan``
-        ends in (its verified final scene; the initial scene for no steps). Checked because
-        a skill's symbolic effects can claim what its motion did not bring about: on the
-        suite, a text2motion plan that validated left the classifiers without a goal atom,
-        and ``tamp compare`` counted it a miss while the planner said solved."""
-        from tamp.validate import Evaluator
-        from tamp.verify.replay import scene_from_data
+        ends in (:func:`tamp.verify.outcome.final_state`, which ``tamp compare`` judges by
+        too). Checked because a skill's symbolic effects can claim what its motion did not
+        bring about: on the suite, a text2motion plan that validated left the classifiers
+        without a goal atom, and ``tamp compare`` counted it a miss while the planner said solved."""
+        from tamp.verify.outcome import final_state, goal_holds
 
-        geometry = plan.geometry
-        scene = scene_from_data(geometry["final_scene"], geometry.get("robot")) if geometry else self.scene
-        atoms = frozenset(scene_atoms(self.problem, scene))
-        return bool(Evaluator(self.problem).holds(self.problem.goal, atoms, {}))
+        return goal_holds(self.problem, final_state(self.problem, plan))
 
     def finish(self, steps: list[Step], why_not: str = "", extra: dict | None = None, verified: Plan | None = None) -> Plan:
         """The plan: solved only when it verifies geometrically and reaches the formal goal.
