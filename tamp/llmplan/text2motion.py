@@ -134,11 +134,11 @@ def _expand(run: Run, node: Node, ranked: list, top_k: int, beam: int, feasibili
     return children
 
 
-def _shoot(run: Run, goal: frozenset, width: int, max_steps: int, normalize: str) -> Node | None:
+def _shoot(run: Run, goal: frozenset, width: int, max_steps: int, normalize: str, extra: dict) -> Plan | None:
     """Shooting (Text2Motion's hybrid planner, first stage): ``width`` whole plans decoded
     by the LLM (:func:`tamp.llmplan.hierarchical.decode_plans`), best first; the first that
     verifies geometrically and ends where ``goal`` (the first predicted set) holds, by the
-    classifiers, is the answer. None when none does."""
+    classifiers, is the answer (finished, ``ended_at: shooting``). None when none does."""
     from tamp.llmplan.hierarchical import decode_plans
 
     for _, steps in decode_plans(run, width, max_steps, normalize):
@@ -152,7 +152,8 @@ def _shoot(run: Run, goal: frozenset, width: int, max_steps: int, normalize: str
                 break
         else:
             if goal <= set(node.relations(run.problem, run.symbolic)):
-                return node
+                extra["ended_at"] = "shooting"
+                return run.finish(node.steps, "", extra)
     return None
 
 
@@ -223,11 +224,8 @@ def text2motion(
     if max_steps is None:
         max_steps = max(10, 2 * len(goals[0]) + 4)
     extra["shooting"] = shooting
-    if shooting == "first":
-        shot = _shoot(run, goals[0], top_k, max_steps, normalize)
-        if shot is not None:
-            extra["ended_at"] = "shooting"
-            return run.finish(shot.steps, "", extra)
+    if shooting == "first" and (shot := _shoot(run, goals[0], top_k, max_steps, normalize, extra)) is not None:
+        return shot
     frontier = [root]
     fallback, fallback_mass = root, held_mass(atoms, goals, posterior)  # the best node if goals[0] is never reached
     why = f"step limit of {max_steps} reached"
@@ -257,10 +255,8 @@ def text2motion(
                 fallback, fallback_mass = child, mass
         frontier = children[:beam]
     if shooting == "fallback" and not run.out_of_time():
-        shot = _shoot(run, goals[0], top_k, max_steps, normalize)
-        if shot is not None:
-            extra["ended_at"] = "shooting"
-            return run.finish(shot.steps, "", extra)
+        if (shot := _shoot(run, goals[0], top_k, max_steps, normalize, extra)) is not None:
+            return shot
     if fallback_mass > 0:
         extra["ended_at"] = "most posterior mass"
         return run.finish(fallback.steps, why, extra)
