@@ -120,7 +120,10 @@ def verify(ctx: GeometryContext, scene: Scene, steps: list[Step], cache: PrefixC
         return None
 
     def from_cache() -> list[VerifiedStep] | None:
-        for k in range(len(steps) - 1, 0, -1):
+        # The whole plan first: a plan verified before (a search node's chain) is that chain,
+        # not a fresh sample of its last step, which can fail where the first one held (a
+        # text2motion plan the search had verified came back geometry-failed from the final check).
+        for k in range(len(steps), 0, -1):
             prefix = cache.get(tuple(steps[:k]))
             if prefix is not None:
                 rest = search(k, prefix[-1].scene_after, prefix)

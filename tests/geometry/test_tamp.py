@@ -196,3 +196,17 @@ def test_cli_json_has_everything_needed_to_replay(tmp_path):
     image = Image.open(png)
     assert image.size[0] >= 480 and image.size[1] >= 360
     assert len({tuple(px) for px in np.asarray(image).reshape(-1, 3)[::97]}) > 20  # not a blank picture
+
+
+def test_a_plan_verified_before_is_its_cached_chain_not_a_new_sample():
+    """With the run's prefix cache, verifying a plan whose every step was verified before
+    returns that chain: no new sample of its last step, which can fail where the first held."""
+    problem = load(TABLEENV, "task1-all-on-rack", 0)
+    ctx, cache = GeometryContext(problem.initial_scene), {}
+    steps = [Step("pick", ("red",)), Step("place", ("red", "rack"))]
+    first = verify(ctx, problem.initial_scene, steps, cache)
+    assert first.ok, first.message()
+    samples = ctx.stats.samples
+    again = verify(ctx, problem.initial_scene, steps, cache)
+    assert again.ok and ctx.stats.samples == samples
+    assert [s.params for s in again.steps] == [s.params for s in first.steps]
