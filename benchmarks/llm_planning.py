@@ -4,22 +4,26 @@ Every run goes through ``tamp compare``'s runner, so a success is a plan that pa
 geometric verification and ``tamp.validate`` against the formal goal, judged by compare, not
 by the planner. bfs runs in the same run as the reference. Prints, per planner (and option
 normalisation when ``--normalize`` lists several): success on the tasks and on the suite
-(overall and its worst family), the median run time without the model's cold load (reported
-beside it), and rejections for form (syntax, arity, unknown names, types: structured
-decoding must make these 0) and for preconditions; then each target, met or missed.
+(overall and its worst family), the median run time without the model's load (the cold
+load, a worker's first, reported beside it), and rejections for form (syntax, arity, unknown
+names, types: structured decoding must make these 0) and for preconditions; then each
+target, met or missed.
 
     python benchmarks/llm_planning.py                          # 6 tasks x 10 seeds + both suites x 1 seed
     python benchmarks/llm_planning.py --normalize mean,sum,pmi --seeds 3 --no-suite
     python benchmarks/llm_planning.py --quick                  # smoke: 2 tasks x 1 seed, 2 rows per suite
 
 Writes ``results.{csv,md,png}`` into ``--out`` (tasks) and ``--out/suite`` (the suite, with
-``families.csv``). Exit 0 when every run completed (whatever its success), 1 if one crashed.
+``families.csv``), and ``environment.json``: the library versions, CPU and model precision
+the scores depend on (:mod:`tamp.llm.platform`), also printed first. Exit 0 when every run
+completed (whatever its success), 1 if one crashed.
 """
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
+import json
 import statistics
 import sys
 import time
@@ -59,7 +63,7 @@ def report(task_rows: list[dict], suite_rows: list[dict], domain_of: dict[str, s
 
     families = summarize_families(suite_rows) if suite_rows else []
     planners = list(dict.fromkeys(r["planner"] for r in task_rows + suite_rows))
-    head = f"{'planner':<28} {'tasks':>7} {'suite':>7} {'worst family':>22} {'median s':>9} {'load s':>7} {'form rej':>9} {'precond rej':>11}"
+    head = f"{'planner':<28} {'tasks':>7} {'suite':>7} {'worst family':>22} {'median s':>9} {'cold load s':>12} {'form rej':>9} {'precond rej':>11}"
     print(head)
     print("-" * len(head))
     met: list[tuple[str, bool]] = []
@@ -77,8 +81,10 @@ def report(task_rows: list[dict], suite_rows: list[dict], domain_of: dict[str, s
         pre = sum(r.get("llm_rejected_precondition", 0) for r in runs)
         pct = lambda v: "-" if v is None else f"{v:.0%}"  # noqa: E731
         worst_text = "-" if worst is None else f"{worst.family} {worst.success:.0%}"
-        load = f"{statistics.median(loads):.2f}" if loads else "-"
-        print(f"{planner:<28} {pct(rate):>7} {pct(overall):>7} {worst_text:>22} {median:>9.2f} {load:>7} {form:>9} {pre:>11}")
+        # a worker's first run loads the model (the cold load); later runs reuse it (~0.06 s),
+        # so the largest load is the cold one (a median would report the warm reuse)
+        load = f"{max(loads):.2f}" if loads else "-"
+        print(f"{planner:<28} {pct(rate):>7} {pct(overall):>7} {worst_text:>22} {median:>9.2f} {load:>12} {form:>9} {pre:>11}")
         name = base(planner)
         if name == "bfs":
             continue
@@ -137,7 +143,11 @@ def main(argv: list[str] | None = None) -> int:
             if args.quick:
                 suite = dataclasses.replace(suite, rows=suite.rows[::21][:2])
             jobs += suite_jobs(suite, planners, list(range(args.suite_seeds)), args.time_limit)
+    from tamp.llm import platform
+
+    environment = platform.describe()  # the scores' last bits depend on it (tamp/llm/platform.py)
     print(f"{len(jobs)} runs ({n_tasks} on the tasks), {args.workers} workers, time limit {args.time_limit:g} s", flush=True)
+    print(platform.summary(environment), flush=True)
     start = time.perf_counter()
     done = [0]
 
@@ -149,6 +159,7 @@ def main(argv: list[str] | None = None) -> int:
     task_rows, suite_rows = rows[:n_tasks], rows[n_tasks:]
     out = Path(args.out)
     write_all(task_rows, out)
+    (out / "environment.json").write_text(json.dumps(environment, indent=2) + "\n")
     if suite_rows:
         write_all(suite_rows, out / "suite")
     print(f"\n{len(rows)} runs in {time.perf_counter() - start:.0f} s; rows in {out}/results.csv"

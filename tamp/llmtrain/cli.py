@@ -18,6 +18,7 @@ import sys
 from pathlib import Path
 
 from tamp.cli_parser import EXIT_INPUT, EXIT_OK, Parser, input_error
+from tamp.llm.platform import cpu_name, versions
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -63,18 +64,6 @@ def _git_commit(where: Path) -> str | None:
     except (OSError, subprocess.SubprocessError):
         return None
     return out.stdout.strip() or None
-
-
-def _versions() -> dict[str, str]:
-    from importlib import metadata
-
-    out = {}
-    for name in ("torch", "transformers", "peft"):
-        try:
-            out[name] = metadata.version(name)
-        except metadata.PackageNotFoundError:
-            pass
-    return out
 
 
 def _print_metrics(name: str, m) -> None:
@@ -148,7 +137,8 @@ def _run(args, domain_dir: Path) -> int:
         "command": "tamp train-llm " + " ".join(sys.argv[2:] if sys.argv[1:2] == ["train-llm"] else sys.argv[1:]),
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
         "git_commit": _git_commit(domain_dir),
-        "versions": _versions(),
+        "versions": versions(),
+        "cpu": cpu_name(),
     }
     _measure(args, out, dataset, manifest)
     (out / "training.json").write_text(json.dumps(manifest, indent=2) + "\n")
