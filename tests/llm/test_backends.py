@@ -283,3 +283,50 @@ def test_factory_names_and_environment(monkeypatch):
     assert (client.base_url, client.api_key, client.model) == ("http://127.0.0.1:9/v1", "sk-test", "m1")
     with pytest.raises(TampError, match="unknown language-model backend"):
         make_backend("nope")
+
+
+@needs_model
+def test_a_tokenizer_that_adds_bos_gets_it_before_every_prompt(local, monkeypatch):
+    """Gemma's and Llama's tokenizers put ``<bos>`` before a text; the backend scores after it
+    (SmolLM2's puts nothing). Shown with SmolLM2's own tokenizer given a BOS template."""
+    import copy
+
+    from tokenizers import processors
+
+    from tamp.llm.local import leading_special_ids
+
+    assert leading_special_ids(local.tokenizer) == []
+    bos = local.tokenizer.convert_tokens_to_ids("<|im_start|>")
+    with_bos = copy.deepcopy(local.tokenizer)
+    with_bos.backend_tokenizer.post_processor = processors.TemplateProcessing(
+        single="<|im_start|> $A", special_tokens=[("<|im_start|>", bos)])  # fmt: skip
+    assert leading_special_ids(with_bos) == [bos]
+
+    plain_tokens, _, plain_values = local.token_logprobs(PROMPT)
+    monkeypatch.setattr(local, "_lead", [bos])
+    tokens, offsets, values = local.token_logprobs(PROMPT)
+    assert tokens == plain_tokens and len(values) == len(tokens)
+    assert plain_values[0] is None and values[0] is not None  # the first word now has a value, after <bos>
+    assert local._encode(PROMPT)[0][0] == bos
+    for prompt, option in [(PROMPT, " Paris"), (PROMPT + " ", "Paris")]:
+        tokens, offsets, values = local.token_logprobs(prompt + option)
+        ends = offsets[1:] + [len(prompt + option)]
+        expected = sum(v for v, end in zip(values, ends) if end > len(prompt))
+        assert local.score(prompt, [option]).scores[0].logprob == pytest.approx(expected, abs=1e-4)
+
+
+@needs_model
+def test_sliding_window_models_score_each_option_alone_with_the_same_values(local, monkeypatch):
+    """Sliding-window models (Gemma 3) score option by option, without a packed batch's mask
+    or a kept cache; on SmolLM2 that path gives the packed batch's values."""
+    from transformers import Gemma3TextConfig, LlamaConfig
+
+    from tamp.llm.local import sliding_window
+
+    assert sliding_window(Gemma3TextConfig()) and not sliding_window(LlamaConfig())
+    packed = local.score(PROMPT, OPTIONS)
+    monkeypatch.setattr(local, "_sliding", True)
+    plain = local.score(PROMPT, OPTIONS)
+    for a, b in zip(packed.scores, plain.scores):
+        assert (a.option, a.tokens) == (b.option, b.tokens)
+        assert a.logprob == pytest.approx(b.logprob, abs=1e-3)
