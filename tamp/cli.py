@@ -15,7 +15,7 @@ from tamp.errors import TampError
 from tamp.lang.loader import load_domain, load_problem, read_source
 from tamp.model import Domain
 from tamp.plan import Plan, parse_plan
-from tamp.planning import PLANNERS, plan
+from tamp.planning import PLANNERS, plan, planner_spec
 from tamp.search.heuristics import HEURISTICS
 from tamp.validate import validate
 
@@ -43,7 +43,8 @@ def _build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("plan", help="plan for a problem", formatter_class=_PlannersHelp)
     p.add_argument("domain", metavar="DOMAIN")
     p.add_argument("problem", metavar="PROBLEM")
-    p.add_argument("--planner", default="bfs", help="planner name: {planners} (default bfs)")
+    p.add_argument("--planner", default="bfs",
+                   help="planner name: {planners} (default bfs); options as NAME:KEY=VALUE, e.g. gbfs:heuristic=hff")
     p.add_argument("--heuristic", choices=HEURISTICS.names(), help="heuristic for gbfs/astar")
     p.add_argument("--time-limit", type=float, metavar="SECONDS")
     p.add_argument("--node-limit", type=int, metavar="N")
@@ -140,15 +141,16 @@ def _domain_for(name: str, text: str, domains: dict[str, Domain]) -> Domain:
 
 
 def _plan(args) -> int:
-    if args.planner not in PLANNERS:  # before loading files: a typo is the first thing to report
-        raise PLANNERS.unknown(args.planner)
+    name, spec_options = planner_spec(args.planner)  # "NAME:KEY=VALUE...": a planner with options
+    if name not in PLANNERS:  # before loading files: a typo is the first thing to report
+        raise PLANNERS.unknown(name)
     domain = load_domain(Path(args.domain))
     problem = load_problem(Path(args.problem), domain, seed=args.seed)  # the planners default to this seed
-    options = {"time_limit": args.time_limit, "node_limit": args.node_limit}
+    options = {"time_limit": args.time_limit, "node_limit": args.node_limit, **spec_options}
     if args.heuristic:
         options["heuristic"] = args.heuristic
     with shown(f"planning ({args.planner})"):  # a line on a terminal's stderr only for long runs
-        result = plan(problem, args.planner, **{k: v for k, v in options.items() if v is not None})
+        result = plan(problem, name, **{k: v for k, v in options.items() if v is not None})
     if args.json:
         from tamp.plan_json import write_plan_json
 

@@ -48,6 +48,25 @@ def plan(problem: Problem, planner: str = "bfs", **options) -> Plan:
     return fn(problem, **options)
 
 
+def planner_spec(spec: str) -> tuple[str, dict]:
+    """A planner and its options from ``name`` or ``name:key=value:key=value`` (values read
+    as Python literals where they parse, else as strings): ``gbfs:heuristic=hff``, as
+    ``tamp plan --planner`` and ``tamp compare --planners`` take them."""
+    import ast
+
+    name, *pairs = spec.split(":")
+    options = {}
+    for pair in pairs:
+        key, eq, value = pair.partition("=")
+        if not eq or not key.strip():
+            raise TampError(f"planner {spec!r}: expected name:key=value, got {pair!r}")
+        try:
+            options[key.strip()] = ast.literal_eval(value.strip())
+        except (ValueError, SyntaxError):
+            options[key.strip()] = value.strip()
+    return name.strip(), options
+
+
 def geometric(problem: Problem) -> bool:
     """True when the problem carries a scene: plans must then pass geometric verification."""
     return getattr(problem, "initial_scene", None) is not None

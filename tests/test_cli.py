@@ -55,6 +55,21 @@ def test_plan_prints_ipc_and_writes_json_and_plan(tmp_path):
     assert out.returncode == 0 and "plan valid" in out.stdout
 
 
+def test_plan_takes_planner_options_as_tamp_compare_does(tmp_path):
+    """``--planner NAME:KEY=VALUE`` (``text2motion:beam=2``): the options reach the planner and
+    the JSON; an option the planner lacks or a malformed one is one line and exit 2."""
+    json_file = tmp_path / "p.json"
+    domain, problem = BLOCKS / "domain.pddl", BLOCKS / "problems" / "stack3.pddl"
+    out = tamp_cli("plan", domain, problem, "--planner", "gbfs:heuristic=hadd", "--json", json_file)
+    assert out.returncode == 0, out.stderr
+    data = json.loads(json_file.read_text())
+    assert data["planner"] == "gbfs" and data["planner_options"]["heuristic"] == "hadd"
+    for spec, says in [("bfs:beam=2", "unknown option beam for planner bfs"), ("bfs:beam", "expected name:key=value")]:
+        out = tamp_cli("plan", domain, problem, "--planner", spec)
+        assert out.returncode == 2 and says in out.stderr and "Traceback" not in out.stderr, out.stderr
+        assert len(out.stderr.strip().splitlines()) == 1
+
+
 @pytest.mark.parametrize("planner,heuristic", [("gbfs", "hff"), ("gbfs", "hadd"), ("astar", "hff"), ("astar", "hmax")])
 @pytest.mark.parametrize("ipc", [False, True], ids=["tamp-blocks", "ipc-blocks"])
 def test_plan_planners_and_heuristics(shared, tmp_path, planner, heuristic, ipc):

@@ -31,6 +31,7 @@ from itertools import product
 from pathlib import Path
 from typing import TYPE_CHECKING, Callable
 
+from tamp.planning import planner_spec  # noqa: F401  (compare's planner specs; re-exported)
 from tamp.verify.outcome import final_state, goal_holds, verified_geometry
 
 if TYPE_CHECKING:
@@ -214,26 +215,6 @@ def job_problem(job: Job) -> Problem:
 def _run(job: Job, **fields) -> Run:
     scene = problem_label(job.problem_path) if job.label else ""
     return Run(job.name(), job.row_planner(), job.seed, family=job.family, scene=scene, **fields)
-
-
-def planner_spec(spec: str) -> tuple[str, dict]:
-    """A planner and its options from ``name`` or ``name:key=value:key=value`` (values read
-    as Python literals where they parse, else as strings): ``text2motion:normalize=pmi``."""
-    import ast
-
-    name, *pairs = spec.split(":")
-    options = {}
-    for pair in pairs:
-        key, eq, value = pair.partition("=")
-        if not eq or not key.strip():
-            from tamp.errors import TampError
-
-            raise TampError(f"planner {spec!r}: expected name:key=value, got {pair!r}")
-        try:
-            options[key.strip()] = ast.literal_eval(value.strip())
-        except (ValueError, SyntaxError):
-            options[key.strip()] = value.strip()
-    return name.strip(), options
 
 
 def run_job(job: Job) -> dict:
