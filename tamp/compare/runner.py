@@ -31,7 +31,7 @@ from itertools import product
 from pathlib import Path
 from typing import TYPE_CHECKING, Callable
 
-from tamp.planning import planner_spec  # noqa: F401  (compare's planner specs; re-exported)
+from tamp.planning import planner_spec
 from tamp.verify.outcome import final_state, goal_holds, verified_geometry
 
 if TYPE_CHECKING:

@@ -144,6 +144,13 @@ def convert(gguf: str | os.PathLike, cache_dir: str | os.PathLike) -> Path:
     return cache_dir
 
 
+def native_bfloat16() -> list[str]:
+    """The CPU features that compute bfloat16 natively (``amx``, ``avx512_bf16``); empty when none."""
+    torch, _ = _import_transformers()
+    return [name for name, ok in (("amx", torch.cpu._is_amx_tile_supported()),
+                                  ("avx512_bf16", torch.cpu._is_avx512_bf16_supported())) if ok]  # fmt: skip
+
+
 def resolve_dtype(dtype: str | None = None) -> str:
     """``float32`` or ``bfloat16`` for ``dtype`` (default ``TAMP_LLM_DTYPE``, else ``auto``:
     bfloat16 when the CPU computes it natively)."""
@@ -151,9 +158,7 @@ def resolve_dtype(dtype: str | None = None) -> str:
     if dtype not in DTYPES:
         raise TampError(f"local model dtype {dtype!r} is not one of {', '.join(DTYPES)}")
     if dtype == "auto":
-        torch, _ = _import_transformers()
-        native = torch.cpu._is_amx_tile_supported() or torch.cpu._is_avx512_bf16_supported()
-        dtype = "bfloat16" if native else "float32"
+        dtype = "bfloat16" if native_bfloat16() else "float32"
     return dtype
 
 
@@ -260,9 +265,10 @@ class LocalModel(LanguageModel):
         self._lock = threading.Lock()
         # Sliding-window attention (Gemma 3: 512 tokens): its cache cannot be cropped back to
         # the context once the prompt is longer than the window, and a packed batch's mask
-        # would override the window, so such models score option by option (_score_plain).
+        # would override the window, so such models score option by option (_score_plain),
+        # which keeps no cache.
         self._sliding = sliding_window(self.model.config)
-        self.prefix_cache = bool(prefix_cache) and not self._sliding
+        self.prefix_cache = bool(prefix_cache)
         # (context ids, key/value cache, last logits) of recent score calls, newest last: a
         # beam of hypotheses and PMI's content-free prompt alternate between a few contexts
         self._kept: list[tuple[list[int], object, object]] = []

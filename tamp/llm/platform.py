@@ -43,13 +43,9 @@ def cpu_name() -> str:
 
 def describe() -> dict:
     """Library versions, CPU, native bfloat16 and the local backend's resolved precision."""
-    from tamp.llm.local import resolve_dtype
+    from tamp.llm.local import native_bfloat16, resolve_dtype
 
-    import torch
-
-    native = [name for name, ok in (("amx", torch.cpu._is_amx_tile_supported()),
-                                    ("avx512_bf16", torch.cpu._is_avx512_bf16_supported())) if ok]  # fmt: skip
-    return {"versions": versions(), "cpu": cpu_name(), "native_bfloat16": native, "dtype": resolve_dtype()}
+    return {"versions": versions(), "cpu": cpu_name(), "native_bfloat16": native_bfloat16(), "dtype": resolve_dtype()}
 
 
 def summary(info: dict) -> str:
