@@ -61,9 +61,18 @@ OMPL 2 (nanobind bindings) specifics, found out on ompl 2.0.1:
   call, unseeded calls continue that call's deterministic seed sequence).
 * OMPL's console output is set to warnings and errors only when this module is
   imported (``ompl.util.setLogLevel(LOG_WARN)``).
-* Python callables cannot be used as planner termination conditions: PRM evaluates
-  the condition on a helper thread while ``solve`` holds the GIL, which deadlocks. Time
-  limits go to OMPL as plain seconds.
+* Python callables as planner termination conditions: PRM evaluates the condition on a
+  helper thread while ``solve`` holds the GIL, which deadlocks. The single-threaded
+  planners (:data:`COUNTED_PLANNERS`) evaluate it in the solving thread, where it works;
+  that is how a query's budget can be a number of checked states instead of seconds
+  (``check_limit``, below). Every other planner gets its time limit as plain seconds.
+
+Budgets. A wall-clock limit makes the answer depend on the machine's load: measured on
+the instruction suite, a query that RRTConnect answers in 0.3 s on an idle core ran out
+of its 1 s with two busy processes beside it, and the plan around it failed to verify.
+``check_limit`` ends a counted planner's search after that many checked states (single
+and batched checks alike), so a seeded query gives the same answer on an idle machine
+and a loaded one; ``time_limit`` stays as the wall-clock cap.
 """
 
 from __future__ import annotations
@@ -283,6 +292,10 @@ def _seed_ompl(seed: int) -> None:
 # DiscreteMotionValidator (one callback per state).
 _TWO_STATE_MOTION_PLANNERS = frozenset({"RRTConnect", "RRT", "RRTstar", "PRM", "PRMstar"})
 
+#: Planners that search on the calling thread and stop at their first solution: a
+#: ``check_limit`` (a Python termination condition counting checked states) applies to them.
+COUNTED_PLANNERS = frozenset({"RRTConnect", "RRT", "KPIECE1", "BKPIECE1", "LBKPIECE1"})
+
 
 class _BatchMotionValidator(ob.MotionValidator):
     """Checks an edge's states in (at most two) ``valid_batch`` calls.
@@ -325,11 +338,14 @@ def _ompl_solve(
     seed: int | None,
     simplify: bool,
     valid_batch: BatchValidity | None = None,
-) -> tuple[np.ndarray | None, str, float]:
+    check_limit: int | None = None,
+) -> tuple[np.ndarray | None, str, float, int]:
     """Plan with OMPL, checking edges every ``step`` rad per joint; return the
     (simplified, not yet interpolated) waypoints, OMPL's status name
-    (``EXACT_SOLUTION``, ``TIMEOUT``, ...) and the seconds ``solve`` took. Every OMPL
-    object lives and dies inside this call."""
+    (``EXACT_SOLUTION``, ``TIMEOUT``, ...), the seconds ``solve`` took and the states it
+    checked. ``check_limit`` (for :data:`COUNTED_PLANNERS`) ends the search after that many
+    checked states, ``time_limit`` after that many seconds, whichever comes first. Every
+    OMPL object lives and dies inside this call."""
     planner_cls = _planner_class(planner)
     if seed is not None:
         _seed_ompl(seed)  # before any OMPL object that owns an RNG is made
@@ -344,10 +360,17 @@ def _ompl_solve(
     space.setBounds(bounds)
 
     # Validity checker: OMPL hands us a state; the user's callable gets a numpy vector.
+    checked = [0]  # states checked by the search (and the simplifier), single and batched
+
     def check(state: Any) -> bool:
         q = np.fromiter((state[j] for j in range(dof)), dtype=float, count=dof)
         del state  # a traceback through this frame must not keep an OMPL object alive
+        checked[0] += 1
         return bool(valid(q))
+
+    def check_batch(states: np.ndarray) -> np.ndarray:
+        checked[0] += len(states)
+        return valid_batch(states)
 
     setup = og.SimpleSetup(space)
     setup.setStateValidityChecker(check)
@@ -359,7 +382,7 @@ def _ompl_solve(
     # (fewer states for the same promise).
     si.setStateValidityCheckingResolution(step / space.getMaximumExtent())
     if valid_batch is not None and planner in _TWO_STATE_MOTION_PLANNERS:
-        si.setMotionValidator(_BatchMotionValidator(si, dof, step, valid_batch))
+        si.setMotionValidator(_BatchMotionValidator(si, dof, step, check_batch))
 
     # Problem definition: start and goal.
     s, g = space.allocState(), space.allocState()
@@ -371,11 +394,19 @@ def _ompl_solve(
     # Planner, made last: its RNG seeds come from the generator seeded above.
     setup.setPlanner(planner_cls(si))
     solve_start = time.perf_counter()
-    status = setup.solve(float(time_limit))
+    if check_limit is not None and planner in COUNTED_PLANNERS:
+        end = solve_start + float(time_limit)
+        budget = int(check_limit)
+        ptc = ob.PlannerTerminationCondition(lambda: checked[0] >= budget or time.perf_counter() >= end)
+        status = setup.solve(ptc)
+        del ptc
+    else:
+        status = setup.solve(float(time_limit))
     solve_seconds = time.perf_counter() - solve_start
+    solve_checks = checked[0]
     status_name = status.getStatus().name
     if not setup.haveExactSolutionPath():
-        return None, status_name, solve_seconds
+        return None, status_name, solve_seconds, solve_checks
     path = setup.getSolutionPath()
     if simplify:
         # Fixed passes, not a time budget, so a seeded result does not depend on the
@@ -390,7 +421,7 @@ def _ompl_solve(
         simplifier.reduceVertices(path)
         simplifier.ropeShortcutPath(path)
     waypoints = np.array([[st[j] for j in range(dof)] for st in path.getStates()], dtype=float)
-    return waypoints, status_name, solve_seconds
+    return waypoints, status_name, solve_seconds, solve_checks
 
 
 # ---------------------------------------------------------------------- planning
@@ -412,6 +443,7 @@ def plan_motion(
     simplify: bool = True,
     explain: Explain | None = None,
     valid_batch: BatchValidity | None = None,
+    check_limit: int | None = None,
 ) -> MotionResult:
     """Plan a collision-free joint-space path from ``start`` to ``goal``.
 
@@ -423,7 +455,11 @@ def plan_motion(
     joint step between returned waypoints; ``edge_step`` (rad) the largest joint step
     between the checked states of the returned path's edges; ``search_step`` (rad) that
     of the sampling planner's own checks (see :data:`SEARCH_STEP`). ``seed`` makes the sampling reproducible (see the module
-    docstring for which planners honour it fully).
+    docstring for which planners honour it fully). ``check_limit``: the sampling planner's
+    budget in checked states, shared by its (at most two) attempts, for
+    :data:`COUNTED_PLANNERS` (ignored by the others); ``time_limit`` (s) is the wall-clock
+    cap either way. With a seed and a check limit that binds first, the answer does not
+    depend on the machine's speed or load.
     """
     t0 = time.perf_counter()
     start_q = np.asarray(start, dtype=float).reshape(-1)
@@ -454,14 +490,19 @@ def plan_motion(
     # A sampling planner, searching and simplifying with edges checked at search_step. If
     # its path fails the final check, plan again with every check at edge_step; failing
     # then means `valid` is not a pure function (or a state rounded across a surface).
+    counted = check_limit is not None and planner in COUNTED_PLANNERS
+    checks_left = int(check_limit) if counted else None
     no_path_in_time = f"no path within {float(time_limit)} s ({planner})"
+    no_path_in_checks = f"no path within {checks_left} checked states ({planner})"
     for step in (max(search_step, edge_step), edge_step):
         remaining = time_limit - (time.perf_counter() - t0)
         if remaining <= 0:
             return result(None, "timeout", no_path_in_time)
+        if checks_left is not None and checks_left <= 0:
+            return result(None, "timeout", no_path_in_checks)
         try:
-            waypoints, status_name, solve_seconds = _ompl_solve(
-                valid, start_q, goal_q, lo, hi, planner, remaining, step, seed, simplify, valid_batch
+            waypoints, status_name, solve_seconds, solve_checks = _ompl_solve(
+                valid, start_q, goal_q, lo, hi, planner, remaining, step, seed, simplify, valid_batch, checks_left
             )
         except BaseException as exc:
             # The traceback's frames hold the OMPL objects; free them now, not at exit.
@@ -471,8 +512,11 @@ def plan_motion(
             # Sampling planners run until the limit unless they succeed (OMPL then says
             # TIMEOUT, or APPROXIMATE_SOLUTION when it kept the closest approach);
             # batch planners such as FMT can give up sooner, having used their samples.
-            if status_name in ("TIMEOUT", "APPROXIMATE_SOLUTION") and solve_seconds >= 0.95 * remaining:
-                return result(None, "timeout", no_path_in_time)
+            if status_name in ("TIMEOUT", "APPROXIMATE_SOLUTION"):
+                if checks_left is not None and solve_checks >= checks_left:
+                    return result(None, "timeout", no_path_in_checks)
+                if solve_seconds >= 0.95 * remaining:
+                    return result(None, "timeout", no_path_in_time)
             detail = status_name.lower().replace("_", " ")
             return result(None, "no-path", f"{planner} found no path after {solve_seconds:.2f} s ({detail})")
         # OMPL's path ends at the goal up to rounding: pin the ends exactly.
@@ -482,6 +526,8 @@ def plan_motion(
         # so this check rarely fails and a second call would only add its fixed cost.
         if _all_valid(densify(path, edge_step)[1:-1], valid, valid_batch).all():
             return result(path, "solved", f"{planner} path with {len(waypoints)} vertices")
+        if checks_left is not None:
+            checks_left -= solve_checks
     return result(None, "no-path", f"{planner}'s path failed the final check of its edges (is `valid` deterministic?)")
 
 

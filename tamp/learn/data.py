@@ -123,7 +123,8 @@ def generate(
     contexts: dict[Path, GeometryContext] = {}
     plans: dict[Path, list[list[tuple]]] = {}  # the first symbolic plans of each problem, as op keys
     impls = {name: SKILLS.get(name)() for name in domain.skills if name in SKILLS}
-    options = VerifyOptions(samples_per_step=max(params_per_step, 2), motion_time_limit=motion_time_limit, time_limit=1e9)
+    options = VerifyOptions(samples_per_step=max(params_per_step, 2), motion_time_limit=motion_time_limit,
+                            motion_check_limit=None, time_limit=1e9)  # the committed checkpoints' data: time-limited queries
 
     def record(problem_name, scene_seed, scene, skill, args, params, ok, reason):
         data.examples.append(Example(skill, args, featurize(scene, skill, args, params), int(ok), problem_name, scene_seed, reason))

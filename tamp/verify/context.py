@@ -21,7 +21,13 @@ class VerifyOptions:
     samples_per_step: int = 6  # parameter samples tried per step before backtracking
     samples_per_plan: int = 48  # backtracking is exponential in depth: cap the samples per candidate plan
     motion_planner: str = "RRTConnect"
-    motion_time_limit: float = 1.0  # per motion query (s)
+    # A motion query's budget: states checked by the sampling planner (tamp.geometry.motion,
+    # "Budgets"), so that a seeded verification gives the same answer on an idle machine and
+    # a loaded one. 40,000 is about 1 s of RRTConnect on one idle core of the 2-core machine
+    # (2026-12-21: timed-out queries checked 29-42 thousand states in their 1 s; solved ones
+    # at most 33 thousand). None: the time limit alone, as before.
+    motion_check_limit: int | None = 40_000
+    motion_time_limit: float = 10.0  # per motion query (s): the wall-clock cap behind the check budget
     resolution: float = 0.05  # joint-space waypoint spacing (rad)
     approach: float = 0.10  # pre-grasp / pre-place height above the grasp (m)
     ik_restarts: int = 8
@@ -125,6 +131,7 @@ class GeometryContext:
             seed=int(self.rng.integers(1 << 31)),
             explain=self.explain,
             valid_batch=world.check_batch,
+            check_limit=self.options.motion_check_limit,
         )
 
     def linear(self, scene: Scene, start, target: np.ndarray) -> MotionResult:

@@ -10,6 +10,7 @@ import os
 import subprocess
 import sys
 import textwrap
+import time
 
 import numpy as np
 import pytest
@@ -191,6 +192,68 @@ def test_enclosed_goal_times_out_with_the_limit_in_the_reason():
     assert result.path is None and result.length == 0.0
     assert "0.2 s" in result.reason
     assert 0.15 <= result.seconds < 2.0
+
+
+def enclosed_batch(Q: np.ndarray) -> np.ndarray:
+    """A hollow box around the goal: no path to it exists."""
+    d = np.abs(np.asarray(Q) - GOAL).max(axis=1)
+    return ~((0.3 < d) & (d < 0.6))
+
+
+class Counted:
+    """A batch validity check that counts the states it is asked about and can be made
+    slow, as a loaded machine is."""
+
+    def __init__(self, batch, delay: float = 0.0) -> None:
+        self._batch = batch
+        self.states = 0
+        self.delay = delay
+
+    def valid(self, q) -> bool:
+        return bool(self.batch(np.asarray(q, dtype=float)[None])[0])
+
+    def batch(self, Q) -> np.ndarray:
+        Q = np.asarray(Q, dtype=float)
+        self.states += len(Q)
+        if self.delay:
+            time.sleep(self.delay * len(Q))
+        return self._batch(Q)
+
+
+@pytest.mark.parametrize("planner", ["RRTConnect", "KPIECE1"])
+def test_a_check_limit_ends_an_infeasible_query_after_that_many_states(planner):
+    checker = Counted(enclosed_batch)
+    batch = checker.batch if planner == "RRTConnect" else None
+    result = plan_motion(checker.valid, START, GOAL, LOWER, UPPER, planner=planner, time_limit=60.0, seed=4,
+                         valid_batch=batch, check_limit=3000)  # fmt: skip
+    assert result.status == "timeout" and result.path is None
+    assert "no path within 3000 checked states" in result.reason, result.reason
+    # the start, the goal, the straight line, and at most one edge's batch past the limit
+    line = len(densify(interpolate(np.stack([START, GOAL]), 0.05), EDGE_STEP))
+    assert 3000 <= checker.states <= 3000 + line + 2 + 100
+
+
+def test_a_check_limit_gives_the_same_answer_on_a_slow_machine():
+    """The budget is states, not seconds: with a checker made slow (a loaded machine), the
+    same seed checks the same states and gives the same answer, found or not."""
+    for batch, status in ((box_valid_batch, "solved"), (enclosed_batch, "timeout")):
+        runs = []
+        for delay in (0.0, 2e-5):
+            checker = Counted(batch, delay)
+            result = plan_motion(checker.valid, START, GOAL, LOWER, UPPER, seed=7, time_limit=60.0,
+                                 check_limit=4000, valid_batch=checker.batch)  # fmt: skip
+            assert result.status == status, result.reason
+            runs.append((result.path, checker.states))
+        assert runs[0][1] == runs[1][1]
+        if status == "solved":
+            np.testing.assert_array_equal(runs[0][0], runs[1][0])
+
+
+def test_a_check_limit_does_not_apply_to_a_multithreaded_planner():
+    # PRM checks its termination condition on a helper thread: a Python condition would
+    # deadlock, so it keeps the time limit (which a check limit of 1 does not shorten).
+    result = plan_motion(box_valid, START, GOAL, LOWER, UPPER, planner="PRM", time_limit=0.5, seed=5, check_limit=1)
+    assert_good_path(result, START, GOAL, box_valid)
 
 
 # ---------------------------------------------------------------------- planners
