@@ -55,3 +55,29 @@ def test_families_sizes_and_constructs():
     assert len([r for r in rows if NEGATIVE.search(r.instruction)]) >= 6
     instructions = [r.instruction.lower() for r in rows]
     assert len(set(zip(instructions, (r.scene for r in rows)))) == len(rows)  # no repeated row
+
+
+def _goal_translation():
+    """``benchmarks/goal_translation.py`` as a module (the benchmarks folder is no package)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("goal_translation_benchmark", ROOT / "benchmarks" / "goal_translation.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+@pytest.mark.parametrize(("row_id", "goal_set", "expected"), [
+    ("te-n5", {("on", "cyan", "rack")}, True),  # "Put the turquoise box on the rack."
+    ("te-n5", {("on", "cyan", "rack"), ("on", "red", "rack")}, True),  # more than asked, nothing forbidden
+    ("te-n5", {("on", "blue", "rack")}, False),
+    ("te-f7", {("on", "red", "rack")}, True),  # "Leave the others where they are": they stay
+    ("te-f7", {("on", "red", "rack"), ("on", "green", "rack")}, False),  # ... and green moved
+    ("te-v8", {("on", "yellow", "table"), ("on", "blue", "table")}, True),  # "Empty the rack."
+])  # fmt: skip
+def test_goal_translation_labels_a_set_by_planning_to_it(row_id, goal_set, expected):
+    suite = read_suite(SUITES["tableenv"])
+    problems = check_suite(suite, seed=0)
+    ok, length = _goal_translation().right(problems[row_id], frozenset(goal_set), time_limit=20.0)
+    assert ok is expected
+    assert length > 0
