@@ -67,9 +67,10 @@ OMPL 2 (nanobind bindings) specifics, found out on ompl 2.0.1:
   that is how a query's budget can be a number of checked states instead of seconds
   (``check_limit``, below). Every other planner gets its time limit as plain seconds.
 
-Budgets. A wall-clock limit makes the answer depend on the machine's load: measured on
-the instruction suite, a query that RRTConnect answers in 0.3 s on an idle core ran out
-of its 1 s with two busy processes beside it, and the plan around it failed to verify.
+Budgets. A wall-clock limit makes the answer depend on the machine's load: with 1 s per
+query, an instruction-suite row (te-l3, README) was solved on an idle machine and unsolved
+with two busy processes beside it: queries that fit in a second on an idle core ran out of
+it on a loaded one.
 ``check_limit`` ends a counted planner's search after that many checked states (single
 and batched checks alike), so a seeded query gives the same answer on an idle machine
 and a loaded one; ``time_limit`` stays as the wall-clock cap.
