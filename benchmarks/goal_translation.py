@@ -35,8 +35,7 @@ sys.path.insert(0, str(ROOT))
 import tamp  # noqa: E402
 from tamp.compare.suite import Family, check_row, load_templates, read_suite  # noqa: E402
 from tamp.llmplan.common import Run  # noqa: E402
-from tamp.llmplan.decoding import predict_goal_sets  # noqa: E402
-from tamp.model.formulas import And, Atom  # noqa: E402
+from tamp.llmplan.decoding import goal_formula, predict_goal_sets  # noqa: E402
 from tamp.planning import PLANNERS  # noqa: E402
 from tamp.validate import validate  # noqa: E402
 
@@ -46,7 +45,7 @@ SUITES = sorted(ROOT.glob("domains/*/eval/instructions.tsv"))
 def right(problem, goal_set: frozenset, time_limit: float) -> tuple[bool, int]:
     """Whether planning to ``goal_set`` (symbolic BFS) reaches ``problem``'s formal goal, and the plan's length."""
     symbolic = dataclasses.replace(problem, initial_scene=None)
-    target = dataclasses.replace(symbolic, goal=And(tuple(Atom(a[0], tuple(a[1:])) for a in sorted(goal_set))))
+    target = dataclasses.replace(symbolic, goal=goal_formula(goal_set))
     found = PLANNERS.get("bfs")(target, time_limit=time_limit)
     return bool(found.solved) and validate(symbolic, found.steps).valid, len(found.steps)
 

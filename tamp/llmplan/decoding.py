@@ -198,6 +198,14 @@ def changes_first(decoded: GoalDecoding, now: set) -> GoalDecoding:
                         [decoded.values[i] for i in order] if decoded.values else [])  # fmt: skip
 
 
+def goal_formula(goal_set: frozenset):
+    """A decoded goal set as a PDDL goal: the conjunction of its atoms (sorted, so the same set
+    is the same formula)."""
+    from tamp.model.formulas import And, Atom
+
+    return And(tuple(Atom(a[0], tuple(a[1:])) for a in sorted(goal_set)))
+
+
 def undominated(sets: list[frozenset]) -> list[frozenset]:
     """``sets`` (best first) without those strictly contained in a better-ranked one."""
     return [s for i, s in enumerate(sets) if not any(s < better for better in sets[:i])]

@@ -19,11 +19,10 @@ from dataclasses import replace
 from tamp.deadline import Deadline
 from tamp.llm.base import LanguageModel
 from tamp.model import Problem
-from tamp.model.formulas import And, Atom
 from tamp.plan import Plan
 from tamp.planning import PLANNERS, register_planner
 from tamp.llmplan.common import Run
-from tamp.llmplan.decoding import check_normalize, predict_goal_sets
+from tamp.llmplan.decoding import check_normalize, goal_formula, predict_goal_sets
 
 
 @register_planner("llmp")
@@ -54,7 +53,7 @@ def llmp(
             break
         # the remaining sets share what is left: a wrong set cannot use up the whole budget
         share = run.deadline.child(fraction=1 / (len(decoded.sets) - i))
-        target = replace(problem, goal=And(tuple(Atom(a[0], tuple(a[1:])) for a in sorted(goal))))
+        target = replace(problem, goal=goal_formula(goal))
         found = PLANNERS.get("bfs")(target, time_limit=share, seed=run.seed)
         extra.setdefault("attempts", []).append({"goal": predicted[i], "status": found.status, "reason": found.reason})
         if found.solved:
