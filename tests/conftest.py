@@ -1,10 +1,12 @@
-"""Shared test helpers: where the IPC benchmark files and VAL live."""
+"""Shared test helpers: where the IPC benchmark files and VAL live, and the benchmark scripts as modules."""
 
 from __future__ import annotations
 
 import os
+import importlib.util
 import re
 import shutil
+import sys
 from pathlib import Path
 
 import pytest
@@ -41,6 +43,18 @@ def baseline_lengths() -> dict[str, int]:
         if m:
             out[f"{m.group(1)}/{names[m.group(1)].format(m.group(2))}"] = int(m.group(3))
     return out
+
+
+def load_benchmark(name: str):
+    """``benchmarks/NAME.py`` as a module (the benchmarks folder is no package)."""
+    path = ROOT / "benchmarks" / f"{name}.py"
+    if str(path.parent) not in sys.path:
+        sys.path.insert(0, str(path.parent))  # geometry_motion imports geometry_collision
+    spec = importlib.util.spec_from_file_location(f"{name}_benchmark", path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module  # its dataclasses look their module up there
+    spec.loader.exec_module(module)
+    return module
 
 
 def val_binary() -> str | None:

@@ -10,6 +10,7 @@ import re
 from pathlib import Path
 
 import pytest
+from conftest import load_benchmark
 
 import tamp
 from tamp.compare.runner import goal_scores
@@ -57,16 +58,6 @@ def test_families_sizes_and_constructs():
     assert len(set(zip(instructions, (r.scene for r in rows)))) == len(rows)  # no repeated row
 
 
-def _goal_translation():
-    """``benchmarks/goal_translation.py`` as a module (the benchmarks folder is no package)."""
-    import importlib.util
-
-    spec = importlib.util.spec_from_file_location("goal_translation_benchmark", ROOT / "benchmarks" / "goal_translation.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 @pytest.mark.parametrize(("row_id", "goal_set", "expected"), [
     ("te-n5", {("on", "cyan", "rack")}, True),  # "Put the turquoise box on the rack."
     ("te-n5", {("on", "cyan", "rack"), ("on", "red", "rack")}, True),  # more than asked, nothing forbidden
@@ -78,6 +69,6 @@ def _goal_translation():
 def test_goal_translation_labels_a_set_by_planning_to_it(row_id, goal_set, expected):
     suite = read_suite(SUITES["tableenv"])
     problems = check_suite(suite, seed=0)
-    ok, length = _goal_translation().right(problems[row_id], frozenset(goal_set), time_limit=20.0)
+    ok, length = load_benchmark("goal_translation").right(problems[row_id], frozenset(goal_set), time_limit=20.0)
     assert ok is expected
     assert length > 0

@@ -2,22 +2,10 @@
 
 from __future__ import annotations
 
-import importlib.util
-from pathlib import Path
 from types import ModuleType
 
 import pytest
-
-ROOT = Path(__file__).resolve().parents[2]
-
-
-def collision_benchmark() -> ModuleType:
-    """``benchmarks/geometry_collision.py`` as a module (the benchmarks folder is no package)."""
-    path = ROOT / "benchmarks" / "geometry_collision.py"
-    spec = importlib.util.spec_from_file_location("geometry_collision_benchmark", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+from conftest import load_benchmark
 
 
 @pytest.fixture(scope="session")
@@ -29,7 +17,7 @@ def panda_model():
 
 @pytest.fixture(scope="session")
 def collision_bench() -> ModuleType:
-    return collision_benchmark()
+    return load_benchmark("geometry_collision")
 
 
 @pytest.fixture(scope="session")

@@ -14,9 +14,11 @@ import time
 
 import numpy as np
 import pytest
+from conftest import load_benchmark
 
 from tamp import TampError
 from tamp.geometry.motion import (
+    COUNTED_PLANNERS,
     EDGE_STEP,
     MotionResult,
     available_planners,
@@ -251,8 +253,9 @@ def test_a_check_limit_gives_the_same_answer_on_a_slow_machine():
 
 def test_a_check_limit_does_not_apply_to_a_multithreaded_planner():
     # PRM checks its termination condition on a helper thread: a Python condition would
-    # deadlock, so it keeps the time limit (which a check limit of 1 does not shorten).
-    result = plan_motion(box_valid, START, GOAL, LOWER, UPPER, planner="PRM", time_limit=0.5, seed=5, check_limit=1)
+    # deadlock, so it keeps the time limit (which a check limit of 1 does not shorten). PRM
+    # returns at its first solution; the 3 s are for a loaded machine.
+    result = plan_motion(box_valid, START, GOAL, LOWER, UPPER, planner="PRM", time_limit=3.0, seed=5, check_limit=1)
     assert_good_path(result, START, GOAL, box_valid)
 
 
@@ -262,8 +265,14 @@ def test_a_check_limit_does_not_apply_to_a_multithreaded_planner():
 @pytest.mark.parametrize("name", ["RRT", "KPIECE1", "BKPIECE1", "LBKPIECE1", "PRM", "RRTstar", "BITstar"])
 def test_planner_selected_by_name(name):
     assert name in available_planners()
-    # Anytime planners (RRTstar, BITstar) refine until the limit: keep it short.
-    result = plan_motion(box_valid, START, GOAL, LOWER, UPPER, planner=name, time_limit=0.5, seed=5)
+    # A counted planner gets a budget in checked states, so a loaded machine gives the same
+    # answer. The others take seconds only: anytime ones (RRTstar, BITstar) refine until the
+    # limit, and 0.5 s found no path for RRTstar with four processes on two cores.
+    if name in COUNTED_PLANNERS:
+        budget = {"time_limit": 60.0, "check_limit": 20_000}
+    else:
+        budget = {"time_limit": 2.0}
+    result = plan_motion(box_valid, START, GOAL, LOWER, UPPER, planner=name, seed=5, **budget)
     assert result.planner == name
     assert_good_path(result, START, GOAL, box_valid)
 
@@ -528,14 +537,7 @@ def test_panda_cartesian_approach_to_the_grasp(table_rack):
 
 def test_benchmark_birrt_baseline_plans_valid_paths():
     """The pybullet-planning-style BiRRT of benchmarks/geometry_motion.py, on the box world."""
-    import importlib.util
-    from pathlib import Path
-
-    path = Path(__file__).resolve().parents[2] / "benchmarks" / "geometry_motion.py"
-    spec = importlib.util.spec_from_file_location("geometry_motion_benchmark", path)
-    bench = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = bench  # its dataclasses look their module up there
-    spec.loader.exec_module(bench)
+    bench = load_benchmark("geometry_motion")
 
     birrt = bench.BiRRT(lambda q: not box_valid(q), LOWER, UPPER, np.random.default_rng(0))
     beside_a, beside_b = START.copy(), GOAL.copy()

@@ -15,14 +15,13 @@ out-of-reach box must not cost backtracking into the steps before it.
 
 from __future__ import annotations
 
-import importlib.util
 import math
-import sys
 from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import load_benchmark
 
 import tamp
 from tamp.geometry.collision import PYBULLET_MARGIN, CollisionWorld
@@ -58,15 +57,6 @@ def first_contact(world: CollisionWorld, path: np.ndarray) -> str | None:
     contact = world.check(states[k])
     return f"{contact.a} with {contact.b} at interpolated state {k} of {len(states)}"
 
-
-def load_benchmark(name: str):
-    path = ROOT / "benchmarks" / f"{name}.py"
-    sys.path.insert(0, str(path.parent))  # geometry_motion imports geometry_collision
-    spec = importlib.util.spec_from_file_location(f"{name}_benchmark", path)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module  # its dataclasses look their module up there
-    spec.loader.exec_module(module)
-    return module
 
 
 # ---------------------------------------------------------------------- the motion benchmark

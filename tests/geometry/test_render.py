@@ -13,7 +13,7 @@ from tamp.sim.render import (
 from tamp.sim.replay import replay
 from tamp.sim.world import PyBulletWorld
 
-from .conftest import ROOT
+from conftest import ROOT
 
 TABLEENV = ROOT / "domains" / "tableenv"
 
