@@ -12,12 +12,22 @@ the caller gets several alternative goal sets, as Text2Motion's goal prediction 
 
 The sets are then ordered by *expected success* (minimum-Bayes-risk choice): with the
 decoded sets as the hypotheses about the goal (posterior ``softmax(scores)``), reaching a
-set S also reaches every hypothesis contained in S, so S succeeds with probability
-``sum(p(H) for H <= S)``. A set therefore ranks above every decoded set it contains: a
-likely set that misses one atom of a less likely larger set comes after it, because
-planning to the larger set satisfies both readings (and when the larger set cannot be
-planned, the planners move on to the next). Sets that already hold in the initial state come
+set S also reaches every hypothesis H contained in S, but each atom of S that H does not
+ask for is a risk: it may undo what the instruction wanted kept, or be hard to reach. So S
+succeeds with probability ``sum(p(H) * (1 - SUPERSET_RISK) ** len(S - H) for H <= S)``.
+A likely set that misses one atom of a larger set comes after it when the larger set has
+at least ``SUPERSET_RISK`` times its mass (planning to the larger set satisfies both
+readings; when it cannot be planned, the planners move on to the next), and stays first
+when the larger set is a long shot. Sets that already hold in the initial state come
 last (:func:`changes_first`).
+
+Why the risk (measured 2026-12-21, TableEnv suite, README *Distilled model*): with none
+(``SUPERSET_RISK = 0``), any decoded superset outranks the set it contains, however
+unlikely. An adapter trained on the "put X on the rack, then pick up Y" families decodes
+"Pick up the red box." as {inhand(red)} with 99% of the mass and {inhand(red), on(blue,
+rack), on(green, rack)} with 1%, and the 1% set came first (expected success 0.9995 vs
+0.986): text2motion's greedy search never reached it and lost four of nine single-step rows.
+0.5, the one value tried, gave text2motion 46 of 63 rows instead of 41 with that adapter.
 
 Option scores (``normalize``):
 
@@ -38,6 +48,7 @@ from typing import Callable
 from tamp.llmplan.parsing import GroundAtom
 
 NORMALIZATIONS = ("mean", "sum", "pmi")
+SUPERSET_RISK = 0.5  # the chance that an atom the goal did not ask for breaks it (see the module doc)
 
 
 def check_normalize(normalize: str) -> str:
@@ -96,16 +107,18 @@ class GoalDecoding:
     values: list[float] = field(default_factory=list)  # expected success of each set (see the module doc)
 
 
-def by_expected_success(sets: list[frozenset], scores: list[float]) -> tuple[list[int], list[float]]:
+def by_expected_success(sets: list[frozenset], scores: list[float],
+                        risk: float = SUPERSET_RISK) -> tuple[list[int], list[float]]:  # fmt: skip
     """Indices of ``sets`` ordered by expected success (ties: by score), and each set's
-    expected success: the posterior mass ``softmax(scores)`` of the sets it contains."""
+    expected success: the posterior mass ``softmax(scores)`` of the sets it contains, each
+    discounted by ``(1 - risk)`` per atom it lacks (see the module doc)."""
     if not sets:
         return [], []
     top = max(scores)
     weights = [math.exp(v - top) if math.isfinite(v) else 0.0 for v in scores]
     total = sum(weights) or 1.0
     p = [w / total for w in weights]
-    values = [sum(p[j] for j, h in enumerate(sets) if h <= s) for s in sets]
+    values = [sum(p[j] * (1.0 - risk) ** len(s - h) for j, h in enumerate(sets) if h <= s) for s in sets]
     order = sorted(range(len(sets)), key=lambda i: (-round(values[i], 12), -scores[i]))
     return order, values
 

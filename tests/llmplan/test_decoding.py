@@ -138,10 +138,10 @@ def test_expected_success_ranks_a_set_above_the_sets_it_contains():
     from tamp.llmplan.decoding import by_expected_success, undominated
 
     a, b, c = frozenset({"x"}), frozenset({"x", "y"}), frozenset({"z"})
-    scores = [math.log(0.8), math.log(0.1), math.log(0.1)]  # a likely, b = a + y, c unrelated
+    scores = [math.log(0.5), math.log(0.4), math.log(0.1)]  # a likely, b = a + y, c unrelated
     order, values = by_expected_success([a, b, c], scores)
-    assert order == [1, 0, 2]  # b reaches a too: 0.9 > 0.8 > 0.1
-    assert values == pytest.approx([0.8, 0.9, 0.1])
+    assert order == [1, 0, 2]  # b reaches a too, at the risk of y: 0.4 + 0.5 * 0.5 > 0.5 > 0.1
+    assert values == pytest.approx([0.5, 0.65, 0.1])
     ranked = [[a, b, c][i] for i in order]
     assert undominated(ranked) == [b, c]  # a, inside the better-ranked b, no longer ends a search early
     # unrelated sets keep the score order; an infinite score has no mass
@@ -149,6 +149,24 @@ def test_expected_success_ranks_a_set_above_the_sets_it_contains():
     assert order == [1, 0]
     assert by_expected_success([a, c], [0.0, -math.inf]) == ([0, 1], [1.0, 0.0])
     assert by_expected_success([], []) == ([], [])
+
+
+def test_a_long_shot_superset_does_not_outrank_the_set_it_contains():
+    """"Pick up the red box.": {inhand(red)} with 99% of the mass, the same plus two rack
+    atoms with 1% (an adapter measured so, 2026-12-21). Without a risk per unasked atom the
+    1% set came first; with it, only a superset with at least ``risk`` times the mass does."""
+    from tamp.llmplan.decoding import SUPERSET_RISK, by_expected_success
+
+    hold = frozenset({("inhand", "red")})
+    more = hold | {("on", "blue", "rack"), ("on", "green", "rack")}
+    one_more = hold | {("on", "blue", "rack")}
+    assert by_expected_success([hold, more], [math.log(0.99), math.log(0.01)], risk=0.0)[0] == [1, 0]
+    order, values = by_expected_success([hold, more], [math.log(0.99), math.log(0.01)])
+    assert order == [0, 1] and values == pytest.approx([0.99, 0.01 + 0.99 * (1 - SUPERSET_RISK) ** 2])
+    # one unasked atom: the superset wins exactly when its mass exceeds risk x the subset's
+    for mass, first in ((0.3, one_more), (0.2, hold)):
+        order, _ = by_expected_success([hold, one_more], [math.log(1 - mass), math.log(mass)], risk=0.3)
+        assert [hold, one_more][order[0]] == first
 
 
 def test_sets_that_already_hold_come_after_those_that_need_a_change():
