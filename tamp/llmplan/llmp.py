@@ -4,7 +4,8 @@ the project's breadth-first search with geometric verification plans to them.
 1. **Goal translation.** Goal sets are structured-decoded over the ground task's facts
    (:mod:`tamp.llmplan.decoding`): only well-formed atoms over known objects, in sets some
    reachable state satisfies, in order of expected success (:mod:`tamp.llmplan.decoding`:
-   a set ranks above the decoded sets it contains, since reaching it reaches them too).
+   a set ranks above the decoded sets it contains, since reaching it reaches them too,
+   unless it has less than half their mass).
 2. **Planning.** For each predicted set in order, BFS over skills to a state where the set
    holds, each candidate plan verified geometrically (:func:`tamp.verify.planner.plan_with_geometry`);
    a set that cannot be planned (unreachable, or no candidate verifies) passes to the next.

@@ -3,7 +3,8 @@
 1. **Goal prediction.** Goal predicate sets are structured-decoded from the instruction,
    the objects and their relationships (:mod:`tamp.llmplan.decoding`): atom by atom over
    the ground task's facts, in sets some reachable state satisfies, so every predicted set
-   is well formed; they are ranked by expected success (a set above the sets it contains). The formal goal (``problem.goal``) is never read here; it is only used
+   is well formed; they are ranked by expected success (a set above the sets it contains,
+   unless it is a long shot beside them). The formal goal (``problem.goal``) is never read here; it is only used
    at the very end, by ``tamp.validate``, to decide whether the returned plan is solved.
 2. **Search.** Each beam node proposes its top-k next skills. ``proposal="score"`` (the
    default) scores every symbolically applicable skill in one batched ``score`` call and
