@@ -14,7 +14,6 @@ import time
 
 import numpy as np
 import pytest
-from conftest import load_benchmark
 
 from tamp import TampError
 from tamp.geometry.motion import (
@@ -537,6 +536,9 @@ def test_panda_cartesian_approach_to_the_grasp(table_rack):
 
 def test_benchmark_birrt_baseline_plans_valid_paths():
     """The pybullet-planning-style BiRRT of benchmarks/geometry_motion.py, on the box world."""
+    # imported here: the process-exit test imports this module in a subprocess without tests/ on its path
+    from conftest import load_benchmark
+
     bench = load_benchmark("geometry_motion")
 
     birrt = bench.BiRRT(lambda q: not box_valid(q), LOWER, UPPER, np.random.default_rng(0))
