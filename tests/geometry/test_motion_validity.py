@@ -58,7 +58,6 @@ def first_contact(world: CollisionWorld, path: np.ndarray) -> str | None:
     return f"{contact.a} with {contact.b} at interpolated state {k} of {len(states)}"
 
 
-
 # ---------------------------------------------------------------------- the motion benchmark
 
 
