@@ -47,8 +47,32 @@ from tamp.llmtrain.templates import Instance, Templates, instantiate, load_templ
 TRAIN_SEED = 1000
 HELDOUT_SEED = 5000
 PLAN_TIME_LIMIT = 20.0  # seconds of BFS + verification per instance; slower instances are dropped
+FAMILY_RETRIES = 3  # more scenes a family gets after a dropped instance before another family is drawn
 GOAL_SHOWN = 0.5  # the fraction of instances whose next/plan prompts show the goal set
 GOAL_ORDERS = ("sorted", "mention")  # how a goal target lists its atoms (see order_goal_targets)
+
+
+class FamilyDraw:
+    """The family of each next instance: drawn uniformly, except that a family whose last
+    instance was dropped (unsolved within ``PLAN_TIME_LIMIT``, trivial, leaking) is drawn
+    again, for up to ``retries`` more scenes, until :meth:`settle`. Without the retries the
+    families BFS fails on most got a fraction of the others' share (TableEnv data of
+    2026-12-21: 68 instances dropped as unsolved; push-under, rack-then-under,
+    structured-atoms and out-of-reach-named got 3 to 5 instances each, against 12 on average;
+    with them, 2026-12-23, 216 instances: 4 to 8 each, against 5.7 on average)."""
+
+    def __init__(self, families: list, rng: random.Random, retries: int = FAMILY_RETRIES):
+        self.families, self.rng, self.retries = families, rng, retries
+        self.pending: tuple | None = None  # (family, scenes it has had)
+
+    def next(self):
+        family, tries = self.pending or (self.rng.choice(self.families), 0)
+        self.pending = (family, tries + 1) if tries < self.retries else None
+        return family
+
+    def settle(self) -> None:
+        """The family got its instance (or fits no scene): the next one is drawn afresh."""
+        self.pending = None
 
 
 @dataclass
@@ -294,13 +318,15 @@ def generate(domain_dir: str | Path, n_train: int, n_heldout: int, seed: int = 0
     data: dict[bool, list[Example]] = {False: [], True: []}
     for heldout, wanted, first_seed in ((False, n_train, TRAIN_SEED), (True, n_heldout, HELDOUT_SEED)):
         made, attempt = 0, 0
+        draw = FamilyDraw([f for f in templates.families if f.heldout or not heldout], rng)
         while made < wanted and attempt < 4 * wanted + 20:
             scene_seed = first_seed + seed * 100000 + attempt
             attempt += 1
             # A family first, then a scene it fits: every family gets its share of the data.
-            family = rng.choice([f for f in templates.families if f.heldout or not heldout])
+            family = draw.next()
             fitting = [p for p in scenes if family.fits_scene(p.stem)]
             if not fitting:
+                draw.settle()
                 continue
             path = rng.choice(fitting)
             problem = load_problem(path, domain, seed=scene_seed)
@@ -328,6 +354,7 @@ def generate(domain_dir: str | Path, n_train: int, n_heldout: int, seed: int = 0
                               goal_shown=rng.random() < GOAL_SHOWN)  # fmt: skip
             data[heldout].extend(exs)
             made += 1
+            draw.settle()
             stats.by_family[instance.family] = stats.by_family.get(instance.family, 0) + 1
             for e in exs:
                 stats.by_kind[e.kind] = stats.by_kind.get(e.kind, 0) + 1
@@ -397,5 +424,5 @@ def merge(datasets: list[Dataset]) -> Dataset:
                    datasets[0].templates if datasets else "")  # fmt: skip
 
 
-__all__ = ["GOAL_SHOWN", "drop_leaks", "load", "merge", "save", "Dataset", "DataStats", "Example", "HELDOUT_SEED", "TRAIN_SEED", "examples_of", "generate", "goal_target", "mention_order", "order_goal_targets", "GOAL_ORDERS",
+__all__ = ["GOAL_SHOWN", "drop_leaks", "load", "merge", "save", "Dataset", "DataStats", "Example", "FAMILY_RETRIES", "FamilyDraw", "HELDOUT_SEED", "TRAIN_SEED", "examples_of", "generate", "goal_target", "mention_order", "order_goal_targets", "GOAL_ORDERS",
            "plan_target", "step_relations", "with_goal"]  # fmt: skip

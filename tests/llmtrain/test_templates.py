@@ -13,7 +13,7 @@ import pytest
 
 import tamp
 from tamp.errors import TampError
-from tamp.llmtrain.data import with_goal
+from tamp.llmtrain.data import FamilyDraw, with_goal
 from tamp.llmtrain.templates import bindings, goal_text, instantiate, load_templates, rephrase
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -147,3 +147,21 @@ def test_a_holds_may_name_another_role_and_bindings_respect_it(tmp_path):
     bad = {"families": [{**GOOD["families"][0], "roles": {"x": {"type": "box", "holds": "(on ? {q})"}}}]}
     with pytest.raises(TampError, match="not another object role"):
         load_templates(_write(tmp_path, bad).parent.parent)
+
+
+def test_a_dropped_family_is_drawn_again_until_it_settles():
+    draw = FamilyDraw(["a", "b", "c"], random.Random(3), retries=2)
+    first = draw.next()
+    # dropped twice: the same family for its two retries, then a fresh draw
+    assert [draw.next(), draw.next()] == [first, first]
+    fresh = [draw.next() for _ in range(30)]
+    assert len(set(fresh)) == 3  # not stuck on one family: each settles after its retries
+    draw.settle()
+    kept = draw.next()
+    draw.settle()
+    # a settled family is not retried: over many settled draws all three families appear
+    seen = {kept}
+    for _ in range(30):
+        seen.add(draw.next())
+        draw.settle()
+    assert seen == {"a", "b", "c"}
