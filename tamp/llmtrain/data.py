@@ -54,12 +54,12 @@ GOAL_ORDERS = ("sorted", "mention")  # how a goal target lists its atoms (see or
 
 class FamilyDraw:
     """The family of each next instance: drawn uniformly, except that a family whose last
-    instance was dropped (unsolved within ``PLAN_TIME_LIMIT``, trivial, leaking) is drawn
-    again, for up to ``retries`` more scenes, until :meth:`settle`. Without the retries the
-    families BFS fails on most got a fraction of the others' share (TableEnv data of
-    2026-12-21: 68 instances dropped as unsolved; push-under, rack-then-under,
-    structured-atoms and out-of-reach-named got 3 to 5 instances each, against 12 on average;
-    with them, 2026-12-23, 216 instances: 4 to 8 each, against 5.7 on average)."""
+    instance was dropped (no binding in the scene, leaking, unsolved within
+    ``PLAN_TIME_LIMIT``, trivial) is drawn again, for up to ``retries`` more scenes, until
+    :meth:`settle`. Without the retries the families BFS fails on most got a fraction of the
+    others' share (TableEnv data of 2026-12-21: 68 instances dropped as unsolved; push-under,
+    rack-then-under, structured-atoms and out-of-reach-named got 3 to 5 instances each,
+    against 12 on average; with them, 2026-12-23, 216 instances: 4 to 8 each, against 5.7)."""
 
     def __init__(self, families: list, rng: random.Random, retries: int = FAMILY_RETRIES):
         self.families, self.rng, self.retries = families, rng, retries

@@ -156,12 +156,8 @@ def test_a_dropped_family_is_drawn_again_until_it_settles():
     assert [draw.next(), draw.next()] == [first, first]
     fresh = [draw.next() for _ in range(30)]
     assert len(set(fresh)) == 3  # not stuck on one family: each settles after its retries
-    draw.settle()
-    kept = draw.next()
-    draw.settle()
-    # a settled family is not retried: over many settled draws all three families appear
-    seen = {kept}
-    for _ in range(30):
-        seen.add(draw.next())
-        draw.settle()
-    assert seen == {"a", "b", "c"}
+    # once settled after every draw, the draws are the rng's own: no family is retried
+    settled, reference = FamilyDraw(["a", "b", "c"], random.Random(5)), random.Random(5)
+    for _ in range(20):
+        assert settled.next() == reference.choice(["a", "b", "c"])
+        settled.settle()
