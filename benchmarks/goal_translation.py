@@ -18,6 +18,7 @@ Prints per family: rows, *first right* (the set the planners aim at first), and 
     python benchmarks/goal_translation.py                       # both suites, beam 2, top 3 (the planners' defaults)
     python benchmarks/goal_translation.py --beam 3 --top 5      # a wider decoding
     python benchmarks/goal_translation.py --only te-n2,bl-l1 --json out.json
+    python benchmarks/goal_translation.py --heldout DATA.jsonl --domain domains/blocks   # held-out template data
 """
 
 from __future__ import annotations
@@ -34,8 +35,9 @@ sys.path.insert(0, str(ROOT))
 
 import tamp  # noqa: E402
 from tamp.compare.suite import Family, check_row, load_templates, read_suite  # noqa: E402
+from tamp.lang import check_problem, parse_formula  # noqa: E402
 from tamp.llmplan.common import Run  # noqa: E402
-from tamp.llmplan.decoding import goal_formula, predict_goal_sets  # noqa: E402
+from tamp.llmplan.decoding import MISS_COST, goal_formula, predict_goal_sets  # noqa: E402
 from tamp.planning import PLANNERS  # noqa: E402
 from tamp.validate import validate  # noqa: E402
 
@@ -50,30 +52,55 @@ def right(problem, goal_set: frozenset, time_limit: float) -> tuple[bool, int]:
     return bool(found.solved) and validate(symbolic, found.steps).valid, len(found.steps)
 
 
-def translate_file(path: Path, beam: int, top: int, only: set[str], seed: int) -> list[dict]:
+def translate(problem, row_id: str, family: str, goal: str, beam: int, top: int, seed: int, miss_cost: float) -> dict:
+    """One instruction's decoded sets, each labelled against ``problem``'s formal goal (printed as it goes)."""
+    start = time.perf_counter()
+    run = Run(problem, "text2motion", "local", seed, None)
+    decoded = predict_goal_sets(run, beam=beam, top=top, miss_cost=miss_cost)
+    now = set(run.root().relations(run.problem, run.symbolic))
+    sets = []
+    for goal_set, score, value in zip(decoded.sets, decoded.scores, decoded.values):
+        ok, length = right(problem, goal_set, time_limit=20.0)
+        sets.append({"atoms": sorted(run.vocab.atom_surface(a) for a in goal_set), "score": round(score, 4),
+                     "expected_success": round(value, 4), "holds_initially": goal_set <= now,
+                     "right": ok, "plan_length": length})  # fmt: skip
+    mark = "first" if sets and sets[0]["right"] else ("later" if any(s["right"] for s in sets) else "none")
+    print(f"{row_id:7s} {mark:5s} {' | '.join(', '.join(s['atoms']) for s in sets)}", flush=True)
+    return {"id": row_id, "family": family, "instruction": problem.instruction, "goal": goal,
+            "model": run.llm.model.model_id, "sets": sets, "seconds": round(time.perf_counter() - start, 2)}  # fmt: skip
+
+
+def translate_file(path: Path, beam: int, top: int, only: set[str], seed: int, miss_cost: float) -> list[dict]:
     suite = read_suite(path)
     templates = load_templates(suite, seed=seed)
+    return [translate(check_row(suite, row, templates[row.scene]), row.id, row.family.value, row.goal,
+                      beam, top, seed, miss_cost)
+            for row in suite.rows if not only or row.id in only]  # fmt: skip
+
+
+def translate_heldout(domain_dir: Path, path: Path, beam: int, top: int, seed: int, miss_cost: float) -> list[dict]:
+    """The held-out goal-set examples of a ``tamp train-llm`` data file (held-out phrasings and
+    aliases, on scenes of their own: what training never sees), each scene loaded with its
+    seed and its gold atoms as the formal goal. A development set for decoding choices that
+    is not the suites."""
+    from tamp.lang import load_domain, load_problem
+    from tamp.llmtrain.data import load
+
+    domain = load_domain(domain_dir / "domain.pddl")
     rows = []
-    for row in suite.rows:
-        if only and row.id not in only:
-            continue
-        problem = check_row(suite, row, templates[row.scene])
-        start = time.perf_counter()
-        run = Run(problem, "text2motion", "local", seed, None)
-        decoded = predict_goal_sets(run, beam=beam, top=top)
-        now = set(run.root().relations(run.problem, run.symbolic))
-        sets = []
-        for goal_set, score, value in zip(decoded.sets, decoded.scores, decoded.values):
-            ok, length = right(problem, goal_set, time_limit=20.0)
-            sets.append({"atoms": sorted(run.vocab.atom_surface(a) for a in goal_set), "score": round(score, 4),
-                         "expected_success": round(value, 4), "holds_initially": goal_set <= now,
-                         "right": ok, "plan_length": length})  # fmt: skip
-        rows.append({"id": row.id, "family": row.family.value, "instruction": row.instruction, "goal": row.goal,
-                     "model": run.llm.model.model_id, "sets": sets,
-                     "seconds": round(time.perf_counter() - start, 2)})  # fmt: skip
-        mark = "first" if sets and sets[0]["right"] else ("later" if any(s["right"] for s in sets) else "none")
-        print(f"{row.id:7s} {mark:5s} {' | '.join(', '.join(s['atoms']) for s in sets)}", flush=True)
+    for i, e in enumerate(x for x in load(path).heldout if x.kind == "goals"):
+        problem = load_problem(domain_dir / "problems" / f"{e.scene}.pddl", domain, seed=e.seed)
+        goal = f"(and {' '.join(_pddl(a) for a in e.gold)})"
+        problem = check_problem(dataclasses.replace(problem, instruction=e.instruction, goal=parse_formula(goal)))
+        family = next(f.value for f in Family if f.value.split("-")[0] in e.saycan)
+        rows.append(translate(problem, f"h{i}", family, goal, beam, top, seed, miss_cost))
     return rows
+
+
+def _pddl(surface: str) -> str:
+    """``'on(red, rack)'`` as ``(on red rack)``."""
+    name, _, args = surface.rstrip(")").partition("(")
+    return "(" + " ".join([name, *(a.strip() for a in args.split(",") if a.strip())]) + ")"
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -82,16 +109,26 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--beam", type=int, default=2, help="goal decoding beam (the planners' default: 2)")
     parser.add_argument("--top", type=int, default=3, help="goal sets decoded (the planners' default top_k: 3)")
     parser.add_argument("--seed", type=int, default=0, help="scene seed (default 0)")
+    parser.add_argument("--miss-cost", type=float, default=MISS_COST,
+                        help=f"nats per named object a set leaves out (the planners' default: {MISS_COST:g})")
     parser.add_argument("--only", default="", help="comma-separated row ids")
+    parser.add_argument("--heldout", type=Path, metavar="FILE",
+                        help="instead of the suites: the held-out goal-set examples of this train-llm data file")
+    parser.add_argument("--domain", type=Path, help="with --heldout: the domain folder the file was made for")
     parser.add_argument("--json", type=Path, help="write every row's decoded sets and labels here")
     args = parser.parse_args(argv)
     from tamp.llm.platform import describe, summary
 
     print(f"environment: {summary(describe())}")
-    print(f"decoding: beam {args.beam}, top {args.top}, scene seed {args.seed}")
+    print(f"decoding: beam {args.beam}, top {args.top}, miss cost {args.miss_cost:g}, scene seed {args.seed}")
     only = {s for s in args.only.split(",") if s}
     started = time.perf_counter()
-    rows = [r for path in args.suites for r in translate_file(path, args.beam, args.top, only, args.seed)]
+    if args.heldout is not None:
+        if args.domain is None:
+            parser.error("--heldout needs --domain")
+        rows = translate_heldout(args.domain, args.heldout, args.beam, args.top, args.seed, args.miss_cost)
+    else:
+        rows = [r for path in args.suites for r in translate_file(path, args.beam, args.top, only, args.seed, args.miss_cost)]
     print(f"\n{len(rows)} rows in {time.perf_counter() - started:.0f} s")
     print(f"{'family':14s} {'rows':>4s} {'first right':>12s} {f'any of {args.top} right':>16s}")
     for family in [*Family, None]:

@@ -42,6 +42,7 @@ Option scores (``normalize``):
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, field
 from typing import Callable
 
@@ -49,6 +50,9 @@ from tamp.llmplan.parsing import GroundAtom
 
 NORMALIZATIONS = ("mean", "sum", "pmi")
 SUPERSET_RISK = 0.5  # the chance that an atom the goal did not ask for breaks it (see the module doc)
+# nats per object the instruction names that a finished set leaves out (named_subjects); 2.0 was
+# best on held-out template data but lost text2motion 3 suite rows (README, 2026-12-23): off
+MISS_COST = 0.0
 
 
 def check_normalize(normalize: str) -> str:
@@ -123,9 +127,18 @@ def by_expected_success(sets: list[frozenset], scores: list[float],
     return order, values
 
 
+def named_subjects(instruction: str, facts) -> frozenset[str]:
+    """The objects ``instruction`` names (as a whole word, any case) that are the first
+    argument of some fact: the things a goal can be about (boxes, the hook), not the places
+    named only as where they go (the rack, the table)."""
+    subjects = {f[1] for f in facts if len(f) > 1}
+    return frozenset(o for o in subjects if re.search(rf"(?<![\w-]){re.escape(o)}(?![\w-])", instruction, re.I))
+
+
 def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: list[GroundAtom], surface,
                      normalize: str = "sum", beam: int = 2, max_atoms: int = 6, top: int = 3,
-                     consistent: Callable[[tuple], bool] | None = None) -> GoalDecoding:  # fmt: skip
+                     consistent: Callable[[tuple], bool] | None = None,
+                     named: frozenset = frozenset(), miss_cost: float = 0.0) -> GoalDecoding:  # fmt: skip
     """Goal sets over ``vocabulary`` (ground atoms; ``surface(atom)`` is how the prompt writes
     one), decoded after ``prompt``, which ends where the goal list opens (``...: [``).
     ``consistent(atoms)``: whether a set of atoms can hold together (options that would make
@@ -135,7 +148,10 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
     or ``'on(red, rack)']]`` (the set and the list end). The tokenizer merges a closing quote
     with the punctuation after it, so an option that stopped at the quote would end in a
     token the model never sees there; after the comma, the space of the next atom always
-    starts a new token, so option boundaries are token boundaries of the whole answer."""
+    starts a new token, so option boundaries are token boundaries of the whole answer.
+
+    ``named``, ``miss_cost``: closing a set costs ``miss_cost`` per object of ``named`` that
+    none of its atoms mentions (see :func:`named_subjects`)."""
     texts = {a: _quoted(surface(a)) for a in vocabulary}
     live = [_Hypothesis(0.0, ())]
     finished: list[_Hypothesis] = []
@@ -155,6 +171,9 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
             options = [sep + texts[a] + "]]" for a in rest] + ([sep + texts[a] + "," for a in rest] if more else [])
             values = option_values(account, prompt + written, options, normalize,
                                    None if null_prompt is None else null_prompt + written)  # fmt: skip
+            if miss_cost and named:
+                covered = {o for a in hyp.atoms for o in a[1:]}
+                values[: len(rest)] = [v - miss_cost * len(named - covered - set(a[1:])) for v, a in zip(values, rest)]
             calls += 1
             for i in sorted(range(len(options)), key=lambda j: -values[j])[: max(1, beam)]:
                 if not math.isfinite(values[i]):
@@ -179,7 +198,8 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
     return GoalDecoding([sets[i] for i in order], [out[sets[i]] for i in order], calls, [values[i] for i in order])
 
 
-def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, max_atoms: int = 6) -> GoalDecoding:
+def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, max_atoms: int = 6,
+                      miss_cost: float = MISS_COST) -> GoalDecoding:  # fmt: skip
     """Goal sets for ``run``'s instruction, structured-decoded over its ground task's facts.
 
     Only sets that some reachable state satisfies are decoded (when the state space is
@@ -195,8 +215,10 @@ def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, 
     if space is not None:
         index = task.fact_index
         consistent = lambda atoms: space.satisfiable([index[a] for a in atoms])  # noqa: E731
+    named = named_subjects(run.problem.instruction or "", task.facts)
     decoded = decode_goal_sets(run.llm, prompt, null, list(task.facts), run.vocab.atom_surface, normalize=normalize,
-                               beam=beam, max_atoms=max_atoms, top=top, consistent=consistent)  # fmt: skip
+                               beam=beam, max_atoms=max_atoms, top=top, consistent=consistent, named=named,
+                               miss_cost=miss_cost)  # fmt: skip
     return changes_first(decoded, set(root.relations(run.problem, run.symbolic)))
 
 

@@ -53,7 +53,7 @@ from tamp.plan import Plan, Step
 from tamp.planning import register_planner
 from tamp.llmplan import prompts
 from tamp.llmplan.common import Run, learned_score, softmax
-from tamp.llmplan.decoding import check_normalize, predict_goal_sets, undominated
+from tamp.llmplan.decoding import MISS_COST, check_normalize, predict_goal_sets, undominated
 from tamp.llmplan.parsing import DONE, Rejection
 from tamp.llmplan.state import Node
 
@@ -179,6 +179,7 @@ def text2motion(
     examples=None,
     adapter: str | bool | None = None,
     shooting: str = "first",
+    miss_cost: float = MISS_COST,
 ) -> Plan:
     """Text2Motion's hybrid planner: shooting, then the integrated search (module docstring).
 
@@ -188,6 +189,8 @@ def text2motion(
     ``max_steps``: the search depth; by default 10, or two steps per atom of the first
     predicted set plus 4 when that is more (a pick and a place per atom, slack for the hook).
     ``shooting``: ``"first"``, ``"fallback"`` or ``"none"`` (module docstring, item 3).
+    ``miss_cost``: what a predicted set pays per named object it leaves out
+    (:func:`tamp.llmplan.decoding.decode_goal_sets`).
     ``feasibility``: a learned S_geo, ``fn(problem, scene, step) -> [0, 1]`` (e.g.
     :func:`tamp.learn.affordance`): proposals are ranked by S_llm x S_geo from the model and
     verified exactly in that order until the node has ``beam`` feasible children (for the
@@ -208,7 +211,7 @@ def text2motion(
         goals, decoding = parsed.items, "given"
         posterior = [1.0 / max(1, len(goals))] * len(goals)
     else:
-        decoded = predict_goal_sets(run, normalize=normalize, beam=goal_beam, top=top_k)
+        decoded = predict_goal_sets(run, normalize=normalize, beam=goal_beam, top=top_k, miss_cost=miss_cost)
         mass = dict(zip(decoded.sets, softmax(decoded.scores)))
         goals, decoding = undominated(decoded.sets), "structured"
         posterior = [mass[g] for g in goals]

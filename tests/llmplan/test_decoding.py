@@ -179,3 +179,35 @@ def test_sets_that_already_hold_come_after_those_that_need_a_change():
     assert decoded.values == [0.3, 0.2, 0.5] and decoded.calls == 5
     only_held = changes_first(GoalDecoding([held, frozenset({("on", "red", "table")})], [-1.0, -2.0], 1, []), now)
     assert only_held.sets[0] == held  # every set holds: the instruction may ask for what is already so
+
+
+def test_named_subjects_are_the_things_the_instruction_names():
+    from tamp.llmplan.decoding import named_subjects
+
+    facts = tamp.ground(load(TABLEENV, "task1-all-on-rack.pddl")).facts
+    text = "Put the Red and the blue box on the rack, then push the green one under it with the hook."
+    assert named_subjects(text, facts) == {"red", "blue", "green", "hook"}  # the rack is where, not what
+    assert named_subjects("Put the royal-blue box and the pale ice-blue one away.", facts) == frozenset()
+    assert named_subjects("Pick up the box that is not on the rack.", facts) == frozenset()
+
+
+def test_a_set_that_leaves_a_named_object_out_pays_the_miss_cost(model):
+    """Closing a set costs ``miss_cost`` per named object none of its atoms mentions: the
+    finished sets' scores differ by exactly that, and a high cost leaves only covering sets."""
+    from tamp.llmplan.common import LLMAccount
+
+    atoms = [("on", "red", "rack"), ("on", "blue", "rack"), ("on", "green", "rack")]
+    surface = lambda a: f"{a[0]}({', '.join(a[1:])})"  # noqa: E731
+    prompt = "Put the red box on the rack, and the blue one too. Goal predicate set: ["
+    named = frozenset({"red", "blue"})
+    plain = decode_goal_sets(LLMAccount(model), prompt, None, atoms, surface, beam=2, top=3)
+    costly = decode_goal_sets(LLMAccount(model), prompt, None, atoms, surface, beam=2, top=3, named=named, miss_cost=1.5)
+    both = dict(zip(plain.sets, plain.scores))
+    shared = [s for s in costly.sets if s in both]
+    assert shared
+    for s, score in zip(costly.sets, costly.scores):
+        if s in both:
+            missing = len(named - {o for a in s for o in a[1:]})
+            assert score == pytest.approx(both[s] - 1.5 * missing, abs=1e-4)
+    forced = decode_goal_sets(LLMAccount(model), prompt, None, atoms, surface, beam=2, top=3, named=named, miss_cost=50.0)
+    assert forced.sets and all(named <= {o for a in s for o in a[1:]} for s in forced.sets)
