@@ -29,8 +29,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="per training instruction, also the goal-set and first next-skill examples of up to K other "
                         "phrasings of its family (default 2)")
     p.add_argument("--goal-order", choices=("sorted", "mention"), default="sorted",
-                   help="how goal-set targets list their atoms: sorted (default; the committed adapters), or in the "
-                        "order the instruction names their objects; applies to --data files too")
+                   help="how goal-set targets list their atoms: sorted (default; the committed TableEnv adapter), or "
+                        "mention, in the order the instruction names their objects (the committed blocks adapter); "
+                        "applies to --data files too")
     p.add_argument("--heldout", type=int, default=40, metavar="N", help="held-out instructions for the metrics (default 40)")
     p.add_argument("--steps", type=int, default=250, metavar="N", help="optimisation steps (default 250)")
     p.add_argument("--batch", type=int, default=8, metavar="B", help="examples per step (default 8)")
