@@ -35,7 +35,6 @@ sys.path.insert(0, str(ROOT))
 
 import tamp  # noqa: E402
 from tamp.compare.suite import Family, check_row, load_templates, read_suite  # noqa: E402
-from tamp.lang import check_problem, parse_formula  # noqa: E402
 from tamp.llmplan.common import Run  # noqa: E402
 from tamp.llmplan.decoding import MISS_COST, goal_formula, predict_goal_sets  # noqa: E402
 from tamp.planning import PLANNERS  # noqa: E402
@@ -84,23 +83,23 @@ def translate_heldout(domain_dir: Path, path: Path, beam: int, top: int, seed: i
     seed and its gold atoms as the formal goal. A development set for decoding choices that
     is not the suites."""
     from tamp.lang import load_domain, load_problem
+    from tamp.llmplan.parsing import Rejection, Vocabulary
     from tamp.llmtrain.data import load
 
     domain = load_domain(domain_dir / "domain.pddl")
     rows = []
     for i, e in enumerate(x for x in load(path).heldout if x.kind == "goals"):
         problem = load_problem(domain_dir / "problems" / f"{e.scene}.pddl", domain, seed=e.seed)
-        goal = f"(and {' '.join(_pddl(a) for a in e.gold)})"
-        problem = check_problem(dataclasses.replace(problem, instruction=e.instruction, goal=parse_formula(goal)))
+        vocab = Vocabulary(problem)
+        atoms = [vocab.parse_atom(a) for a in e.gold]
+        bad = next((a for a in atoms if isinstance(a, Rejection)), None)
+        if bad is not None:
+            raise SystemExit(f"{path}: {e.instruction!r}: gold atom {bad.text!r}: {bad.reason}")
+        goal = f"(and {' '.join('(' + ' '.join(a) + ')' for a in atoms)})"
+        problem = dataclasses.replace(problem, instruction=e.instruction, goal=goal_formula(frozenset(atoms)))
         family = next(f.value for f in Family if f.value.split("-")[0] in e.saycan)
         rows.append(translate(problem, f"h{i}", family, goal, beam, top, seed, miss_cost))
     return rows
-
-
-def _pddl(surface: str) -> str:
-    """``'on(red, rack)'`` as ``(on red rack)``."""
-    name, _, args = surface.rstrip(")").partition("(")
-    return "(" + " ".join([name, *(a.strip() for a in args.split(",") if a.strip())]) + ")"
 
 
 def main(argv: list[str] | None = None) -> int:

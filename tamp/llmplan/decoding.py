@@ -42,11 +42,10 @@ Option scores (``normalize``):
 from __future__ import annotations
 
 import math
-import re
 from dataclasses import dataclass, field
 from typing import Callable
 
-from tamp.llmplan.parsing import GroundAtom
+from tamp.llmplan.parsing import GroundAtom, find_word
 
 NORMALIZATIONS = ("mean", "sum", "pmi")
 SUPERSET_RISK = 0.5  # the chance that an atom the goal did not ask for breaks it (see the module doc)
@@ -132,7 +131,7 @@ def named_subjects(instruction: str, facts) -> frozenset[str]:
     argument of some fact: the things a goal can be about (boxes, the hook), not the places
     named only as where they go (the rack, the table)."""
     subjects = {f[1] for f in facts if len(f) > 1}
-    return frozenset(o for o in subjects if re.search(rf"(?<![\w-]){re.escape(o)}(?![\w-])", instruction, re.I))
+    return frozenset(o for o in subjects if find_word(instruction, o))
 
 
 def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: list[GroundAtom], surface,
@@ -215,7 +214,7 @@ def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, 
     if space is not None:
         index = task.fact_index
         consistent = lambda atoms: space.satisfiable([index[a] for a in atoms])  # noqa: E731
-    named = named_subjects(run.problem.instruction or "", task.facts)
+    named = named_subjects(run.problem.instruction or "", task.facts) if miss_cost else frozenset()
     decoded = decode_goal_sets(run.llm, prompt, null, list(task.facts), run.vocab.atom_surface, normalize=normalize,
                                beam=beam, max_atoms=max_atoms, top=top, consistent=consistent, named=named,
                                miss_cost=miss_cost)  # fmt: skip

@@ -59,6 +59,12 @@ _ANY_CALL = re.compile(rf"{_NAME}\s*\([^()\[\]]*\)|\(\s*{_NAME}(?:\s+[\w\-]+)*\s
 _PLACEHOLDER = re.compile(r"\{\s*(\?[^{}\s]+)\s*\}")
 
 
+def find_word(text: str, word: str) -> re.Match | None:
+    """The first place ``text`` names ``word`` as a whole word, in any case; a hyphen joins
+    words, so "ice-blue" does not name "blue"."""
+    return re.search(rf"(?<![\w-]){re.escape(word)}(?![\w-])", text, re.I)
+
+
 def _clean(text) -> str:
     if not isinstance(text, str):
         text = "" if text is None else str(text)

@@ -28,7 +28,6 @@ import ast
 import dataclasses
 import math
 import random
-import re
 import sys
 import time
 from dataclasses import dataclass, field
@@ -37,7 +36,7 @@ from pathlib import Path
 from tamp.errors import TampError
 from tamp.lang import check_problem, load_domain, load_problem, parse_formula
 from tamp.llmplan import prompts
-from tamp.llmplan.parsing import Vocabulary
+from tamp.llmplan.parsing import Vocabulary, find_word
 from tamp.llmplan.state import Symbolic, objects_of, scene_atoms
 from tamp.model import Problem
 from tamp.plan import Plan, Step
@@ -192,12 +191,11 @@ def mention_order(atoms: list[str], instruction: str, objects: list[str],
     The hypothesis: a goal set written in the instruction's order is a copy, while the sorted
     order asks a 135M model to reorder what it read ("on(green, red); on(yellow, blue);
     on(blue, purple)" was decoded as ``on(green, red)``, ``on(yellow, purple)``)."""
-    text = instruction.lower()
     scene = {name: i for i, name in enumerate(objects)}
 
     def named_at(name: str) -> float:
         words = [name, *(aliases or {}).get(name, [])]
-        found = [re.search(r"(?<![\w-])" + re.escape(w.lower()) + r"(?![\w-])", text) for w in words]
+        found = [find_word(instruction, w) for w in words]
         return min((float(f.start()) for f in found if f), default=math.inf)
 
     def key(atom: str):
