@@ -38,11 +38,18 @@
    proposal), it returns the node where the predicted sets that hold carry the most
    posterior mass, if any holds somewhere. The returned plan is then verified in full and
    checked against the formal goal, which decides ``solved`` and never steers the search.
+5. **Broadening** (``retry_beam``). Where the greedy search (``beam`` 1) ends without
+   reaching the first predicted set, a second search from the root keeps ``retry_beam``
+   nodes per depth (the verifier's prefix cache makes its shared prefixes free); its node
+   that reaches the set is returned, or its fallback when that holds more posterior mass. A
+   run the greedy search solves is unchanged, which a wider first search is not (README,
+   *A wider text2motion beam*).
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Callable
 
 from tamp.errors import TampError
@@ -135,6 +142,54 @@ def _expand(run: Run, node: Node, ranked: list, top_k: int, beam: int, feasibili
     return children
 
 
+@dataclass
+class Searched:
+    """How one beam search ended: ``node`` where the first predicted set holds (None when
+    none was reached), else ``fallback``, the node holding the most posterior mass, and
+    ``best``, the best-scored node of the last depth."""
+
+    node: Node | None
+    fallback: Node
+    fallback_mass: float
+    best: Node
+    why: str = ""
+
+
+def _search(run: Run, root: Node, goals: list[frozenset], posterior: list[float], beam: int, max_steps: int,
+            top_k: int, proposal: str, normalize: str, temperature: float, feasibility: Callable | None,
+            extra: dict) -> Searched:  # fmt: skip
+    """The integrated search (module docstring, items 2 and 4) with ``beam`` nodes per depth."""
+    frontier = [root]
+    fallback, fallback_mass = root, held_mass(set(root.relations(run.problem, run.symbolic)), goals, posterior)
+    why = f"step limit of {max_steps} reached"
+    for depth in range(max_steps):
+        if run.out_of_time():
+            why = f"{run.deadline.describe()} reached"
+            break
+        children: list[Node] = []
+        for node in frontier:
+            if run.out_of_time():
+                break
+            shown_goals = extra["predicted_goals"]
+            if run.adapted:  # an adapter learned next skills given one goal set, or from the instruction alone
+                shown_goals = shown_goals[:1] if run.shows_goals else None
+            ranked = _propose(run, node, top_k, proposal, normalize, temperature, shown_goals)
+            children += _expand(run, node, ranked, top_k, beam, feasibility, depth)
+        if not children:
+            why = f"no feasible proposal at step {depth + 1}"
+            break
+        children.sort(key=lambda n: -n.score)
+        for child in children:  # the best-scored child where the first predicted goal set holds ends the search
+            atoms = set(child.relations(run.problem, run.symbolic))  # the classifiers run once per child
+            if goals[0] <= atoms:
+                return Searched(child, fallback, fallback_mass, child)
+            mass = held_mass(atoms, goals, posterior)
+            if mass > fallback_mass:
+                fallback, fallback_mass = child, mass
+        frontier = children[:beam]
+    return Searched(None, fallback, fallback_mass, frontier[0] if frontier else root, why)
+
+
 def _shoot(run: Run, goal: frozenset, width: int, max_steps: int, normalize: str, extra: dict) -> Plan | None:
     """Shooting (Text2Motion's hybrid planner, first stage): ``width`` whole plans decoded
     by the LLM (:func:`tamp.llmplan.hierarchical.decode_plans`), best first; the first that
@@ -180,6 +235,7 @@ def text2motion(
     adapter: str | bool | None = None,
     shooting: str = "first",
     miss_cost: float = MISS_COST,
+    retry_beam: int | None = None,
 ) -> Plan:
     """Text2Motion's hybrid planner: shooting, then the integrated search (module docstring).
 
@@ -191,6 +247,9 @@ def text2motion(
     ``shooting``: ``"first"``, ``"fallback"`` or ``"none"`` (module docstring, item 3).
     ``miss_cost``: what a predicted set pays per named object it leaves out
     (:func:`tamp.llmplan.decoding.decode_goal_sets`).
+    ``retry_beam``: when the search ends without reaching the first predicted set, it runs
+    once more from the root with this beam (iterative broadening; module docstring, item 5);
+    ``None``: no second search.
     ``feasibility``: a learned S_geo, ``fn(problem, scene, step) -> [0, 1]`` (e.g.
     :func:`tamp.learn.affordance`): proposals are ranked by S_llm x S_geo from the model and
     verified exactly in that order until the node has ``beam`` feasible children (for the
@@ -230,39 +289,24 @@ def text2motion(
     extra["shooting"] = shooting
     if shooting == "first" and (shot := _shoot(run, goals[0], top_k, max_steps, normalize, extra)) is not None:
         return shot
-    frontier = [root]
-    fallback, fallback_mass = root, held_mass(atoms, goals, posterior)  # the best node if goals[0] is never reached
-    why = f"step limit of {max_steps} reached"
-    for depth in range(max_steps):
-        if run.out_of_time():
-            why = f"{run.deadline.describe()} reached"
-            break
-        children: list[Node] = []
-        for node in frontier:
-            if run.out_of_time():
-                break
-            shown_goals = extra["predicted_goals"]
-            if run.adapted:  # an adapter learned next skills given one goal set, or from the instruction alone
-                shown_goals = shown_goals[:1] if run.shows_goals else None
-            ranked = _propose(run, node, top_k, proposal, normalize, temperature, shown_goals)
-            children += _expand(run, node, ranked, top_k, beam, feasibility, depth)
-        if not children:
-            why = f"no feasible proposal at step {depth + 1}"
-            break
-        children.sort(key=lambda n: -n.score)
-        for child in children:  # the best-scored child where the first predicted goal set holds ends the search
-            atoms = set(child.relations(run.problem, run.symbolic))  # the classifiers run once per child
-            if goals[0] <= atoms:
-                return run.finish(child.steps, "", extra)
-            mass = held_mass(atoms, goals, posterior)
-            if mass > fallback_mass:
-                fallback, fallback_mass = child, mass
-        frontier = children[:beam]
+    found = _search(run, root, goals, posterior, beam, max_steps, top_k, proposal, normalize, temperature,
+                    feasibility, extra)  # fmt: skip
+    if found.node is None and retry_beam is not None and retry_beam > beam and not run.out_of_time():
+        # iterative broadening (Ginsberg & Harvey 1992): the greedy search missed the first set
+        retry = _search(run, root, goals, posterior, retry_beam, max_steps, top_k, proposal, normalize, temperature,
+                        feasibility, extra)  # fmt: skip
+        extra["retry_beam"] = retry_beam
+        if retry.node is not None or retry.fallback_mass > found.fallback_mass:
+            found = retry
+    if found.node is not None:
+        if "retry_beam" in extra:
+            extra["ended_at"] = "retry"
+        return run.finish(found.node.steps, "", extra)
+    why = found.why
     if shooting == "fallback" and not run.out_of_time():
         if (shot := _shoot(run, goals[0], top_k, max_steps, normalize, extra)) is not None:
             return shot
-    if fallback_mass > 0:
+    if found.fallback_mass > 0:
         extra["ended_at"] = "most posterior mass"
-        return run.finish(fallback.steps, why, extra)
-    best = frontier[0] if frontier else root
-    return run.finish(best.steps, why, extra)
+        return run.finish(found.fallback.steps, why, extra)
+    return run.finish(found.best.steps, why, extra)

@@ -28,6 +28,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--phrasings", type=int, default=2, metavar="K",
                    help="per training instruction, also the goal-set and first next-skill examples of up to K other "
                         "phrasings of its family (default 2)")
+    p.add_argument("--goals-only", action="store_true",
+                   help="generate goal-set examples alone, labelled by symbolic BFS (no geometry: fast); goal-heavy "
+                        "data to mix with full data files (--save-data, then --data A --data B)")
     p.add_argument("--goal-order", choices=("sorted", "mention"), default="sorted",
                    help="how goal-set targets list their atoms: sorted (default; the committed TableEnv adapter), or "
                         "mention, in the order the instruction names their objects (the committed blocks adapter); "
@@ -80,6 +83,8 @@ def command(args) -> int:
         return input_error(f"{args.domain_dir}: not a folder")
     if min(args.examples, args.steps, args.batch, args.rank, args.threads) < 1 or args.heldout < 0:
         return input_error("--examples, --steps, --batch, --rank and --threads must be positive")
+    if args.goals_only and args.data:
+        return input_error("--goals-only generates data; --data reads it: give one of them")
     try:
         return _run(args, domain_dir)
     except TampError as err:
@@ -99,7 +104,8 @@ def _run(args, domain_dir: Path) -> int:
         print(f"data: read {len(dataset.train)} training and {len(dataset.heldout)} held-out examples from "
               f"{', '.join(args.data)}", file=sys.stderr)  # fmt: skip
     else:
-        dataset = datamod.generate(domain_dir, args.examples, args.heldout, args.seed, phrasings=args.phrasings)
+        dataset = datamod.generate(domain_dir, args.examples, args.heldout, args.seed, phrasings=args.phrasings,
+                                   goals_only=args.goals_only)  # fmt: skip
     dataset = datamod.order_goal_targets(dataset, args.goal_order, templates.lexicon.words())
     if args.save_data and not args.data:
         datamod.save(dataset, args.save_data)

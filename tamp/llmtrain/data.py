@@ -250,9 +250,7 @@ def examples_of(problem: Problem, plan: Plan, instance: Instance, scene: str, se
     meta = dict(family=instance.family, saycan=instance.saycan, scene=scene, seed=seed, heldout=instance.heldout,
                 instruction=instance.instruction)  # fmt: skip
     atoms = reached_goal(s, list(plan.steps))
-    candidates = sorted({s.vocab.atom_surface(f) for f in s.symbolic.task.facts})
-    out = [Example("goals", prompts.build(s.fewshot, "goals", s.objects, relations[0], instance.instruction),
-                   goal_target(atoms), candidates, gold=atoms, **meta)]  # fmt: skip
+    out = [_goal_example(s, relations[0], instance.instruction, atoms, meta)]
     shown = [atoms] if goal_shown else None
     state = s.symbolic.init
     for k in range(len(skills) + 1):
@@ -279,6 +277,29 @@ def examples_of(problem: Problem, plan: Plan, instance: Instance, scene: str, se
     return out
 
 
+def _goal_example(s: Strings, relations: list[str], instruction: str, atoms: list[str], meta: dict) -> Example:
+    candidates = sorted({s.vocab.atom_surface(f) for f in s.symbolic.task.facts})
+    return Example("goals", prompts.build(s.fewshot, "goals", s.objects, relations, instruction), goal_target(atoms),
+                   candidates, gold=atoms, **meta)  # fmt: skip
+
+
+def goal_examples_of(problem: Problem, steps: list[Step], instance: Instance, scene: str, seed: int,
+                     rephrasings: list[Instance] = ()) -> list[Example]:  # fmt: skip
+    """The goal-set examples alone of one instance and its ``rephrasings``: the disjunct that
+    ``steps`` (a symbolic plan suffices) reaches, asked with the initial scene's relationships
+    as the planners show them (the classifiers' atoms, or the symbolic state without a scene)."""
+    s = _strings(problem)
+    surf = s.vocab.atom_surface
+    if problem.initial_scene is None:
+        relations = [surf(a) for a in s.symbolic.atoms(s.symbolic.init)]
+    else:
+        relations = [surf(a) for a in scene_atoms(problem, problem.initial_scene)]
+    atoms = reached_goal(s, list(steps))
+    meta = dict(family=instance.family, saycan=instance.saycan, scene=scene, seed=seed, heldout=instance.heldout)
+    return [_goal_example(s, relations, i.instruction, atoms, {**meta, "instruction": i.instruction})
+            for i in [instance, *rephrasings]]  # fmt: skip
+
+
 def object_names(domain_dir: Path, templates: Templates) -> set[str]:
     """Every object name of the scene templates and classes (masked in leakage checks)."""
     names = {o for members in templates.classes.values() for o in members}
@@ -292,13 +313,19 @@ def object_names(domain_dir: Path, templates: Templates) -> set[str]:
 
 
 def generate(domain_dir: str | Path, n_train: int, n_heldout: int, seed: int = 0, log=sys.stderr,
-             phrasings: int = 0) -> Dataset:
+             phrasings: int = 0, goals_only: bool = False) -> Dataset:
     """``n_train`` training and ``n_heldout`` held-out instances' examples (see the module doc).
 
     ``phrasings``: each training instance also gives the goal-set and first next-skill
     examples of up to this many other phrasings of its family (same scene, binding and
     verified plan), since goal translation is where the planners fail most and a planned
-    instance is the expensive part."""
+    instance is the expensive part.
+
+    ``goals_only``: goal-set examples alone (:func:`goal_examples_of`), labelled by symbolic
+    BFS (the scene is kept for the relationships the prompt shows, not planned in): a goal
+    label needs only which disjunct some plan reaches, and without geometry an instance
+    costs milliseconds instead of seconds, so goal-heavy data (to mix with full data in
+    ``tamp train-llm --data``) and development sets are cheap."""
     from tamp.planning import plan as run_planner
 
     domain_dir = Path(domain_dir)
@@ -335,7 +362,8 @@ def generate(domain_dir: str | Path, n_train: int, n_heldout: int, seed: int = 0
                 stats.dropped_leak += 1
                 continue
             task_problem = with_goal(problem, instance, templates.source)
-            result = run_planner(task_problem, "bfs", seed=scene_seed, time_limit=PLAN_TIME_LIMIT)
+            planned = dataclasses.replace(task_problem, initial_scene=None) if goals_only else task_problem
+            result = run_planner(planned, "bfs", seed=scene_seed, time_limit=PLAN_TIME_LIMIT)
             if not result.solved:
                 stats.dropped_unsolved += 1
                 if log is not None:
@@ -348,8 +376,11 @@ def generate(domain_dir: str | Path, n_train: int, n_heldout: int, seed: int = 0
             others = [] if heldout else rephrase(family, instance, rng, phrasings, templates.lexicon)
             kept = [o for o in others if not find_leaks([o.instruction], protected, names)]
             stats.dropped_leak += len(others) - len(kept)
-            exs = examples_of(task_problem, result, instance, path.stem, scene_seed, kept,
-                              goal_shown=rng.random() < GOAL_SHOWN)  # fmt: skip
+            if goals_only:
+                exs = goal_examples_of(task_problem, result.steps, instance, path.stem, scene_seed, kept)
+            else:
+                exs = examples_of(task_problem, result, instance, path.stem, scene_seed, kept,
+                                  goal_shown=rng.random() < GOAL_SHOWN)  # fmt: skip
             data[heldout].extend(exs)
             made += 1
             draw.settle()
@@ -422,5 +453,5 @@ def merge(datasets: list[Dataset]) -> Dataset:
                    datasets[0].templates if datasets else "")  # fmt: skip
 
 
-__all__ = ["GOAL_SHOWN", "drop_leaks", "load", "merge", "save", "Dataset", "DataStats", "Example", "FAMILY_RETRIES", "FamilyDraw", "HELDOUT_SEED", "TRAIN_SEED", "examples_of", "generate", "goal_target", "mention_order", "order_goal_targets", "GOAL_ORDERS",
+__all__ = ["GOAL_SHOWN", "drop_leaks", "load", "merge", "save", "Dataset", "DataStats", "Example", "FAMILY_RETRIES", "FamilyDraw", "HELDOUT_SEED", "TRAIN_SEED", "examples_of", "generate", "goal_examples_of", "goal_target", "mention_order", "order_goal_targets", "GOAL_ORDERS",
            "plan_target", "step_relations", "with_goal"]  # fmt: skip

@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 import pytest
 
 import tamp
+from tamp.lang import parse_formula
 
 TABLEENV = Path(__file__).resolve().parents[2] / "domains" / "tableenv"
 
@@ -29,3 +31,21 @@ def test_a_node_whose_top_k_are_all_infeasible_widens_instead_of_ending(model):
     assert [r["text"] for r in first] == ["pick(red)", "pick(blue)"]  # the top-1 choice and the next were infeasible
     assert [str(s) for s in plan.steps][:1] == ["(pick hook)"]
     assert "no feasible proposal" not in plan.reason
+
+
+def test_a_greedy_search_that_misses_the_set_is_run_again_wider(model):
+    """``retry_beam``: task 2, "under(cyan, rack)" in 4 steps. The greedy search (beam 1)
+    spends them on picks and places; the retry, keeping 3 nodes a depth, finds pick(hook),
+    push(cyan, hook, rack), verified. A search that reaches the set is not run again."""
+    problem = tamp.load_problem(TABLEENV / "problems" / "task2-table-then-under.pddl",
+                                tamp.load_domain(TABLEENV / "domain.pddl"), seed=0)  # fmt: skip
+    problem = dataclasses.replace(problem, goal=parse_formula("(under cyan rack)"))  # solved = verified + this goal
+    common = dict(backend=model, seed=0, goals="[['under(cyan, rack)']]", top_k=3, beam=1, max_steps=4,
+                  time_limit=120, adapter=False, shooting="none")  # fmt: skip
+    greedy = tamp.plan(problem, "text2motion", **common)
+    assert not greedy.solved and "(push cyan hook rack)" not in [str(s) for s in greedy.steps]
+    wider = tamp.plan(problem, "text2motion", retry_beam=3, **common)
+    assert wider.solved and [str(s) for s in wider.steps] == ["(pick hook)", "(push cyan hook rack)"]
+    assert wider.stats["llm"].details["ended_at"] == "retry" and wider.stats["llm"].details["retry_beam"] == 3
+    easy = tamp.plan(problem, "text2motion", retry_beam=3, **{**common, "goals": "[['inhand(hook)']]"})
+    assert [str(s) for s in easy.steps] == ["(pick hook)"] and "retry_beam" not in easy.stats["llm"].details

@@ -7,6 +7,7 @@ its prompts, built from its own relationships and executed skills, must equal th
 from __future__ import annotations
 
 import ast
+import dataclasses
 import random
 from pathlib import Path
 
@@ -16,8 +17,9 @@ import tamp
 from tamp.llm.local import LocalModel
 from tamp.llmplan import prompts
 from tamp.llmplan.common import Run
-from tamp.llmtrain.data import Dataset, DataStats, examples_of, mention_order, order_goal_targets, with_goal
-from tamp.llmtrain.templates import instantiate, load_templates
+from tamp.llmtrain.data import (Dataset, DataStats, examples_of, generate, goal_examples_of, mention_order, order_goal_targets,
+                                with_goal)
+from tamp.llmtrain.templates import instantiate, load_templates, rephrase
 
 ROOT = Path(__file__).resolve().parents[2]
 TABLE = ROOT / "domains" / "tableenv"
@@ -84,6 +86,38 @@ def test_examples_equal_the_planner_prompts(model, task, family, seed):
     assert goals.gold in reached
     assert goals.target == "[" + ", ".join(repr(a) for a in goals.gold) + "]]"
     assert all(a in goals.options for a in goals.gold)
+
+
+@pytest.mark.parametrize("task, family, seed", [
+    ("task2-table-then-under", "table-then-under", 1000),
+    ("task6-primary-to-rack", "two-primary-to-rack", 1002),  # a DNF goal: the disjunct the plan reaches
+])
+def test_goal_only_examples_are_the_full_datas_goal_examples(task, family, seed):
+    """``goals_only``: a symbolic plan labels the same goal example as the verified one (same
+    prompt, scene relationships included, target and options), rephrasings likewise."""
+    t = load_templates(TABLE)
+    domain = tamp.load_domain(TABLE / "domain.pddl")
+    problem = tamp.load_problem(TABLE / "problems" / f"{task}.pddl", domain, seed=seed)
+    fam = next(f for f in t.families if f.name == family)
+    rng = random.Random(seed)
+    instance = instantiate(fam, problem, t.classes, rng)
+    [other] = rephrase(fam, instance, rng, 1)
+    task_problem = with_goal(problem, instance, "test")
+    verified = tamp.plan(task_problem, "bfs", seed=seed)
+    symbolic = tamp.plan(dataclasses.replace(task_problem, initial_scene=None), "bfs", seed=seed)
+    assert verified.solved and symbolic.solved and symbolic.geometry is None
+    full = [e for e in examples_of(task_problem, verified, instance, task, seed, [other]) if e.kind == "goals"]
+    alone = goal_examples_of(task_problem, symbolic.steps, instance, task, seed, [other])
+    assert len(alone) == 2 and alone == full
+    assert "on(" in alone[0].prompt.split("Object relationships:")[1]  # the scene's relationships are shown
+
+
+def test_goal_only_generation_gives_goal_examples_alone():
+    data = generate(TABLE, 6, 2, seed=3, log=None, phrasings=2, goals_only=True)
+    assert data.stats.instances == 6 and data.stats.heldout_instances == 2
+    assert {e.kind for e in [*data.train, *data.heldout]} == {"goals"}
+    assert len(data.train) > 6 and len(data.heldout) == 2  # rephrasings for training instances only
+    assert all(e.target.endswith("]]") and set(e.gold) <= set(e.options) for e in data.train)
 
 
 def test_goal_order_mention_follows_the_instruction_not_the_alphabet():
