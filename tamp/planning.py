@@ -38,6 +38,13 @@ def plan(problem: Problem, planner: str = "bfs", **options) -> Plan:
     """
     if options.get("time_limit") is not None:
         options["time_limit"] = Deadline.of(options["time_limit"])
+    check_options(planner, options, problem)
+    return PLANNERS.get(planner)(problem, **options)
+
+
+def check_options(planner: str, options: dict, problem: Problem | None = None) -> None:
+    """A :class:`TampError` naming the planner and option when ``planner`` is unknown, lacks
+    an option, or an option's value has the wrong type (see :func:`_check_option_types`)."""
     fn = PLANNERS.get(planner)
     try:
         inspect.signature(fn).bind(problem, **options)
@@ -45,7 +52,25 @@ def plan(problem: Problem, planner: str = "bfs", **options) -> Plan:
         allowed = [p for p in inspect.signature(fn).parameters if p != "problem"]
         bad = ", ".join(sorted(set(options) - set(allowed))) or "?"
         raise TampError(f"unknown option {bad} for planner {planner} (options: {', '.join(allowed)})") from None
-    return fn(problem, **options)
+    _check_option_types(fn, planner, options)
+
+
+_SCALARS = {"int": (int,), "float": (int, float), "bool": (bool,)}
+
+
+def _check_option_types(fn: Callable, planner: str, options: dict) -> None:
+    """An option whose annotation starts with int, float or bool (``beam: int``,
+    ``retry_beam: int | None``) must be one (or None): ``NAME:beam=x`` on the command line
+    is a one-line error here, not a traceback from inside the planner."""
+    params = inspect.signature(fn).parameters
+    for name, value in options.items():
+        annotation = params[name].annotation
+        text = annotation if isinstance(annotation, str) else getattr(annotation, "__name__", "")
+        kind = text.split("|")[0].strip()
+        if kind not in _SCALARS or value is None or isinstance(value, Deadline):
+            continue
+        if not isinstance(value, _SCALARS[kind]) or (kind != "bool" and isinstance(value, bool)):
+            raise TampError(f"option {name} of planner {planner}: expected {kind}, got {value!r}")
 
 
 def planner_spec(spec: str) -> tuple[str, dict]:

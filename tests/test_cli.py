@@ -64,7 +64,9 @@ def test_plan_takes_planner_options_as_tamp_compare_does(tmp_path):
     assert out.returncode == 0, out.stderr
     data = json.loads(json_file.read_text())
     assert data["planner"] == "gbfs" and data["planner_options"]["heuristic"] == "hadd"
-    for spec, says in [("bfs:beam=2", "unknown option beam for planner bfs"), ("bfs:beam", "expected name:key=value")]:
+    for spec, says in [("bfs:beam=2", "unknown option beam for planner bfs"), ("bfs:beam", "expected name:key=value"),
+                       ("text2motion:beam=x", "option beam of planner text2motion: expected int, got 'x'"),
+                       ("text2motion:retry_beam=2.5", "option retry_beam of planner text2motion: expected int")]:
         out = tamp_cli("plan", domain, problem, "--planner", spec)
         assert out.returncode == 2 and says in out.stderr and "Traceback" not in out.stderr, out.stderr
         assert len(out.stderr.strip().splitlines()) == 1
