@@ -56,7 +56,7 @@ from tamp.errors import TampError
 from tamp.deadline import Deadline
 from tamp.llm.base import LanguageModel
 from tamp.model import Problem
-from tamp.plan import Plan, Step
+from tamp.plan import Plan
 from tamp.planning import register_planner
 from tamp.llmplan import prompts
 from tamp.llmplan.common import Run, learned_score, softmax
