@@ -7,6 +7,7 @@ geometric planners plug into the same call.
 from __future__ import annotations
 
 import inspect
+import numbers
 from typing import Callable
 
 from tamp.deadline import Deadline
@@ -55,7 +56,7 @@ def check_options(planner: str, options: dict, problem: Problem | None = None) -
     _check_option_types(fn, planner, options)
 
 
-_SCALARS = {"int": (int,), "float": (int, float), "bool": (bool,)}
+_SCALARS = {"int": numbers.Integral, "float": numbers.Real, "bool": bool}  # numpy scalars pass too
 
 
 def _check_option_types(fn: Callable, planner: str, options: dict) -> None:
