@@ -95,10 +95,10 @@ def translate_heldout(domain_dir: Path, path: Path, beam: int, top: int, seed: i
         bad = next((a for a in atoms if isinstance(a, Rejection)), None)
         if bad is not None:
             raise SystemExit(f"{path}: {e.instruction!r}: gold atom {bad.text!r}: {bad.reason}")
-        goal = f"(and {' '.join('(' + ' '.join(a) + ')' for a in atoms)})"
-        problem = dataclasses.replace(problem, instruction=e.instruction, goal=goal_formula(frozenset(atoms)))
+        goal = goal_formula(frozenset(atoms))
+        problem = dataclasses.replace(problem, instruction=e.instruction, goal=goal)
         family = next(f.value for f in Family if f.value.split("-")[0] in e.saycan)
-        rows.append(translate(problem, f"h{i}", family, goal, beam, top, seed, miss_cost))
+        rows.append(translate(problem, f"h{i}", family, str(goal), beam, top, seed, miss_cost))
     return rows
 
 

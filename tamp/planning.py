@@ -46,26 +46,25 @@ def plan(problem: Problem, planner: str = "bfs", **options) -> Plan:
 def check_options(planner: str, options: dict, problem: Problem | None = None) -> None:
     """A :class:`TampError` naming the planner and option when ``planner`` is unknown, lacks
     an option, or an option's value has the wrong type (see :func:`_check_option_types`)."""
-    fn = PLANNERS.get(planner)
+    signature = inspect.signature(PLANNERS.get(planner))
     try:
-        inspect.signature(fn).bind(problem, **options)
+        signature.bind(problem, **options)
     except TypeError:
-        allowed = [p for p in inspect.signature(fn).parameters if p != "problem"]
+        allowed = [p for p in signature.parameters if p != "problem"]
         bad = ", ".join(sorted(set(options) - set(allowed))) or "?"
         raise TampError(f"unknown option {bad} for planner {planner} (options: {', '.join(allowed)})") from None
-    _check_option_types(fn, planner, options)
+    _check_option_types(signature, planner, options)
 
 
 _SCALARS = {"int": numbers.Integral, "float": numbers.Real, "bool": bool}  # numpy scalars pass too
 
 
-def _check_option_types(fn: Callable, planner: str, options: dict) -> None:
+def _check_option_types(signature: inspect.Signature, planner: str, options: dict) -> None:
     """An option whose annotation starts with int, float or bool (``beam: int``,
     ``retry_beam: int | None``) must be one (or None): ``NAME:beam=x`` on the command line
     is a one-line error here, not a traceback from inside the planner."""
-    params = inspect.signature(fn).parameters
     for name, value in options.items():
-        annotation = params[name].annotation
+        annotation = signature.parameters[name].annotation
         text = annotation if isinstance(annotation, str) else getattr(annotation, "__name__", "")
         kind = text.split("|")[0].strip()
         if kind not in _SCALARS or value is None or isinstance(value, Deadline):

@@ -155,14 +155,29 @@ class Searched:
     why: str = ""
 
 
-def _search(run: Run, root: Node, goals: list[frozenset], posterior: list[float], beam: int, max_steps: int,
-            top_k: int, proposal: str, normalize: str, temperature: float, feasibility: Callable | None,
-            extra: dict) -> Searched:  # fmt: skip
+@dataclass
+class Setup:
+    """What every search of one run shares: the predicted sets and how a node proposes."""
+
+    goals: list[frozenset]
+    posterior: list[float]
+    root_mass: float  # the posterior mass of the sets that hold at the root
+    max_steps: int
+    top_k: int
+    proposal: str
+    normalize: str
+    temperature: float
+    feasibility: Callable | None
+    shown_goals: list | None  # the predicted sets the next-skill prompts show
+
+
+def _search(run: Run, root: Node, setup: Setup, beam: int) -> Searched:
     """The integrated search (module docstring, items 2 and 4) with ``beam`` nodes per depth."""
+    goals, posterior = setup.goals, setup.posterior
     frontier = [root]
-    fallback, fallback_mass = root, held_mass(set(root.relations(run.problem, run.symbolic)), goals, posterior)
-    why = f"step limit of {max_steps} reached"
-    for depth in range(max_steps):
+    fallback, fallback_mass = root, setup.root_mass
+    why = f"step limit of {setup.max_steps} reached"
+    for depth in range(setup.max_steps):
         if run.out_of_time():
             why = f"{run.deadline.describe()} reached"
             break
@@ -170,11 +185,9 @@ def _search(run: Run, root: Node, goals: list[frozenset], posterior: list[float]
         for node in frontier:
             if run.out_of_time():
                 break
-            shown_goals = extra["predicted_goals"]
-            if run.adapted:  # an adapter learned next skills given one goal set, or from the instruction alone
-                shown_goals = shown_goals[:1] if run.shows_goals else None
-            ranked = _propose(run, node, top_k, proposal, normalize, temperature, shown_goals)
-            children += _expand(run, node, ranked, top_k, beam, feasibility, depth)
+            ranked = _propose(run, node, setup.top_k, setup.proposal, setup.normalize, setup.temperature,
+                              setup.shown_goals)  # fmt: skip
+            children += _expand(run, node, ranked, setup.top_k, beam, setup.feasibility, depth)
         if not children:
             why = f"no feasible proposal at step {depth + 1}"
             break
@@ -289,12 +302,15 @@ def text2motion(
     extra["shooting"] = shooting
     if shooting == "first" and (shot := _shoot(run, goals[0], top_k, max_steps, normalize, extra)) is not None:
         return shot
-    found = _search(run, root, goals, posterior, beam, max_steps, top_k, proposal, normalize, temperature,
-                    feasibility, extra)  # fmt: skip
+    shown_goals = extra["predicted_goals"]
+    if run.adapted:  # an adapter learned next skills given one goal set, or from the instruction alone
+        shown_goals = shown_goals[:1] if run.shows_goals else None
+    setup = Setup(goals, posterior, held_mass(atoms, goals, posterior), max_steps, top_k, proposal, normalize,
+                  temperature, feasibility, shown_goals)  # fmt: skip
+    found = _search(run, root, setup, beam)
     if found.node is None and retry_beam is not None and retry_beam > beam and not run.out_of_time():
         # iterative broadening (Ginsberg & Harvey 1992): the greedy search missed the first set
-        retry = _search(run, root, goals, posterior, retry_beam, max_steps, top_k, proposal, normalize, temperature,
-                        feasibility, extra)  # fmt: skip
+        retry = _search(run, root, setup, retry_beam)
         extra["retry_beam"] = retry_beam
         if retry.node is not None or retry.fallback_mass > found.fallback_mass:
             found = retry

@@ -146,6 +146,15 @@ def _strings(problem: Problem) -> Strings:
     return Strings(prompts.FewShot(header=header, examples=[]), objects_of(problem), Vocabulary(problem), Symbolic(problem))
 
 
+def initial_relations(problem: Problem, strings: Strings) -> list[str]:
+    """The relationships shown before the first step: the classifiers' atoms of the initial
+    scene, as :class:`tamp.llmplan.common.Run` shows them, or the symbolic initial state."""
+    surf = strings.vocab.atom_surface
+    if getattr(problem, "initial_scene", None) is None:
+        return [surf(a) for a in strings.symbolic.atoms(strings.symbolic.init)]
+    return [surf(a) for a in scene_atoms(problem, problem.initial_scene)]
+
+
 def step_relations(problem: Problem, plan: Plan, strings: Strings) -> list[list[str]]:
     """The relationships shown before each step and after the last (len(plan) + 1 lists).
 
@@ -153,22 +162,21 @@ def step_relations(problem: Problem, plan: Plan, strings: Strings) -> list[list[
     scene, then each step's recorded scene), as :class:`tamp.llmplan.common.Run` shows them;
     without: the symbolic state."""
     surf = strings.vocab.atom_surface
+    out = [initial_relations(problem, strings)]
     if getattr(problem, "initial_scene", None) is None:
-        state, out = strings.symbolic.init, []
-        for step in [*plan.steps, None]:
+        state = strings.symbolic.init
+        for step in plan.steps:
+            state = strings.symbolic.apply(state, step)
             out.append([surf(a) for a in strings.symbolic.atoms(state)])
-            if step is not None:
-                state = strings.symbolic.apply(state, step)
         return out
     from tamp.verify.replay import scene_from_data
 
     geometry = plan.geometry or {}
     robot = geometry.get("robot")
-    scenes = [problem.initial_scene]
-    scenes += [scene_from_data(s["scene"], robot) for s in geometry.get("steps", [])[1:]]
+    scenes = [scene_from_data(s["scene"], robot) for s in geometry.get("steps", [])[1:]]
     if plan.steps:
         scenes.append(scene_from_data(geometry["final_scene"], robot))
-    return [[surf(a) for a in scene_atoms(problem, scene)] for scene in scenes]
+    return out + [[surf(a) for a in scene_atoms(problem, scene)] for scene in scenes]
 
 
 def reached_goal(strings: Strings, steps: list[Step]) -> list[str]:
@@ -270,8 +278,7 @@ def examples_of(problem: Problem, plan: Plan, instance: Instance, scene: str, se
     goals, first = out[0], out[1]
     for other in rephrasings:
         text = other.instruction
-        out.append(dataclasses.replace(goals, prompt=prompts.build(s.fewshot, "goals", s.objects, relations[0], text),
-                                       instruction=text))  # fmt: skip
+        out.append(_rephrased(s, goals, relations[0], text))
         out.append(dataclasses.replace(first, prompt=prompts.build(s.fewshot, "plan", s.objects, relations[0], text,
                                                                    goals=shown, executed=[]), instruction=text))  # fmt: skip
     return out
@@ -283,21 +290,23 @@ def _goal_example(s: Strings, relations: list[str], instruction: str, atoms: lis
                    candidates, gold=atoms, **meta)  # fmt: skip
 
 
+def _rephrased(s: Strings, goals: Example, relations: list[str], instruction: str) -> Example:
+    """A goal-set example asked in another phrasing (same scene and label)."""
+    return dataclasses.replace(goals, prompt=prompts.build(s.fewshot, "goals", s.objects, relations, instruction),
+                               instruction=instruction)  # fmt: skip
+
+
 def goal_examples_of(problem: Problem, steps: list[Step], instance: Instance, scene: str, seed: int,
                      rephrasings: list[Instance] = ()) -> list[Example]:  # fmt: skip
     """The goal-set examples alone of one instance and its ``rephrasings``: the disjunct that
-    ``steps`` (a symbolic plan suffices) reaches, asked with the initial scene's relationships
-    as the planners show them (the classifiers' atoms, or the symbolic state without a scene)."""
+    ``steps`` (a symbolic plan suffices) reaches, asked with the initial relationships as the
+    planners show them (:func:`initial_relations`)."""
     s = _strings(problem)
-    surf = s.vocab.atom_surface
-    if problem.initial_scene is None:
-        relations = [surf(a) for a in s.symbolic.atoms(s.symbolic.init)]
-    else:
-        relations = [surf(a) for a in scene_atoms(problem, problem.initial_scene)]
-    atoms = reached_goal(s, list(steps))
-    meta = dict(family=instance.family, saycan=instance.saycan, scene=scene, seed=seed, heldout=instance.heldout)
-    return [_goal_example(s, relations, i.instruction, atoms, {**meta, "instruction": i.instruction})
-            for i in [instance, *rephrasings]]  # fmt: skip
+    relations = initial_relations(problem, s)
+    meta = dict(family=instance.family, saycan=instance.saycan, scene=scene, seed=seed, heldout=instance.heldout,
+                instruction=instance.instruction)  # fmt: skip
+    first = _goal_example(s, relations, instance.instruction, reached_goal(s, list(steps)), meta)
+    return [first] + [_rephrased(s, first, relations, o.instruction) for o in rephrasings]
 
 
 def object_names(domain_dir: Path, templates: Templates) -> set[str]:
@@ -454,4 +463,4 @@ def merge(datasets: list[Dataset]) -> Dataset:
 
 
 __all__ = ["GOAL_SHOWN", "drop_leaks", "load", "merge", "save", "Dataset", "DataStats", "Example", "FAMILY_RETRIES", "FamilyDraw", "HELDOUT_SEED", "TRAIN_SEED", "examples_of", "generate", "goal_examples_of", "goal_target", "mention_order", "order_goal_targets", "GOAL_ORDERS",
-           "plan_target", "step_relations", "with_goal"]  # fmt: skip
+           "initial_relations", "plan_target", "step_relations", "with_goal"]  # fmt: skip
