@@ -39,11 +39,11 @@ def plan(problem: Problem, planner: str = "bfs", **options) -> Plan:
     """
     if options.get("time_limit") is not None:
         options["time_limit"] = Deadline.of(options["time_limit"])
-    check_options(planner, options, problem)
+    _check_options(planner, options, problem)
     return PLANNERS.get(planner)(problem, **options)
 
 
-def check_options(planner: str, options: dict, problem: Problem | None = None) -> None:
+def _check_options(planner: str, options: dict, problem: Problem) -> None:
     """A :class:`TampError` naming the planner and option when ``planner`` is unknown, lacks
     an option, or an option's value has the wrong type (see :func:`_check_option_types`)."""
     signature = inspect.signature(PLANNERS.get(planner))

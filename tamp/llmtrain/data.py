@@ -255,8 +255,7 @@ def examples_of(problem: Problem, plan: Plan, instance: Instance, scene: str, se
     s = _strings(problem)
     relations = step_relations(problem, plan, s)
     skills = [s.vocab.surface(step.skill, step.args) for step in plan.steps]
-    meta = dict(family=instance.family, saycan=instance.saycan, scene=scene, seed=seed, heldout=instance.heldout,
-                instruction=instance.instruction)  # fmt: skip
+    meta = _meta(instance, scene, seed)
     atoms = reached_goal(s, list(plan.steps))
     out = [_goal_example(s, relations[0], instance.instruction, atoms, meta)]
     shown = [atoms] if goal_shown else None
@@ -284,6 +283,12 @@ def examples_of(problem: Problem, plan: Plan, instance: Instance, scene: str, se
     return out
 
 
+def _meta(instance: Instance, scene: str, seed: int) -> dict:
+    """The fields every example of ``instance`` carries besides its prompt and target."""
+    return dict(family=instance.family, saycan=instance.saycan, scene=scene, seed=seed, heldout=instance.heldout,
+                instruction=instance.instruction)  # fmt: skip
+
+
 def _goal_example(s: Strings, relations: list[str], instruction: str, atoms: list[str], meta: dict) -> Example:
     candidates = sorted({s.vocab.atom_surface(f) for f in s.symbolic.task.facts})
     return Example("goals", prompts.build(s.fewshot, "goals", s.objects, relations, instruction), goal_target(atoms),
@@ -303,8 +308,7 @@ def goal_examples_of(problem: Problem, steps: list[Step], instance: Instance, sc
     planners show them (:func:`initial_relations`)."""
     s = _strings(problem)
     relations = initial_relations(problem, s)
-    meta = dict(family=instance.family, saycan=instance.saycan, scene=scene, seed=seed, heldout=instance.heldout,
-                instruction=instance.instruction)  # fmt: skip
+    meta = _meta(instance, scene, seed)
     first = _goal_example(s, relations, instance.instruction, reached_goal(s, list(steps)), meta)
     return [first] + [_rephrased(s, first, relations, o.instruction) for o in rephrasings]
 
