@@ -300,11 +300,20 @@ class LocalModel(LanguageModel):
     def chat_messages_prompt(self, messages: list[dict]) -> str:
         return self.tokenizer.apply_chat_template(messages, tokenize=False, add_generation_prompt=True)
 
-    def token_logprobs(self, text: str) -> tuple[list[str], list[int], list[float | None]]:
+    def token_logprobs(self, text: str, start: int = 0) -> tuple[list[str], list[int], list[float | None]]:
         """Tokens of ``text``, their character start offsets and log-probabilities (the
-        first token has none), from one forward pass: what ``echo=True, logprobs`` reports."""
+        first token has none), from one forward pass: what ``echo=True, logprobs`` reports.
+
+        With ``start`` (a prompt's length), ``text[:start]`` and ``text[start:]`` are encoded
+        apart, as generation saw them: re-encoding the joined text can merge the prompt's last
+        characters with the completion's first ("Hi" + "ly"), which would leave no token at or
+        after ``start`` for a completion that has one."""
         torch = self.torch
-        ids, offsets = self._encode(text)
+        ids, offsets = self._encode(text[:start] if 0 < start < len(text) else text)
+        if 0 < start < len(text):
+            tail = self.tokenizer(text[start:], add_special_tokens=False, return_offsets_mapping=True)
+            ids = ids + list(tail["input_ids"])
+            offsets = offsets + [(a + start, b + start) for a, b in tail["offset_mapping"]]
         n = len(self._lead)  # leading special tokens: not part of the text, but they give its first token a value
         if len(ids) == n:
             return [], [], []

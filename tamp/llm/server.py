@@ -3,7 +3,7 @@
 Endpoints: ``GET /health`` (no key needed), ``GET /v1/models``, ``POST /v1/completions``
 (``prompt`` as a string or a list, ``max_tokens``, ``stop``, ``temperature``, ``seed``,
 ``logprobs``, ``echo``) and ``POST /v1/chat/completions`` (``messages``, ``logprobs``).
-Echoed / generated log-probabilities need a model with ``token_logprobs(text)`` (the local
+Echoed / generated log-probabilities need a model with ``token_logprobs(text, start)`` (the local
 backend has it); otherwise they are refused with HTTP 400, as chat-only servers do.
 
 Robustness (limits in :class:`tamp.llm.server_guard.Limits`): bad fields give 400 with
@@ -208,7 +208,7 @@ class LLMServer:
                     text, finish = "", "length"
                 lp = None
                 if want_logprobs:
-                    tokens, offsets, values = self.model.token_logprobs(prompt + text)
+                    tokens, offsets, values = self.model.token_logprobs(prompt + text, len(prompt))
                     if not request.echo:
                         keep = [i for i, o in enumerate(offsets) if o >= len(prompt)]
                         tokens = [tokens[i] for i in keep]
@@ -239,7 +239,7 @@ class LLMServer:
         with self.queue.slot():
             gen = self._generate(prompt, request.sampling, max_tokens)
             if request.logprobs:
-                tokens, offsets, values = self.model.token_logprobs(prompt + gen.text)
+                tokens, offsets, values = self.model.token_logprobs(prompt + gen.text, len(prompt))
                 logprobs = {"content": [{"token": t, "logprob": v, "bytes": list(t.encode()), "top_logprobs": []}
                                         for t, o, v in zip(tokens, offsets, values) if o >= len(prompt)]}  # fmt: skip
         return Reply(200, {"id": f"chatcmpl-{time.time_ns()}", "object": "chat.completion", "created": int(time.time()),

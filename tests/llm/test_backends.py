@@ -150,6 +150,16 @@ def test_local_score_boundary_tokens_agree_with_full_text_logprobs(local):
 
 
 @needs_model
+def test_completion_logprobs_keep_a_token_that_re_encoding_would_merge_into_the_prompt(local):
+    # "Hi" + "ly" re-encodes as "H" + "ily": no token would start at the completion, and the
+    # server's completion logprobs came back empty for a one-token completion (a CI failure).
+    assert local.token_logprobs("Hily")[1] == [0, 1]
+    tokens, offsets, values = local.token_logprobs("Hily", 2)
+    assert tokens == ["Hi", "ly"] and offsets == [0, 2] and values[0] is None and values[1] < 0
+    assert local.token_logprobs("Hi", 2) == local.token_logprobs("Hi")  # nothing after start: joined text
+
+
+@needs_model
 def test_local_generation_stops_and_respects_max_tokens(local):
     greedy = local.generate(PROMPT, max_tokens=6)
     assert greedy.text == local.generate(PROMPT, max_tokens=6).text  # greedy is deterministic

@@ -140,8 +140,16 @@ def test_bodies_that_are_not_json_objects_and_unknown_fields(server):
     assert_error(call(server, "POST", C, [1, 2]), 400)
     assert_error(call(server, "GET", "/v1/nothing"), 404)
     # unknown fields are ignored, as OpenAI does; logprobs 0 and 20 are in range
-    ok = call(server, "POST", C, {"prompt": "Hi", "max_tokens": 1, "frobnicate": {"x": 1}, "logprobs": 0})
+    ok = call(server, "POST", C, {"prompt": "Hi", "max_tokens": 1, "frobnicate": {"x": 1}, "logprobs": 0,
+                                  "temperature": 0})  # fmt: skip
     assert ok.status == 200 and ok.body["choices"][0]["logprobs"]["token_logprobs"]
+    # sampled completions: every generated character is covered by a reported token, also when
+    # the completion would merge with the prompt on re-encoding (seed 8 samples "ly" after "Hi")
+    for seed in (8, 254, 0, 1):
+        choice = call(server, "POST", C, {"prompt": "Hi", "max_tokens": 1, "logprobs": 0, "seed": seed,
+                                          "temperature": 1}).body["choices"][0]  # fmt: skip
+        lp = choice["logprobs"]
+        assert "".join(lp["tokens"]) == choice["text"] and len(lp["token_logprobs"]) == len(lp["tokens"])
     chat = call(server, "POST", CHAT, {"messages": USER, "max_tokens": 2, "logprobs": True, "temperature": 0})
     assert chat.status == 200 and len(chat.body["choices"][0]["logprobs"]["content"]) >= 1
 
