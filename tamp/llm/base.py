@@ -57,6 +57,11 @@ class LanguageModel(ABC):
     def score(self, prompt: str, options: list[str]) -> ScoreResult:
         """Log-likelihood of each option as the continuation of ``prompt`` (one batched pass)."""
 
+    def score_many(self, requests: list[tuple[str, list[str]]]) -> list[ScoreResult]:
+        """:meth:`score` for several ``(prompt, options)`` requests, in order. Backends that can
+        answer them in one pass (the local one) override this."""
+        return [self.score(prompt, options) for prompt, options in requests]
+
     @abstractmethod
     def generate(self, prompt: str, *, max_tokens: int = 128, stop: list[str] | None = None, temperature: float = 0.0,
                  seed: int | None = None) -> Generation:  # fmt: skip

@@ -328,17 +328,26 @@ class LocalModel(LanguageModel):
     # -- the interface ---------------------------------------------------------------------
 
     def score(self, prompt: str, options: list[str]) -> ScoreResult:
+        return self.score_many([(prompt, options)])[0]
+
+    def score_many(self, requests: list[tuple[str, list[str]]]) -> list[ScoreResult]:
+        """Every request's options in one forward pass: the prompts' common prefix is the
+        context, and each prompt's own rest joins the prefix tree of its options' tokens (the
+        beam searches score all their hypotheses at once: a pass costs about as much for 14
+        tokens as for 100, streaming the weights)."""
         torch = self.torch
         started = time.perf_counter()
-        cut = len(prompt)
         seqs: list[list[int]] = []
         starts: list[int] = []  # index of each option's first token
-        for option in options:
-            ids, offsets = self._encode(prompt + option)
-            first = next((i for i, (_, end) in enumerate(offsets) if end > cut), len(ids))
-            seqs.append(ids)
-            starts.append(first)
-        prompt_ids = self._encode(prompt)[0]
+        owner: list[int] = []  # the request of each option
+        for r, (prompt, options) in enumerate(requests):
+            cut = len(prompt)
+            for option in options:
+                ids, offsets = self._encode(prompt + option)
+                seqs.append(ids)
+                starts.append(next((i for i, (_, end) in enumerate(offsets) if end > cut), len(ids)))
+                owner.append(r)
+        prompt_tokens = [len(self._encode(prompt)[0]) for prompt, _ in requests]
         # The shared context: the longest common prefix of the contexts (at least 1 token is
         # left per option for the first option token's logits, so the context ends >= 1 early).
         shared = min(starts, default=0)
@@ -349,10 +358,11 @@ class LocalModel(LanguageModel):
                 while n < shared and s[n] == ref[n]:
                     n += 1
                 shared = n
+        options = [o for _, opts in requests for o in opts]
         scores: list[OptionScore | None] = [None] * len(options)
         live = [i for i in range(len(options)) if starts[i] < len(seqs[i])]
         for i in range(len(options)):
-            if i not in live:
+            if starts[i] >= len(seqs[i]):
                 scores[i] = OptionScore(options[i], 0.0, 0.0, 0)
         if live:
             with self._lock, torch.inference_mode():
@@ -364,11 +374,12 @@ class LocalModel(LanguageModel):
             for i, (total, count) in zip(live, sums):
                 scores[i] = OptionScore(options[i], total, total / count if count else 0.0, count)
         seconds = time.perf_counter() - started
-        n_tokens = sum(len(seqs[i]) - starts[i] for i in live)
-        self.stats.calls += 1
-        self.stats.prompt_tokens += len(prompt_ids) + n_tokens
+        self.stats.calls += len(requests)
+        self.stats.prompt_tokens += sum(prompt_tokens) + sum(len(seqs[i]) - starts[i] for i in live)
         self.stats.seconds += seconds
-        return ScoreResult(scores=scores, method="logprobs", prompt_tokens=len(prompt_ids), seconds=seconds)
+        share = seconds / max(1, len(requests))
+        return [ScoreResult(scores=[scores[i] for i in range(len(options)) if owner[i] == r], method="logprobs",
+                            prompt_tokens=prompt_tokens[r], seconds=share) for r in range(len(requests))]  # fmt: skip
 
     def _score_plain(self, seqs, starts, live) -> list[tuple[float, int]]:
         """Each option's summed log-probability from its own forward pass over the whole text,

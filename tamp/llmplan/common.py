@@ -92,6 +92,30 @@ class LLMAccount:
         used.score_methods[method] = used.score_methods.get(method, 0) + 1
         return result
 
+    def score_many(self, requests: list[tuple[str, list[str]]]) -> list[ScoreResult | None]:
+        """:meth:`score` for several requests at once (one pass on the local backend); each
+        request counts as a call."""
+        if len(requests) == 1:
+            return [self.score(*requests[0])]
+        used = self.used
+        start = time.perf_counter()
+        used.calls += len(requests)
+        used.score_calls += len(requests)
+        tick(f"LLM calls {used.calls - len(requests) + 1}-{used.calls} (scoring {len(requests)} requests)", len(requests))
+        many = getattr(self.model, "score_many", None)
+        try:
+            results = many(requests) if many else [self.model.score(p, o) for p, o in requests]
+        except Exception as exc:  # a backend failure ends the planner's LLM use, not the process
+            used.errors.append(f"score: {type(exc).__name__}: {exc}")
+            return [None] * len(requests)
+        finally:
+            used.seconds += time.perf_counter() - start
+        for result in results:
+            used.prompt_tokens += int(getattr(result, "prompt_tokens", 0) or 0)
+            method = getattr(result, "method", "logprobs")
+            used.score_methods[method] = used.score_methods.get(method, 0) + 1
+        return results
+
     def generate(self, prompt: str, **kwargs) -> Generation | None:
         used = self.used
         start = time.perf_counter()

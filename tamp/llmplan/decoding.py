@@ -3,7 +3,8 @@
 Instead of free generation (whose output must be parsed and may name unknown objects,
 wrong arities or types), a goal set is decoded one atom at a time: at each position the
 backend scores every grounded atom not chosen yet, plus closing the set, as the
-continuation of the prompt, in one batched ``score`` call. Only well-formed atoms can be
+continuation of the prompt, in one batched pass for all the beam's hypotheses
+(``score_many``). Only well-formed atoms can be
 chosen, so goal prediction can never be rejected for syntax, arity, objects or types.
 
 The search is a small beam over partial sets (``beam`` hypotheses, each extended by its
@@ -65,17 +66,25 @@ def check_normalize(normalize: str) -> str:
 def option_values(account, prompt: str, options: list[str], normalize: str, null_prompt: str | None = None) -> list[float]:
     """One value per option (higher is better) under ``normalize``; ``-inf`` where the
     backend gave none. ``pmi`` needs ``null_prompt``: the content-free variant of ``prompt``."""
-    result = account.score(prompt, options)
-    if result is None:
-        return [-math.inf] * len(options)
+    return option_values_many(account, [(prompt, options, null_prompt)], normalize)[0]
+
+
+def option_values_many(account, requests: list[tuple[str, list[str], str | None]], normalize: str) -> list[list[float]]:
+    """:func:`option_values` for several ``(prompt, options, null_prompt)`` requests, scored
+    together (``account.score_many``: one pass on the local backend)."""
+    results = account.score_many([(prompt, options) for prompt, options, _ in requests])
     key = "mean_logprob" if normalize == "mean" else "logprob"
-    values = _by_option(result, options, key)
-    if normalize != "pmi" or null_prompt is None:
-        return values
-    base = account.score(null_prompt, options)
-    if base is None:
-        return values
-    return [v - b if math.isfinite(v) and math.isfinite(b) else v for v, b in zip(values, _by_option(base, options, "logprob"))]
+    out = [[-math.inf] * len(options) if result is None else _by_option(result, options, key)
+           for (_, options, _), result in zip(requests, results)]  # fmt: skip
+    if normalize != "pmi":
+        return out
+    nulls = [i for i, (_, _, null) in enumerate(requests) if null is not None and results[i] is not None]
+    bases = account.score_many([(requests[i][2], requests[i][1]) for i in nulls]) if nulls else []
+    for i, base in zip(nulls, bases):
+        if base is not None:
+            out[i] = [v - b if math.isfinite(v) and math.isfinite(b) else v
+                      for v, b in zip(out[i], _by_option(base, requests[i][1], "logprob"))]  # fmt: skip
+    return out
 
 
 def _by_option(result, options: list[str], key: str) -> list[float]:
@@ -157,6 +166,7 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
     calls = 0
     for depth in range(max_atoms):
         grown: list[_Hypothesis] = []
+        asked = []  # (hypothesis, its remaining atoms, its scoring request): one pass for the whole beam
         for hyp in live:
             chosen = set(hyp.atoms)
             written = "[" + " ".join(texts[a] + "," for a in hyp.atoms)
@@ -168,8 +178,9 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
             sep = " " if hyp.atoms else ""
             more = depth + 1 < max_atoms
             options = [sep + texts[a] + "]]" for a in rest] + ([sep + texts[a] + "," for a in rest] if more else [])
-            values = option_values(account, prompt + written, options, normalize,
-                                   None if null_prompt is None else null_prompt + written)  # fmt: skip
+            asked.append((hyp, rest, (prompt + written, options, None if null_prompt is None else null_prompt + written)))
+        answers = option_values_many(account, [request for _, _, request in asked], normalize) if asked else []
+        for (hyp, rest, (_, options, _)), values in zip(asked, answers):
             if miss_cost and named:
                 covered = {o for a in hyp.atoms for o in a[1:]}
                 values[: len(rest)] = [v - miss_cost * len(named - covered - set(a[1:])) for v, a in zip(values, rest)]

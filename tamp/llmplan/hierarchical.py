@@ -23,7 +23,7 @@ from tamp.plan import Plan, Step
 from tamp.planning import register_planner
 from tamp.llmplan import prompts
 from tamp.llmplan.common import Run, log_softmax
-from tamp.llmplan.decoding import check_normalize, option_values
+from tamp.llmplan.decoding import check_normalize, option_values_many
 
 
 def decode_plans(run: Run, width: int, max_steps: int, normalize: str) -> list[tuple[float, list[Step]]]:
@@ -32,16 +32,20 @@ def decode_plans(run: Run, width: int, max_steps: int, normalize: str) -> list[t
     live: list[tuple[float, int, list[Step]]] = [(0.0, run.symbolic.init, [])]
     finished: list[tuple[float, list[Step]]] = []
     for depth in range(max_steps + 1):
+        if run.out_of_time():
+            break
         grown = []
+        applicables, asked = [], []  # every live plan's next options, scored in one pass
         for score, state, steps in live:
-            if run.out_of_time():
-                break
             executed = [run.vocab.surface(s.skill, s.args) for s in steps]
             applicable = run.symbolic.applicable(state) if depth < max_steps else []
             options = prompts.next_options(executed, [run.vocab.surface(s.skill, s.args) for s in applicable])
             tail = ", ".join(repr(e) for e in executed)  # what build(..., executed=) appends
-            values = log_softmax(option_values(run.llm, prompt + tail, options, normalize,
-                                               None if null is None else null + tail))  # fmt: skip
+            applicables.append(applicable)
+            asked.append((prompt + tail, options, None if null is None else null + tail))
+        answers = option_values_many(run.llm, asked, normalize)
+        for (score, state, steps), applicable, (_, options, _), raw in zip(live, applicables, asked, answers):
+            values = log_softmax(raw)
             for i in sorted(range(len(options)), key=lambda j: -values[j])[:width]:
                 if not math.isfinite(values[i]):
                     continue

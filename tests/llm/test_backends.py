@@ -150,6 +150,23 @@ def test_local_score_boundary_tokens_agree_with_full_text_logprobs(local):
 
 
 @needs_model
+def test_score_many_is_one_pass_with_each_request_s_own_values(local):
+    # the beam searches score their hypotheses together: the prompts differ in their tails
+    # (which join the prefix tree), and each answer must be its own request's, in order
+    requests = [(PROMPT, [" Paris", " Lyon"]), (PROMPT + " the city of", [" Paris", " lights", " Rome"]),
+                (PROMPT + " not", [" Paris"])]  # fmt: skip
+    single = [local.score(p, o) for p, o in requests]
+    calls = local.stats.calls
+    many = local.score_many(requests)
+    assert local.stats.calls == calls + 3 and [len(r.scores) for r in many] == [2, 3, 1]
+    for one, batched in zip(single, many):
+        assert [s.option for s in batched.scores] == [s.option for s in one.scores]
+        assert [s.tokens for s in batched.scores] == [s.tokens for s in one.scores]
+        assert [s.logprob for s in batched.scores] == pytest.approx([s.logprob for s in one.scores], abs=1e-3)
+    assert many[0].scores[0].logprob != pytest.approx(many[1].scores[0].logprob, abs=0.1)  # the tail counts
+
+
+@needs_model
 def test_completion_logprobs_keep_a_token_that_re_encoding_would_merge_into_the_prompt(local):
     # "Hi" + "ly" re-encodes as "H" + "ily": no token would start at the completion, and the
     # server's completion logprobs came back empty for a one-token completion (a CI failure).
