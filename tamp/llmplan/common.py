@@ -75,36 +75,25 @@ class LLMAccount:
     used: LLMUsage = field(default_factory=LLMUsage)
 
     def score(self, prompt: str, options: list[str]) -> ScoreResult | None:
-        used = self.used
-        start = time.perf_counter()
-        used.calls += 1
-        used.score_calls += 1
-        tick(f"LLM call {used.calls} (scoring {len(options)} options)")
-        try:
-            result = self.model.score(prompt, options)
-        except Exception as exc:  # a backend failure ends the planner's LLM use, not the process
-            used.errors.append(f"score: {type(exc).__name__}: {exc}")
-            return None
-        finally:
-            used.seconds += time.perf_counter() - start
-        used.prompt_tokens += int(getattr(result, "prompt_tokens", 0) or 0)
-        method = getattr(result, "method", "logprobs")  # or a server's "ranked-list" fallback
-        used.score_methods[method] = used.score_methods.get(method, 0) + 1
-        return result
+        return self.score_many([(prompt, options)])[0]
 
     def score_many(self, requests: list[tuple[str, list[str]]]) -> list[ScoreResult | None]:
         """:meth:`score` for several requests at once (one pass on the local backend); each
         request counts as a call."""
-        if len(requests) == 1:
-            return [self.score(*requests[0])]
         used = self.used
         start = time.perf_counter()
         used.calls += len(requests)
         used.score_calls += len(requests)
-        tick(f"LLM calls {used.calls - len(requests) + 1}-{used.calls} (scoring {len(requests)} requests)", len(requests))
+        if len(requests) == 1:
+            tick(f"LLM call {used.calls} (scoring {len(requests[0][1])} options)")
+        else:
+            tick(f"LLM calls {used.calls - len(requests) + 1}-{used.calls} (scoring {len(requests)} requests)", len(requests))
         many = getattr(self.model, "score_many", None)
         try:
-            results = many(requests) if many else [self.model.score(p, o) for p, o in requests]
+            if many is None or len(requests) == 1:
+                results = [self.model.score(prompt, options) for prompt, options in requests]
+            else:
+                results = many(requests)
         except Exception as exc:  # a backend failure ends the planner's LLM use, not the process
             used.errors.append(f"score: {type(exc).__name__}: {exc}")
             return [None] * len(requests)
@@ -112,7 +101,7 @@ class LLMAccount:
             used.seconds += time.perf_counter() - start
         for result in results:
             used.prompt_tokens += int(getattr(result, "prompt_tokens", 0) or 0)
-            method = getattr(result, "method", "logprobs")
+            method = getattr(result, "method", "logprobs")  # or a server's "ranked-list" fallback
             used.score_methods[method] = used.score_methods.get(method, 0) + 1
         return results
 
