@@ -51,11 +51,12 @@ def right(problem, goal_set: frozenset, time_limit: float) -> tuple[bool, int]:
     return bool(found.solved) and validate(symbolic, found.steps).valid, len(found.steps)
 
 
-def translate(problem, row_id: str, family: str, goal: str, beam: int, top: int, seed: int, miss_cost: float) -> dict:
-    """One instruction's decoded sets, each labelled against ``problem``'s formal goal (printed as it goes)."""
+def translate(problem, row_id: str, family: str, goal: str, seed: int, decode: dict) -> dict:
+    """One instruction's decoded sets (``decode``: :func:`predict_goal_sets`'s options), each
+    labelled against ``problem``'s formal goal (printed as it goes)."""
     start = time.perf_counter()
     run = Run(problem, "text2motion", "local", seed, None)
-    decoded = predict_goal_sets(run, beam=beam, top=top, miss_cost=miss_cost)
+    decoded = predict_goal_sets(run, **decode)
     now = set(run.root().relations(run.problem, run.symbolic))
     sets = []
     for goal_set, score, value in zip(decoded.sets, decoded.scores, decoded.values):
@@ -69,15 +70,14 @@ def translate(problem, row_id: str, family: str, goal: str, beam: int, top: int,
             "model": run.llm.model.model_id, "sets": sets, "seconds": round(time.perf_counter() - start, 2)}  # fmt: skip
 
 
-def translate_file(path: Path, beam: int, top: int, only: set[str], seed: int, miss_cost: float) -> list[dict]:
+def translate_file(path: Path, only: set[str], seed: int, decode: dict) -> list[dict]:
     suite = read_suite(path)
     templates = load_templates(suite, seed=seed)
-    return [translate(check_row(suite, row, templates[row.scene]), row.id, row.family.value, row.goal,
-                      beam, top, seed, miss_cost)
+    return [translate(check_row(suite, row, templates[row.scene]), row.id, row.family.value, row.goal, seed, decode)
             for row in suite.rows if not only or row.id in only]  # fmt: skip
 
 
-def translate_heldout(domain_dir: Path, path: Path, beam: int, top: int, seed: int, miss_cost: float) -> list[dict]:
+def translate_heldout(domain_dir: Path, path: Path, seed: int, decode: dict) -> list[dict]:
     """The held-out goal-set examples of a ``tamp train-llm`` data file (held-out phrasings and
     aliases, on scenes of their own: what training never sees), each scene loaded with its
     seed and its gold atoms as the formal goal. A development set for decoding choices that
@@ -98,7 +98,7 @@ def translate_heldout(domain_dir: Path, path: Path, beam: int, top: int, seed: i
         goal = goal_formula(frozenset(atoms))
         problem = dataclasses.replace(problem, instruction=e.instruction, goal=goal)
         family = next(f.value for f in Family if f.value.split("-")[0] in e.saycan)
-        rows.append(translate(problem, f"h{i}", family, str(goal), beam, top, seed, miss_cost))
+        rows.append(translate(problem, f"h{i}", family, str(goal), seed, decode))
     return rows
 
 
@@ -110,6 +110,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=0, help="scene seed (default 0)")
     parser.add_argument("--miss-cost", type=float, default=MISS_COST,
                         help=f"nats per named object a set leaves out (the planners' default: {MISS_COST:g})")
+    parser.add_argument("--no-copy-atoms", action="store_true",
+                        help="do not take the atoms an instruction writes out as constraints (the planners do)")
     parser.add_argument("--only", default="", help="comma-separated row ids")
     parser.add_argument("--heldout", type=Path, metavar="FILE",
                         help="instead of the suites: the held-out goal-set examples of this train-llm data file")
@@ -119,15 +121,17 @@ def main(argv: list[str] | None = None) -> int:
     from tamp.llm.platform import describe, summary
 
     print(f"environment: {summary(describe())}")
-    print(f"decoding: beam {args.beam}, top {args.top}, miss cost {args.miss_cost:g}, scene seed {args.seed}")
+    print(f"decoding: beam {args.beam}, top {args.top}, miss cost {args.miss_cost:g}, "
+          f"written-out atoms {'ignored' if args.no_copy_atoms else 'required'}, scene seed {args.seed}")
+    decode = {"beam": args.beam, "top": args.top, "miss_cost": args.miss_cost, "copy_atoms": not args.no_copy_atoms}
     only = {s for s in args.only.split(",") if s}
     started = time.perf_counter()
     if args.heldout is not None:
         if args.domain is None:
             parser.error("--heldout needs --domain")
-        rows = translate_heldout(args.domain, args.heldout, args.beam, args.top, args.seed, args.miss_cost)
+        rows = translate_heldout(args.domain, args.heldout, args.seed, decode)
     else:
-        rows = [r for path in args.suites for r in translate_file(path, args.beam, args.top, only, args.seed, args.miss_cost)]
+        rows = [r for path in args.suites for r in translate_file(path, only, args.seed, decode)]
     print(f"\n{len(rows)} rows in {time.perf_counter() - started:.0f} s")
     print(f"{'family':14s} {'rows':>4s} {'first right':>12s} {f'any of {args.top} right':>16s}")
     for family in [*Family, None]:

@@ -208,6 +208,7 @@ class Run:
         if self.adapted and examples is None:
             self.fewshot = FewShot(self.fewshot.header, [], self.fewshot.source)
         self.objects = objects_of(problem)
+        self._space: list = []  # the reachable state space, computed on first use
         self.scene = getattr(problem, "initial_scene", None)
         self.ctx = None
         self.cache: dict = {}
@@ -229,6 +230,15 @@ class Run:
     # -- state ----------------------------------------------------------------------------
     def root(self) -> Node:
         return Node([], self.symbolic.init, self.scene, [])
+
+    def state_space(self):
+        """The symbolic task's reachable states (:mod:`tamp.search.statespace`), computed
+        once; None when there are too many to enumerate."""
+        if not self._space:
+            from tamp.search.statespace import reachable_states
+
+            self._space.append(reachable_states(self.symbolic.task))
+        return self._space[0]
 
     def relations_text(self, node: Node) -> list[str]:
         return [self.vocab.atom_surface(a) for a in node.relations(self.problem, self.symbolic)]

@@ -43,6 +43,7 @@ Option scores (``normalize``):
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, field
 from typing import Callable
 
@@ -143,10 +144,29 @@ def named_subjects(instruction: str, facts) -> frozenset[str]:
     return frozenset(o for o in subjects if find_word(instruction, o))
 
 
+_WRITTEN = re.compile(r"(?<![\w-])(not\s+|¬\s*)?([A-Za-z_][\w-]*)\s*\(\s*([^()]*?)\s*\)", re.I)
+
+
+def written_atoms(instruction: str, facts) -> tuple[frozenset, frozenset]:
+    """The atoms ``instruction`` writes out in the domain's own syntax (``on(red, rack)``,
+    ``inhand(blue)``), as (asked for, asked against: those after ``not``). Only atoms of
+    ``facts`` (the ground task's fluents) count; ``on(b, rack)`` with ``b`` a variable,
+    an unknown predicate or object, and every word that is not such a call are ignored."""
+    known = {(f[0].lower(), *(a.lower() for a in f[1:])): f for f in facts}
+    want, avoid = set(), set()
+    for m in _WRITTEN.finditer(instruction or ""):
+        args = tuple(a.strip().lower() for a in m.group(3).split(",")) if m.group(3).strip() else ()
+        atom = known.get((m.group(2).lower(), *args))
+        if atom is not None:
+            (avoid if m.group(1) else want).add(atom)
+    return frozenset(want), frozenset(avoid - want)
+
+
 def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: list[GroundAtom], surface,
                      normalize: str = "sum", beam: int = 2, max_atoms: int = 6, top: int = 3,
                      consistent: Callable[[tuple], bool] | None = None,
-                     named: frozenset = frozenset(), miss_cost: float = 0.0) -> GoalDecoding:  # fmt: skip
+                     named: frozenset = frozenset(), miss_cost: float = 0.0,
+                     required: frozenset = frozenset(), forbidden: frozenset = frozenset()) -> GoalDecoding:  # fmt: skip
     """Goal sets over ``vocabulary`` (ground atoms; ``surface(atom)`` is how the prompt writes
     one), decoded after ``prompt``, which ends where the goal list opens (``...: [``).
     ``consistent(atoms)``: whether a set of atoms can hold together (options that would make
@@ -159,7 +179,15 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
     starts a new token, so option boundaries are token boundaries of the whole answer.
 
     ``named``, ``miss_cost``: closing a set costs ``miss_cost`` per object of ``named`` that
-    none of its atoms mentions (see :func:`named_subjects`)."""
+    none of its atoms mentions (see :func:`named_subjects`).
+
+    ``required``, ``forbidden``: lexical constraints (Hokamp & Liu 2017), the atoms the
+    instruction writes out (:func:`written_atoms`): a set closes only once it holds every
+    required atom, and never holds a forbidden one. Constraints no reachable state can meet
+    together are dropped, so they never leave the decoder without a set."""
+    if consistent is not None and required and not consistent(tuple(required)):
+        required = frozenset()
+    vocabulary = [a for a in vocabulary if a not in forbidden]
     texts = {a: _quoted(surface(a)) for a in vocabulary}
     live = [_Hypothesis(0.0, ())]
     finished: list[_Hypothesis] = []
@@ -171,8 +199,9 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
             chosen = set(hyp.atoms)
             written = "[" + " ".join(texts[a] + "," for a in hyp.atoms)
             rest = [a for a in vocabulary if a not in chosen]
-            if consistent is not None:
-                rest = [a for a in rest if consistent((*hyp.atoms, a))]
+            if consistent is not None:  # with the written-out atoms still to come: the set must be able to take them
+                needed = tuple(required - chosen)
+                rest = [a for a in rest if consistent((*hyp.atoms, a, *needed))]
             if not rest:
                 continue
             sep = " " if hyp.atoms else ""
@@ -184,6 +213,9 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
             if miss_cost and named:
                 covered = {o for a in hyp.atoms for o in a[1:]}
                 values[: len(rest)] = [v - miss_cost * len(named - covered - set(a[1:])) for v, a in zip(values, rest)]
+            if required:  # a set may close only once every written-out atom is in it
+                missing = required - set(hyp.atoms)
+                values[: len(rest)] = [v if missing <= {a} else -math.inf for v, a in zip(values, rest)]
             calls += 1
             for i in sorted(range(len(options)), key=lambda j: -values[j])[: max(1, beam)]:
                 if not math.isfinite(values[i]):
@@ -209,26 +241,26 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
 
 
 def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, max_atoms: int = 6,
-                      miss_cost: float = MISS_COST) -> GoalDecoding:  # fmt: skip
+                      miss_cost: float = MISS_COST, copy_atoms: bool = True) -> GoalDecoding:  # fmt: skip
     """Goal sets for ``run``'s instruction, structured-decoded over its ground task's facts.
 
     Only sets that some reachable state satisfies are decoded (when the state space is
-    small enough to enumerate, see :mod:`tamp.search.statespace`). The formal goal is
+    small enough to enumerate, see :mod:`tamp.search.statespace`). ``copy_atoms``: atoms the
+    instruction writes out are constraints (:func:`written_atoms`). The formal goal is
     never read."""
-    from tamp.search.statespace import reachable_states
-
     task = run.symbolic.task
     root = run.root()
     prompt, null = run.prompt_pair("goals", root, normalize)
-    space = reachable_states(task)
+    space = run.state_space()
     consistent = None
     if space is not None:
         index = task.fact_index
         consistent = lambda atoms: space.satisfiable([index[a] for a in atoms])  # noqa: E731
     named = named_subjects(run.problem.instruction or "", task.facts) if miss_cost else frozenset()
+    want, avoid = written_atoms(run.problem.instruction or "", task.facts) if copy_atoms else (frozenset(), frozenset())
     decoded = decode_goal_sets(run.llm, prompt, null, list(task.facts), run.vocab.atom_surface, normalize=normalize,
                                beam=beam, max_atoms=max_atoms, top=top, consistent=consistent, named=named,
-                               miss_cost=miss_cost)  # fmt: skip
+                               miss_cost=miss_cost, required=want, forbidden=avoid)  # fmt: skip
     return changes_first(decoded, set(root.relations(run.problem, run.symbolic)))
 
 

@@ -38,13 +38,14 @@ def llmp(
     examples=None,
     adapter: str | bool | None = None,
     miss_cost: float = MISS_COST,
+    copy_atoms: bool = True,
 ) -> Plan:
     """LLM+P: predicted goal sets (``top_k`` of them, ``beam`` wide), planned by BFS with
     geometric verification (see the module docstring). ``miss_cost``: what a set pays per
     named object it leaves out (:func:`tamp.llmplan.decoding.decode_goal_sets`)."""
     check_normalize(normalize)
     run = Run(problem, "llmp", backend, seed, time_limit, examples, adapter=adapter)
-    decoded = predict_goal_sets(run, normalize=normalize, beam=beam, top=top_k, miss_cost=miss_cost)
+    decoded = predict_goal_sets(run, normalize=normalize, beam=beam, top=top_k, miss_cost=miss_cost, copy_atoms=copy_atoms)
     predicted = [sorted(run.vocab.atom_surface(a) for a in g) for g in decoded.sets]
     extra = {"predicted_goals": predicted, "goal_scores": [round(s, 3) for s in decoded.scores],
              "goal_expected_success": [round(v, 3) for v in decoded.values],

@@ -44,6 +44,14 @@
    that reaches the set is returned, or its fallback when that holds more posterior mass. A
    run the greedy search solves is unchanged, which a wider first search is not (README,
    *A wider text2motion beam*).
+6. **Pruning** (``prune``, :mod:`tamp.llmplan.pruning`). Before a proposal is verified, the
+   symbolic model says whether it can still lead to the first predicted set: with
+   ``"budget"`` (the default) a proposal after which that set is more symbolic steps away
+   than the search has left is skipped (sound: geometry only adds steps), as is one that
+   returns to a symbolic state the path has left (``pick(red)`` then ``place(red, rack)``
+   where red was), unless a geometry-only step (``pull``) came between. ``"dead-ends"``
+   skips only proposals after which the set is unreachable, and undoing ones; ``"none"``
+   is the search as Text2Motion's paper has it.
 """
 
 from __future__ import annotations
@@ -62,6 +70,7 @@ from tamp.llmplan import prompts
 from tamp.llmplan.common import Run, learned_score, softmax
 from tamp.llmplan.decoding import MISS_COST, check_normalize, predict_goal_sets, undominated
 from tamp.llmplan.parsing import DONE, Rejection
+from tamp.llmplan.pruning import PRUNE, Pruner
 from tamp.llmplan.state import Node
 
 
@@ -121,10 +130,13 @@ def _learned_geo(run: Run, node: Node, proposals: list, feasibility: Callable) -
     return scored
 
 
-def _expand(run: Run, node: Node, ranked: list, top_k: int, beam: int, feasibility: Callable | None, depth: int) -> list:
+def _expand(run: Run, node: Node, ranked: list, setup: "Setup", beam: int, depth: int) -> list:
     """The verified children of ``node``: its top-k proposals (S_geo = 1 when verified, 0 when
-    not), and the rest of the ranking, in order, only while none of those is feasible."""
+    not), and the rest of the ranking, in order, only while none of those is feasible.
+    Proposals the pruner rejects (module docstring, item 6) are never verified."""
     children: list[Node] = []
+    top_k, feasibility = setup.top_k, setup.feasibility
+    ranked = [(step, s_llm) for step, s_llm in ranked if not setup.pruner.prune(node, step, depth)]
     for tier in (ranked[:top_k], ranked[top_k:]):
         if children or run.out_of_time():
             break
@@ -169,6 +181,7 @@ class Setup:
     temperature: float
     feasibility: Callable | None
     shown_goals: list | None  # the predicted sets the next-skill prompts show
+    pruner: Pruner
 
 
 def _search(run: Run, root: Node, setup: Setup, beam: int) -> Searched:
@@ -187,7 +200,7 @@ def _search(run: Run, root: Node, setup: Setup, beam: int) -> Searched:
                 break
             ranked = _propose(run, node, setup.top_k, setup.proposal, setup.normalize, setup.temperature,
                               setup.shown_goals)  # fmt: skip
-            children += _expand(run, node, ranked, setup.top_k, beam, setup.feasibility, depth)
+            children += _expand(run, node, ranked, setup, beam, depth)
         if not children:
             why = f"no feasible proposal at step {depth + 1}"
             break
@@ -248,7 +261,9 @@ def text2motion(
     adapter: str | bool | None = None,
     shooting: str = "first",
     miss_cost: float = MISS_COST,
+    copy_atoms: bool = True,
     retry_beam: int | None = None,
+    prune: str = "budget",
 ) -> Plan:
     """Text2Motion's hybrid planner: shooting, then the integrated search (module docstring).
 
@@ -263,6 +278,8 @@ def text2motion(
     ``retry_beam``: when the search ends without reaching the first predicted set, it runs
     once more from the root with this beam (iterative broadening; module docstring, item 5);
     ``None``: no second search.
+    ``prune``: ``"budget"`` (the default), ``"dead-ends"`` or ``"none"``: which proposals the
+    search skips without verifying them (module docstring, item 6).
     ``feasibility``: a learned S_geo, ``fn(problem, scene, step) -> [0, 1]`` (e.g.
     :func:`tamp.learn.affordance`): proposals are ranked by S_llm x S_geo from the model and
     verified exactly in that order until the node has ``beam`` feasible children (for the
@@ -273,6 +290,8 @@ def text2motion(
         raise TampError(f"text2motion shooting must be one of {', '.join(SHOOTING)}, not {shooting!r}")
     if proposal not in ("score", "generate"):
         raise TampError(f"text2motion proposal must be 'score' or 'generate', not {proposal!r}")
+    if prune not in PRUNE:
+        raise TampError(f"text2motion prune must be one of {', '.join(PRUNE)}, not {prune!r}")
     check_normalize(normalize)
     run = Run(problem, "text2motion", backend, seed, time_limit, examples, adapter=adapter)
     top_k, beam = max(1, int(top_k)), max(1, int(beam))
@@ -283,7 +302,7 @@ def text2motion(
         goals, decoding = parsed.items, "given"
         posterior = [1.0 / max(1, len(goals))] * len(goals)
     else:
-        decoded = predict_goal_sets(run, normalize=normalize, beam=goal_beam, top=top_k, miss_cost=miss_cost)
+        decoded = predict_goal_sets(run, normalize=normalize, beam=goal_beam, top=top_k, miss_cost=miss_cost, copy_atoms=copy_atoms)
         mass = dict(zip(decoded.sets, softmax(decoded.scores)))
         goals, decoding = undominated(decoded.sets), "structured"
         posterior = [mass[g] for g in goals]
@@ -305,8 +324,10 @@ def text2motion(
     shown_goals = extra["predicted_goals"]
     if run.adapted:  # an adapter learned next skills given one goal set, or from the instruction alone
         shown_goals = shown_goals[:1] if run.shows_goals else None
+    pruner = Pruner(run.symbolic, run.state_space(), goals[0], prune, max_steps)
     setup = Setup(goals, posterior, held_mass(atoms, goals, posterior), max_steps, top_k, proposal, normalize,
-                  temperature, feasibility, shown_goals)  # fmt: skip
+                  temperature, feasibility, shown_goals, pruner)  # fmt: skip
+    extra["prune"] = prune
     found = _search(run, root, setup, beam)
     if found.node is None and retry_beam is not None and retry_beam > beam and not run.out_of_time():
         # iterative broadening (Ginsberg & Harvey 1992): the greedy search missed the first set
@@ -314,6 +335,7 @@ def text2motion(
         extra["retry_beam"] = retry_beam
         if retry.node is not None or retry.fallback_mass > found.fallback_mass:
             found = retry
+    extra["pruned"] = dict(pruner.counts)
     if found.node is not None:
         if "retry_beam" in extra:
             extra["ended_at"] = "retry"

@@ -12,16 +12,20 @@ from __future__ import annotations
 import numpy as np
 
 from tamp.grounding.task import GroundTask
-from tamp.search.vector import StateSet, VectorTask, _covers, pack
+from tamp.search.vector import StateSet, VectorTask, _covers, pack, row_hash
 
 
 class StateSpace:
     """Every state reachable from the initial state, as packed uint64 rows."""
 
-    def __init__(self, task: GroundTask, rows: np.ndarray) -> None:
+    def __init__(self, task: GroundTask, rows: np.ndarray, vector: VectorTask | None = None) -> None:
         self.task = task
         self.rows = rows
         self.words = rows.shape[1]
+        self._vector = vector
+        self._order: np.ndarray | None = None  # row indices sorted by hash (for find)
+        self._hashes: np.ndarray | None = None
+        self._edges: tuple[np.ndarray, np.ndarray] | None = None
 
     def __len__(self) -> int:
         return len(self.rows)
@@ -35,6 +39,63 @@ class StateSpace:
         for f in facts:
             value |= 1 << f
         return int(_covers(self.rows, pack(value, self.words)[None, :]).sum())
+
+    def find_rows(self, rows: np.ndarray) -> np.ndarray:
+        """Each row's index in the space, -1 for a row that is not in it."""
+        if self._order is None:
+            h = row_hash(self.rows)
+            self._order = np.argsort(h, kind="stable")
+            self._hashes = h[self._order]
+        h = row_hash(rows)
+        at = np.minimum(np.searchsorted(self._hashes, h), len(self._hashes) - 1)
+        out = np.full(len(rows), -1, dtype=np.intp)
+        # equal hashes are adjacent: scan them (one for one-word states, where the hash is the row)
+        for shift in range(len(self._hashes)):
+            idx = at + shift
+            live = (out < 0) & (idx < len(self._hashes))
+            live[live] &= self._hashes[idx[live]] == h[live]
+            if not live.any():
+                break
+            cand = self._order[idx[live]]
+            same = (self.rows[cand] == rows[live]).all(axis=1)
+            out[np.flatnonzero(live)[same]] = cand[same]
+        return out
+
+    def find(self, value: int) -> int:
+        """The index of the state ``value`` (a ground-task bitset), -1 when it is not reachable."""
+        return int(self.find_rows(pack(value, self.words)[None, :])[0])
+
+    def edges(self) -> tuple[np.ndarray, np.ndarray]:
+        """Every transition as (parent index, child index) arrays, computed once."""
+        if self._edges is None:
+            vt = self._vector or VectorTask(self.task)
+            parents, children = [], []
+            for lo in range(0, len(self.rows), vt.chunk):
+                succ, parent, _ = vt.successors(self.rows[lo : lo + vt.chunk])
+                parents.append(parent + lo)
+                children.append(self.find_rows(succ))
+            self._edges = (np.concatenate(parents), np.concatenate(children))
+        return self._edges
+
+    def distances(self, facts) -> np.ndarray:
+        """Per state, the fewest steps to a state that holds every fact (indices into
+        ``task.facts``); -1 where no such state is reachable (breadth-first, backwards)."""
+        value = 0
+        for f in facts:
+            value |= 1 << f
+        dist = np.full(len(self.rows), -1, dtype=np.int64)
+        frontier = _covers(self.rows, pack(value, self.words)[None, :])
+        dist[frontier] = 0
+        parent, child = self.edges()
+        depth = 0
+        while frontier.any():
+            depth += 1
+            reached = parent[frontier[child]]
+            reached = reached[dist[reached] < 0]
+            frontier = np.zeros(len(self.rows), dtype=bool)
+            frontier[reached] = True
+            dist[reached] = depth
+        return dist
 
 
 def reachable_states(task: GroundTask, max_states: int = 200_000) -> StateSpace | None:
@@ -55,4 +116,4 @@ def reachable_states(task: GroundTask, max_states: int = 200_000) -> StateSpace 
                 return None
         frontier = np.concatenate(rows) if rows else frontier[:0]
         layers.append(frontier)
-    return StateSpace(task, np.concatenate(layers))
+    return StateSpace(task, np.concatenate(layers), vt)

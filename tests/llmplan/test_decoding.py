@@ -211,3 +211,39 @@ def test_a_set_that_leaves_a_named_object_out_pays_the_miss_cost(model):
             assert score == pytest.approx(both[s] - 1.5 * missing, abs=1e-4)
     forced = decode_goal_sets(LLMAccount(model), prompt, None, atoms, surface, beam=2, top=3, named=named, miss_cost=50.0)
     assert forced.sets and all(named <= {o for a in s for o in a[1:]} for s in forced.sets)
+
+
+def test_written_atoms_are_the_ground_fluents_the_instruction_spells_out():
+    from tamp.llmplan.decoding import written_atoms
+
+    facts = tamp.ground(load(TABLEENV, "task1-all-on-rack.pddl")).facts
+    assert written_atoms("on(green, rack) and not on(red, rack)", facts) == (
+        {("on", "green", "rack")}, {("on", "red", "rack")})  # fmt: skip
+    assert written_atoms("Goal: INHAND(blue); under( green ,rack ).", facts) == (
+        {("inhand", "blue"), ("under", "green", "rack")}, frozenset())  # fmt: skip
+    # a variable, an unknown predicate or object, and a parenthesis in prose are not atoms
+    for text in ("for every box b: on(b, rack)", "above(red, rack)", "on(purple, rack)",
+                 "Put the red box on the rack (the one on the left)."):  # fmt: skip
+        assert written_atoms(text, facts) == (frozenset(), frozenset()), text
+
+
+def test_written_out_atoms_are_in_every_decoded_set_and_negated_ones_in_none(model):
+    """Lexically constrained decoding: the model alone decodes sets without on(blue, rack) or
+    with on(green, rack); with the one required and the other forbidden, every set has the
+    one and none the other, and an impossible requirement is dropped rather than leaving no set."""
+    from tamp.llmplan.common import LLMAccount
+
+    atoms = [("on", "red", "rack"), ("on", "blue", "rack"), ("on", "green", "rack"), ("on", "blue", "table")]
+    surface = lambda a: f"{a[0]}({', '.join(a[1:])})"  # noqa: E731
+    prompt = "Put the red box on the rack. Goal predicate set: ["
+    plain = decode_goal_sets(LLMAccount(model), prompt, None, atoms, surface, beam=2, top=3)
+    need, avoid = frozenset({("on", "blue", "rack")}), frozenset({("on", "green", "rack")})
+    assert any(not need <= s or avoid & s for s in plain.sets)
+    bound = decode_goal_sets(LLMAccount(model), prompt, None, atoms, surface, beam=2, top=3, required=need,
+                             forbidden=avoid)  # fmt: skip
+    assert bound.sets and all(need <= s and not (avoid & s) for s in bound.sets)
+    blue_twice = lambda chosen: not {("on", "blue", "rack"), ("on", "blue", "table")} <= set(chosen)  # noqa: E731
+    clash = frozenset({("on", "blue", "rack"), ("on", "blue", "table")})
+    dropped = decode_goal_sets(LLMAccount(model), prompt, None, atoms, surface, beam=2, top=3, required=clash,
+                               consistent=blue_twice)  # fmt: skip
+    assert dropped.sets == plain.sets

@@ -31,8 +31,9 @@ CASES = {  # id: (planner, options)
     # the search alone (no shooting) with goal sets given (the 135M model rarely predicts a valid set)
     "text2motion-given-goals": ("text2motion", dict(max_steps=4, top_k=2, beam=2, shooting="none",
                                                     goals="[['on(red, rack)', 'on(green, rack)']]")),
+    # two steps cannot reach the set: without pruning, the generated proposals are still verified
     "text2motion-generate": ("text2motion", dict(max_steps=2, top_k=2, proposal="generate", shooting="none",
-                                                 goals="[['on(red, rack)', 'on(green, rack)']]")),
+                                                 prune="none", goals="[['on(red, rack)', 'on(green, rack)']]")),
 }
 
 

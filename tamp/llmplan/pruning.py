@@ -1,0 +1,93 @@
+"""Which proposed skills an LLM planner's search need not verify: those after which the
+predicted goal set cannot be reached in the steps left, and those that undo the path.
+
+Both are symbolic checks on the ground task, far cheaper than the geometric verification
+they save. The first is sound: every verified plan is symbolically valid, so a state from
+which no symbolic plan reaches the set within the remaining steps has no geometric one
+either (the geometry can only add steps, such as fetching the hook). The second is a rule
+of the search: a greedy search that returns to a symbolic state it has left (``pick(red)``
+then ``place(red, rack)`` with red on the rack before) has spent two steps on nothing.
+Such a return is still allowed when it brings the goal closer (it takes back a step away
+from the goal: putting the hook down again to move a box first), or when a step between
+changed only the geometry (``pull``, whose symbolic effect is empty, brings a box within
+reach).
+
+Measured on the instruction suites (README, *Pruning the text2motion search*): the search
+had spent its steps putting back what it had just picked up, and had pushed a box under the
+rack that the predicted set wanted on it (after which no ``pick`` of it applies).
+"""
+
+from __future__ import annotations
+
+from tamp.llmplan.parsing import Rejection
+from tamp.llmplan.state import Node, Symbolic
+from tamp.plan import Step
+from tamp.search.statespace import StateSpace
+
+PRUNE = ("none", "dead-ends", "budget")
+
+
+class Pruner:
+    """Prunes a node's proposals against ``goal`` (the first predicted set).
+
+    ``mode``: ``"budget"`` prunes undoing steps and those after which ``goal`` is more steps
+    away than are left of ``max_steps``; ``"dead-ends"`` prunes undoing steps and those after
+    which ``goal`` is unreachable; ``"none"`` prunes nothing. Without an enumerable state
+    space (:mod:`tamp.search.statespace`) nothing is pruned.
+    """
+
+    def __init__(self, symbolic: Symbolic, space: StateSpace | None, goal: frozenset, mode: str,
+                 max_steps: int) -> None:  # fmt: skip
+        self.symbolic = symbolic
+        self.mode = mode
+        self.max_steps = max_steps
+        self.counts = {"undo": 0, "dead-end": 0, "budget": 0}
+        self.space = space if mode != "none" else None
+        self.dist = None
+        index = symbolic.task.fact_index
+        if self.space is not None and all(a in index for a in goal):
+            self.dist = self.space.distances([index[a] for a in goal])
+
+    def distance(self, state: int) -> int | None:
+        """Steps from ``state`` to the goal set; -1 when unreachable, None when unknown."""
+        if self.dist is None:
+            return None
+        i = self.space.find(state)
+        return int(self.dist[i]) if i >= 0 else -1
+
+    def why(self, node: Node, step: Step, depth: int) -> str | None:
+        """Why ``step`` at ``node`` (the ``depth``-th step, from 0) is pruned, or None."""
+        if self.mode == "none":
+            return None
+        nxt = self.symbolic.apply(node.symbolic, step)
+        if isinstance(nxt, Rejection):
+            return None  # not applicable: the verifier says so, with its reason
+        d = self.distance(nxt)
+        if d is None:
+            return None
+        if d < 0:
+            return "dead-end"
+        if nxt != node.symbolic and nxt in self._left(node) and d >= self.distance(node.symbolic):
+            return "undo"
+        if self.mode == "budget" and d > self.max_steps - depth - 1:
+            return "budget"
+        return None
+
+    def prune(self, node: Node, step: Step, depth: int) -> bool:
+        """Whether to skip ``step``; counted by reason."""
+        why = self.why(node, step, depth)
+        if why:
+            self.counts[why] += 1
+        return why is not None
+
+    def _left(self, node: Node) -> set[int]:
+        """The symbolic states ``node``'s path left since its last geometry-only step."""
+        states = [self.symbolic.init]
+        for step in node.steps:
+            states.append(self.symbolic.apply(states[-1], step))
+        out: set[int] = set()
+        for j in range(len(states) - 2, -1, -1):
+            if states[j + 1] == states[j]:
+                break  # a step that changed only the geometry: what came before may be worth revisiting
+            out.add(states[j])
+        return out

@@ -1,0 +1,121 @@
+"""The text2motion search's pruning (tamp.llmplan.pruning) and the state space's distances it
+rests on: exact checks on real scenes, no model."""
+
+from __future__ import annotations
+
+import collections
+from pathlib import Path
+
+import pytest
+
+import tamp
+from tamp.llmplan.pruning import Pruner
+from tamp.llmplan.state import Node, Symbolic
+from tamp.plan import Step
+from tamp.search.statespace import reachable_states
+
+DOMAINS = Path(__file__).resolve().parents[2] / "domains"
+
+
+def _problem(folder: str, name: str):
+    return tamp.load_problem(DOMAINS / folder / "problems" / name, tamp.load_domain(DOMAINS / folder / "domain.pddl"),
+                             seed=0)  # fmt: skip
+
+
+def _bfs_distance(task, state: int, mask: int) -> int:
+    seen, queue = {state: 0}, collections.deque([state])
+    while queue:
+        s = queue.popleft()
+        if s & mask == mask:
+            return seen[s]
+        for _, nxt in task.successors(s):
+            if nxt not in seen:
+                seen[nxt] = seen[s] + 1
+                queue.append(nxt)
+    return -1
+
+
+@pytest.mark.parametrize("folder,name", [("tableenv", "task2-table-then-under.pddl"), ("blocks", "tower5.pddl")])
+def test_distances_are_a_plain_search_s_from_each_state(folder, name):
+    symbolic = Symbolic(_problem(folder, name))
+    task, space = symbolic.task, reachable_states(symbolic.task)
+    far = space.rows[-1]  # a state of the last BFS layer: its facts are far from the initial state
+    value = sum(int(w) << (64 * k) for k, w in enumerate(far))
+    facts = [i for i in range(task.num_facts) if value >> i & 1][:3]
+    mask = sum(1 << f for f in facts)
+    dist = space.distances(facts)
+    assert dist.max() > 2 and (dist == 0).any()
+    for i in range(0, len(space), max(1, len(space) // 40)):
+        state = sum(int(w) << (64 * k) for k, w in enumerate(space.rows[i]))
+        assert space.find(state) == i
+        assert dist[i] == _bfs_distance(task, state, mask)
+    assert space.find(1 << task.num_facts) == -1  # a bit no state has
+
+
+def test_a_set_no_state_holds_is_unreachable_from_everywhere():
+    symbolic = Symbolic(_problem("tableenv", "task2-table-then-under.pddl"))
+    index = symbolic.task.fact_index
+    dist = reachable_states(symbolic.task).distances([index[("on", "cyan", "rack")], index[("on", "cyan", "table")]])
+    assert len(dist) > 100 and (dist == -1).all()
+
+
+def _path(symbolic: Symbolic, steps: list[str]) -> Node:
+    state, done = symbolic.init, []
+    for text in steps:
+        name, _, args = text.partition("(")
+        step = Step(name, tuple(a.strip() for a in args.rstrip(")").split(",") if a.strip()))
+        state = symbolic.apply(state, step)
+        assert isinstance(state, int), text
+        done.append(step)
+    return Node(done, state, None, [])
+
+
+def _pruner(goal: list[tuple], mode: str = "budget", max_steps: int = 10):
+    symbolic = Symbolic(_problem("tableenv", "task2-table-then-under.pddl"))  # yellow, blue on the rack; cyan on the table
+    return symbolic, Pruner(symbolic, reachable_states(symbolic.task), frozenset(goal), mode, max_steps)
+
+
+def _why(pruner, symbolic, path: list[str], step: str, depth: int | None = None) -> str | None:
+    node = _path(symbolic, path)
+    name, _, args = step.partition("(")
+    return pruner.why(node, Step(name, tuple(a.strip() for a in args.rstrip(")").split(",") if a.strip())),
+                      len(path) if depth is None else depth)  # fmt: skip
+
+
+def test_putting_back_what_was_just_picked_is_pruned_unless_it_brings_the_goal_closer():
+    symbolic, pruner = _pruner([("on", "yellow", "table")])
+    assert _why(pruner, symbolic, ["pick(yellow)"], "place(yellow, rack)") == "undo"  # back to the start, 2 steps away
+    assert _why(pruner, symbolic, ["pick(yellow)"], "place(yellow, table)") is None
+    symbolic, pruner = _pruner([("on", "cyan", "rack")])
+    # yellow back on the rack is the start again, 2 steps from cyan on the rack against 3 with yellow in hand
+    assert _why(pruner, symbolic, ["pick(yellow)"], "place(yellow, rack)") is None
+
+
+def test_a_return_after_a_geometry_only_step_is_not_an_undo():
+    symbolic, pruner = _pruner([("inhand", "hook")])
+    assert _why(pruner, symbolic, ["pick(hook)"], "place(hook, table)") == "undo"
+    # pull changes only the geometry (its symbolic effect is empty): the scene after it is new
+    assert _why(pruner, symbolic, ["pick(hook)", "pull(cyan, hook)"], "place(hook, table)") is None
+
+
+def test_a_step_after_which_the_set_is_unreachable_is_a_dead_end_in_both_modes():
+    for mode in ("budget", "dead-ends"):
+        symbolic, pruner = _pruner([("on", "cyan", "rack")], mode)
+        # under the rack, cyan can never be picked again
+        assert _why(pruner, symbolic, ["pick(hook)"], "push(cyan, hook, rack)") == "dead-end"
+        assert _why(pruner, symbolic, ["pick(hook)"], "place(hook, table)") is None  # closer: the start again
+    symbolic, pruner = _pruner([("on", "cyan", "rack")], "none")
+    assert _why(pruner, symbolic, ["pick(hook)"], "push(cyan, hook, rack)") is None
+
+
+def test_a_step_after_which_the_set_is_more_steps_away_than_are_left_is_pruned_by_budget_only():
+    symbolic, pruner = _pruner([("on", "cyan", "rack")], "budget", max_steps=3)
+    assert _why(pruner, symbolic, [], "pick(yellow)") == "budget"  # place yellow, pick cyan, place cyan: 3 > 2 left
+    assert _why(pruner, symbolic, [], "pick(cyan)") is None  # 1 step after it, 2 left
+    assert _why(pruner, symbolic, [], "pick(yellow)", depth=0) == "budget"
+    symbolic, pruner = _pruner([("on", "cyan", "rack")], "dead-ends", max_steps=3)
+    assert _why(pruner, symbolic, [], "pick(yellow)") is None
+    symbolic, pruner = _pruner([("on", "cyan", "rack")], "budget", max_steps=3)
+    node = _path(symbolic, [])
+    assert pruner.prune(node, Step("pick", ("yellow",)), 0) and not pruner.prune(node, Step("pick", ("cyan",)), 0)
+    assert pruner.counts == {"undo": 0, "dead-end": 0, "budget": 1}
