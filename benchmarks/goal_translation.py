@@ -43,10 +43,11 @@ from tamp.validate import validate  # noqa: E402
 SUITES = sorted(ROOT.glob("domains/*/eval/instructions.tsv"))
 
 
-def right(problem, goal_set: frozenset, time_limit: float) -> tuple[bool, int]:
-    """Whether planning to ``goal_set`` (symbolic BFS) reaches ``problem``'s formal goal, and the plan's length."""
+def right(problem, goal_set: frozenset, time_limit: float, forbidden: frozenset = frozenset()) -> tuple[bool, int]:
+    """Whether planning to ``goal_set`` (symbolic BFS; ``forbidden`` atoms kept false) reaches
+    ``problem``'s formal goal, and the plan's length."""
     symbolic = dataclasses.replace(problem, initial_scene=None)
-    target = dataclasses.replace(symbolic, goal=goal_formula(goal_set))
+    target = dataclasses.replace(symbolic, goal=goal_formula(goal_set, forbidden))
     found = PLANNERS.get("bfs")(target, time_limit=time_limit)
     return bool(found.solved) and validate(symbolic, found.steps).valid, len(found.steps)
 
@@ -60,7 +61,7 @@ def translate(problem, row_id: str, family: str, goal: str, seed: int, decode: d
     now = set(run.root().relations(run.problem, run.symbolic))
     sets = []
     for goal_set, score, value in zip(decoded.sets, decoded.scores, decoded.values):
-        ok, length = right(problem, goal_set, time_limit=20.0)
+        ok, length = right(problem, goal_set, time_limit=20.0, forbidden=decoded.forbidden)
         sets.append({"atoms": sorted(run.vocab.atom_surface(a) for a in goal_set), "score": round(score, 4),
                      "expected_success": round(value, 4), "holds_initially": goal_set <= now,
                      "right": ok, "plan_length": length})  # fmt: skip

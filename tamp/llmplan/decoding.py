@@ -118,6 +118,7 @@ class GoalDecoding:
     scores: list[float]
     calls: int
     values: list[float] = field(default_factory=list)  # expected success of each set (see the module doc)
+    forbidden: frozenset = frozenset()  # atoms no set may hold, in the goal too: those written after "not"
 
 
 def by_expected_success(sets: list[frozenset], scores: list[float],
@@ -183,8 +184,9 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
 
     ``required``, ``forbidden``: lexical constraints (Hokamp & Liu 2017), the atoms the
     instruction writes out (:func:`written_atoms`): a set closes only once it holds every
-    required atom, and never holds a forbidden one. Constraints no reachable state can meet
-    together are dropped, so they never leave the decoder without a set."""
+    required atom, and never holds a forbidden one; the forbidden atoms are part of the goal
+    (``GoalDecoding.forbidden``: the planners keep them false). Required atoms no reachable
+    state holds together are dropped, so they never leave the decoder without a set."""
     if consistent is not None and required and not consistent(tuple(required)):
         required = frozenset()
     vocabulary = [a for a in vocabulary if a not in forbidden]
@@ -237,7 +239,8 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
         out.setdefault(frozenset(h.atoms), h.score)
     sets = list(out)[:top]
     order, values = by_expected_success(sets, [out[s] for s in sets])
-    return GoalDecoding([sets[i] for i in order], [out[sets[i]] for i in order], calls, [values[i] for i in order])
+    return GoalDecoding([sets[i] for i in order], [out[sets[i]] for i in order], calls, [values[i] for i in order],
+                        forbidden)  # fmt: skip
 
 
 def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, max_atoms: int = 6,
@@ -270,17 +273,23 @@ def changes_first(decoded: GoalDecoding, now: set) -> GoalDecoding:
     already would end the plan before its first step (in the suite benchmark at 318c929, 7 of
     the 86 failed text2motion and llmp runs returned an empty plan that way). When every set
     holds, the first one still wins: the instruction may ask for what is already so."""
-    order = sorted(range(len(decoded.sets)), key=lambda i: decoded.sets[i] <= now)
+    order = sorted(range(len(decoded.sets)), key=lambda i: holds(decoded.sets[i], decoded.forbidden, now))
     return GoalDecoding([decoded.sets[i] for i in order], [decoded.scores[i] for i in order], decoded.calls,
-                        [decoded.values[i] for i in order] if decoded.values else [])  # fmt: skip
+                        [decoded.values[i] for i in order] if decoded.values else [], decoded.forbidden)  # fmt: skip
 
 
-def goal_formula(goal_set: frozenset):
-    """A decoded goal set as a PDDL goal: the conjunction of its atoms (sorted, so the same set
-    is the same formula)."""
-    from tamp.model.formulas import And, Atom
+def holds(goal_set: frozenset, forbidden: frozenset, atoms) -> bool:
+    """Whether a decoded goal holds in ``atoms``: every atom of the set, none of ``forbidden``."""
+    return goal_set <= atoms and not (forbidden & atoms)
 
-    return And(tuple(Atom(a[0], tuple(a[1:])) for a in sorted(goal_set)))
+
+def goal_formula(goal_set: frozenset, forbidden: frozenset = frozenset()):
+    """A decoded goal set as a PDDL goal: the conjunction of its atoms and of the negations of
+    ``forbidden`` (sorted, so the same set is the same formula)."""
+    from tamp.model.formulas import And, Atom, Not
+
+    atoms = tuple(Atom(a[0], tuple(a[1:])) for a in sorted(goal_set))
+    return And(atoms + tuple(Not(Atom(a[0], tuple(a[1:]))) for a in sorted(forbidden)))
 
 
 def undominated(sets: list[frozenset]) -> list[frozenset]:

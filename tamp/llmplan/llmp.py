@@ -50,6 +50,8 @@ def llmp(
     extra = {"predicted_goals": predicted, "goal_scores": [round(s, 3) for s in decoded.scores],
              "goal_expected_success": [round(v, 3) for v in decoded.values],
              "normalize": normalize, "decoding": "structured"}  # fmt: skip
+    if decoded.forbidden:
+        extra["forbidden"] = sorted(run.vocab.atom_surface(a) for a in decoded.forbidden)
     why = "no goal set was decoded" + (f" ({run.llm.used.errors[-1]})" if run.llm.used.errors else "")
     for i, goal in enumerate(decoded.sets):
         if run.out_of_time():
@@ -57,7 +59,7 @@ def llmp(
             break
         # the remaining sets share what is left: a wrong set cannot use up the whole budget
         share = run.deadline.child(fraction=1 / (len(decoded.sets) - i))
-        target = replace(problem, goal=goal_formula(goal))
+        target = replace(problem, goal=goal_formula(goal, decoded.forbidden))
         found = PLANNERS.get("bfs")(target, time_limit=share, seed=run.seed)
         extra.setdefault("attempts", []).append({"goal": predicted[i], "status": found.status, "reason": found.reason})
         if found.solved:

@@ -28,7 +28,8 @@ PRUNE = ("none", "dead-ends", "budget")
 
 
 class Pruner:
-    """Prunes a node's proposals against ``goal`` (the first predicted set).
+    """Prunes a node's proposals against ``goal`` (the first predicted set; with ``avoid``
+    atoms, a state holds it only where none of them does).
 
     ``mode``: ``"budget"`` prunes undoing steps and those after which ``goal`` is more steps
     away than are left of ``max_steps``; ``"dead-ends"`` prunes undoing steps and those after
@@ -37,7 +38,7 @@ class Pruner:
     """
 
     def __init__(self, symbolic: Symbolic, space: StateSpace | None, goal: frozenset, mode: str,
-                 max_steps: int) -> None:  # fmt: skip
+                 max_steps: int, avoid: frozenset = frozenset()) -> None:  # fmt: skip
         self.symbolic = symbolic
         self.mode = mode
         self.max_steps = max_steps
@@ -46,7 +47,7 @@ class Pruner:
         self.dist = None
         index = symbolic.task.fact_index
         if self.space is not None and all(a in index for a in goal):
-            self.dist = self.space.distances([index[a] for a in goal])
+            self.dist = self.space.distances([index[a] for a in goal], [index[a] for a in avoid if a in index])
 
     def distance(self, state: int) -> int | None:
         """Steps from ``state`` to the goal set; -1 when unreachable, None when unknown."""

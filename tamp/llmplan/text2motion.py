@@ -68,15 +68,16 @@ from tamp.plan import Plan
 from tamp.planning import register_planner
 from tamp.llmplan import prompts
 from tamp.llmplan.common import Run, learned_score, softmax
-from tamp.llmplan.decoding import MISS_COST, check_normalize, predict_goal_sets, undominated
+from tamp.llmplan.decoding import MISS_COST, check_normalize, holds, predict_goal_sets, undominated
 from tamp.llmplan.parsing import DONE, Rejection
 from tamp.llmplan.pruning import PRUNE, Pruner
 from tamp.llmplan.state import Node
 
 
-def held_mass(atoms: set, goals: list[frozenset], posterior: list[float]) -> float:
-    """The posterior mass of the predicted goal sets that hold in ``atoms`` (0 when none does)."""
-    return sum(p for g, p in zip(goals, posterior) if g <= atoms)
+def held_mass(atoms: set, goals: list[frozenset], posterior: list[float], avoid: frozenset = frozenset()) -> float:
+    """The posterior mass of the predicted goal sets that hold in ``atoms`` (0 when none does;
+    none holds where an ``avoid`` atom does)."""
+    return sum(p for g, p in zip(goals, posterior) if holds(g, avoid, atoms))
 
 
 def _propose(run: Run, node: Node, top_k: int, proposal: str, normalize: str, temperature: float, goals_text):
@@ -173,6 +174,7 @@ class Setup:
 
     goals: list[frozenset]
     posterior: list[float]
+    avoid: frozenset  # atoms no predicted set may hold (written after "not" in the instruction)
     root_mass: float  # the posterior mass of the sets that hold at the root
     max_steps: int
     top_k: int
@@ -186,7 +188,7 @@ class Setup:
 
 def _search(run: Run, root: Node, setup: Setup, beam: int) -> Searched:
     """The integrated search (module docstring, items 2 and 4) with ``beam`` nodes per depth."""
-    goals, posterior = setup.goals, setup.posterior
+    goals, posterior, avoid = setup.goals, setup.posterior, setup.avoid
     frontier = [root]
     fallback, fallback_mass = root, setup.root_mass
     why = f"step limit of {setup.max_steps} reached"
@@ -207,16 +209,17 @@ def _search(run: Run, root: Node, setup: Setup, beam: int) -> Searched:
         children.sort(key=lambda n: -n.score)
         for child in children:  # the best-scored child where the first predicted goal set holds ends the search
             atoms = set(child.relations(run.problem, run.symbolic))  # the classifiers run once per child
-            if goals[0] <= atoms:
+            if holds(goals[0], avoid, atoms):
                 return Searched(child, fallback, fallback_mass, child)
-            mass = held_mass(atoms, goals, posterior)
+            mass = held_mass(atoms, goals, posterior, avoid)
             if mass > fallback_mass:
                 fallback, fallback_mass = child, mass
         frontier = children[:beam]
     return Searched(None, fallback, fallback_mass, frontier[0] if frontier else root, why)
 
 
-def _shoot(run: Run, goal: frozenset, width: int, max_steps: int, normalize: str, extra: dict) -> Plan | None:
+def _shoot(run: Run, goal: frozenset, avoid: frozenset, width: int, max_steps: int, normalize: str,
+           extra: dict) -> Plan | None:  # fmt: skip
     """Shooting (Text2Motion's hybrid planner, first stage): ``width`` whole plans decoded
     by the LLM (:func:`tamp.llmplan.hierarchical.decode_plans`), best first; the first that
     verifies geometrically and ends where ``goal`` (the first predicted set) holds, by the
@@ -233,7 +236,7 @@ def _shoot(run: Run, goal: frozenset, width: int, max_steps: int, normalize: str
                 run.llm.reject(node, "shooting")
                 break
         else:
-            if goal <= set(node.relations(run.problem, run.symbolic)):
+            if holds(goal, avoid, set(node.relations(run.problem, run.symbolic))):
                 extra["ended_at"] = "shooting"
                 return run.finish(node.steps, "", extra)
     return None
@@ -299,33 +302,35 @@ def text2motion(
         parsed = run.vocab.parse_goal_sets(goals if isinstance(goals, str) else repr([list(g) for g in goals]))
         for r in parsed.rejections:
             run.llm.reject(r, "given goals")
-        goals, decoding = parsed.items, "given"
+        goals, decoding, avoid = parsed.items, "given", frozenset()
         posterior = [1.0 / max(1, len(goals))] * len(goals)
     else:
         decoded = predict_goal_sets(run, normalize=normalize, beam=goal_beam, top=top_k, miss_cost=miss_cost, copy_atoms=copy_atoms)
         mass = dict(zip(decoded.sets, softmax(decoded.scores)))
-        goals, decoding = undominated(decoded.sets), "structured"
+        goals, decoding, avoid = undominated(decoded.sets), "structured", decoded.forbidden
         posterior = [mass[g] for g in goals]
     extra = {"goal_decoding": decoding, "normalize": normalize,
              "predicted_goals": [sorted(run.vocab.atom_surface(a) for a in g) for g in goals],
              "proposal": proposal, "top_k": top_k, "beam": beam,
              "s_geo": "verified" if feasibility is None else "learned"}  # fmt: skip
+    if avoid:
+        extra["forbidden"] = sorted(run.vocab.atom_surface(a) for a in avoid)
     if not goals:
         return run.finish([], "no valid goal predicate set was predicted", extra)
     root = run.root()
     atoms = set(root.relations(run.problem, run.symbolic))
-    if goals[0] <= atoms:
+    if holds(goals[0], avoid, atoms):
         return run.finish([], "", extra)
     if max_steps is None:
         max_steps = max(10, 2 * len(goals[0]) + 4)
     extra["shooting"] = shooting
-    if shooting == "first" and (shot := _shoot(run, goals[0], top_k, max_steps, normalize, extra)) is not None:
+    if shooting == "first" and (shot := _shoot(run, goals[0], avoid, top_k, max_steps, normalize, extra)) is not None:
         return shot
     shown_goals = extra["predicted_goals"]
     if run.adapted:  # an adapter learned next skills given one goal set, or from the instruction alone
         shown_goals = shown_goals[:1] if run.shows_goals else None
-    pruner = Pruner(run.symbolic, run.state_space(), goals[0], prune, max_steps)
-    setup = Setup(goals, posterior, held_mass(atoms, goals, posterior), max_steps, top_k, proposal, normalize,
+    pruner = Pruner(run.symbolic, run.state_space(), goals[0], prune, max_steps, avoid)
+    setup = Setup(goals, posterior, avoid, held_mass(atoms, goals, posterior, avoid), max_steps, top_k, proposal, normalize,
                   temperature, feasibility, shown_goals, pruner)  # fmt: skip
     extra["prune"] = prune
     found = _search(run, root, setup, beam)
@@ -342,7 +347,7 @@ def text2motion(
         return run.finish(found.node.steps, "", extra)
     why = found.why
     if shooting == "fallback" and not run.out_of_time():
-        if (shot := _shoot(run, goals[0], top_k, max_steps, normalize, extra)) is not None:
+        if (shot := _shoot(run, goals[0], avoid, top_k, max_steps, normalize, extra)) is not None:
             return shot
     if found.fallback_mass > 0:
         extra["ended_at"] = "most posterior mass"

@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from tamp.grounding.task import GroundTask
-from tamp.search.vector import StateSet, VectorTask, _covers, pack, row_hash
+from tamp.search.vector import StateSet, VectorTask, _covers, _disjoint, pack, row_hash
 
 
 class StateSpace:
@@ -77,14 +77,16 @@ class StateSpace:
             self._edges = (np.concatenate(parents), np.concatenate(children))
         return self._edges
 
-    def distances(self, facts) -> np.ndarray:
-        """Per state, the fewest steps to a state that holds every fact (indices into
-        ``task.facts``); -1 where no such state is reachable (breadth-first, backwards)."""
-        value = 0
-        for f in facts:
-            value |= 1 << f
+    def distances(self, facts, avoid=()) -> np.ndarray:
+        """Per state, the fewest steps to a state that holds every fact and none of ``avoid``
+        (indices into ``task.facts``); -1 where no such state is reachable (breadth-first,
+        backwards)."""
+        value = sum(1 << f for f in set(facts))
+        unwanted = sum(1 << f for f in set(avoid))
         dist = np.full(len(self.rows), -1, dtype=np.int64)
         frontier = _covers(self.rows, pack(value, self.words)[None, :])
+        if unwanted:
+            frontier &= _disjoint(self.rows, pack(unwanted, self.words)[None, :])
         dist[frontier] = 0
         parent, child = self.edges()
         depth = 0

@@ -94,6 +94,24 @@ def test_live_adapted_llmp():
     assert Path(plan.stats["llm"]["adapter"]) == ADAPTER.resolve()
 
 
+@pytest.mark.parametrize("planner", ("llmp", "text2motion"))
+def test_live_atoms_written_out_are_required_and_those_after_not_kept_false(planner):
+    """A structured instruction (the suite's te-s9): every predicted set holds on(green,
+    rack) and none on(red, rack), and the plan keeps red off the rack (the formal goal says
+    so; the planner reads only the instruction)."""
+    import dataclasses
+
+    from tamp.lang import parse_formula
+
+    problem = dataclasses.replace(load("task1-all-on-rack.pddl"), instruction="on(green, rack) and not on(red, rack)",
+                                  goal=parse_formula("(and (on green rack) (not (on red rack)))"))  # fmt: skip
+    plan = tamp.plan(problem, planner, seed=0, time_limit=120)
+    check_solved(problem, plan)
+    details = plan.stats["llm"].details
+    assert details["forbidden"] == ["on(red, rack)"]
+    assert all("on(green, rack)" in s and "on(red, rack)" not in s for s in details["predicted_goals"])
+
+
 def record() -> None:
     from tamp.llm.factory import make_backend
 

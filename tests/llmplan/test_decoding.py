@@ -10,6 +10,7 @@ import pytest
 import tamp
 from tamp.llmplan.common import Run
 from tamp.llmplan.decoding import by_expected_success, decode_goal_sets, option_values, predict_goal_sets
+from tamp.lang import parse_formula
 from tamp.search.statespace import reachable_states
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -247,3 +248,16 @@ def test_written_out_atoms_are_in_every_decoded_set_and_negated_ones_in_none(mod
     dropped = decode_goal_sets(LLMAccount(model), prompt, None, atoms, surface, beam=2, top=3, required=clash,
                                consistent=blue_twice)  # fmt: skip
     assert dropped.sets == plain.sets
+
+
+def test_an_atom_written_after_not_is_kept_false_by_the_planners_goal():
+    """The forbidden atoms are part of the decoded goal: llmp plans to the set *and* their
+    negation (goal_formula), and a set that holds only while one of them does is not held."""
+    from tamp.llmplan.decoding import goal_formula, holds
+
+    red, green = ("on", "red", "rack"), ("on", "green", "rack")
+    assert str(goal_formula(frozenset({green}), frozenset({red}))) == str(
+        parse_formula("(and (on green rack) (not (on red rack)))"))  # fmt: skip
+    assert holds(frozenset({green}), frozenset(), {green, red})
+    assert not holds(frozenset({green}), frozenset({red}), {green, red})
+    assert holds(frozenset({green}), frozenset({red}), {green, ("on", "red", "table")})

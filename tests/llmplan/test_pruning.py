@@ -119,3 +119,27 @@ def test_a_step_after_which_the_set_is_more_steps_away_than_are_left_is_pruned_b
     node = _path(symbolic, [])
     assert pruner.prune(node, Step("pick", ("yellow",)), 0) and not pruner.prune(node, Step("pick", ("cyan",)), 0)
     assert pruner.counts == {"undo": 0, "dead-end": 0, "budget": 1}
+
+
+def test_distances_count_only_states_where_no_avoided_fact_holds():
+    symbolic = Symbolic(_problem("tableenv", "task2-table-then-under.pddl"))
+    index, space = symbolic.task.fact_index, reachable_states(symbolic.task)
+    hook = [index[("inhand", "hook")]]
+    plain, kept = space.distances(hook), space.distances(hook, [index[("on", "cyan", "table")]])
+    start = space.find(symbolic.init)
+    # the hook is one pick away; with cyan kept off the table, cyan goes to the rack first (pick, place, pick the hook)
+    assert plain[start] == 1 and kept[start] == _bfs_distance_avoiding(symbolic.task, symbolic.init,
+        1 << index[("inhand", "hook")], 1 << index[("on", "cyan", "table")]) == 3  # fmt: skip
+
+
+def _bfs_distance_avoiding(task, state: int, mask: int, avoid: int) -> int:
+    seen, queue = {state: 0}, collections.deque([state])
+    while queue:
+        s = queue.popleft()
+        if s & mask == mask and not s & avoid:
+            return seen[s]
+        for _, nxt in task.successors(s):
+            if nxt not in seen:
+                seen[nxt] = seen[s] + 1
+                queue.append(nxt)
+    return -1
