@@ -66,7 +66,9 @@ def test_plan_takes_planner_options_as_tamp_compare_does(tmp_path):
     assert data["planner"] == "gbfs" and data["planner_options"]["heuristic"] == "hadd"
     for spec, says in [("bfs:beam=2", "unknown option beam for planner bfs"), ("bfs:beam", "expected name:key=value"),
                        ("text2motion:beam=x", "option beam of planner text2motion: expected int, got 'x'"),
-                       ("text2motion:retry_beam=2.5", "option retry_beam of planner text2motion: expected int")]:
+                       ("text2motion:retry_beam=2.5", "option retry_beam of planner text2motion: expected int"),
+                       ("text2motion:prune=all", "text2motion prune must be one of none, dead-ends, budget"),
+                       ("llmp:copy_atoms=yes", "option copy_atoms of planner llmp: expected bool")]:
         out = tamp_cli("plan", domain, problem, "--planner", spec)
         assert out.returncode == 2 and says in out.stderr and "Traceback" not in out.stderr, out.stderr
         assert len(out.stderr.strip().splitlines()) == 1

@@ -18,6 +18,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from tamp.deadline import Deadline
+from tamp.errors import TampError
 from tamp.llm.base import LanguageModel
 from tamp.model import Problem
 from tamp.plan import Plan
@@ -42,10 +43,15 @@ def llmp(
 ) -> Plan:
     """LLM+P: predicted goal sets (``top_k`` of them, ``beam`` wide), planned by BFS with
     geometric verification (see the module docstring). ``miss_cost``: what a set pays per
-    named object it leaves out (:func:`tamp.llmplan.decoding.decode_goal_sets`)."""
+    named object it leaves out (:func:`tamp.llmplan.decoding.decode_goal_sets`);
+    ``copy_atoms``: the atoms the instruction writes out are constraints
+    (:func:`tamp.llmplan.decoding.written_atoms`; those after ``not`` are kept false)."""
     check_normalize(normalize)
+    if not isinstance(copy_atoms, bool):
+        raise TampError(f"llmp copy_atoms must be True or False, not {copy_atoms!r}")
     run = Run(problem, "llmp", backend, seed, time_limit, examples, adapter=adapter)
-    decoded = predict_goal_sets(run, normalize=normalize, beam=beam, top=top_k, miss_cost=miss_cost, copy_atoms=copy_atoms)
+    decoded = predict_goal_sets(run, normalize=normalize, beam=beam, top=top_k, miss_cost=miss_cost,
+                                copy_atoms=copy_atoms)  # fmt: skip
     predicted = [sorted(run.vocab.atom_surface(a) for a in g) for g in decoded.sets]
     extra = {"predicted_goals": predicted, "goal_scores": [round(s, 3) for s in decoded.scores],
              "goal_expected_success": [round(v, 3) for v in decoded.values],

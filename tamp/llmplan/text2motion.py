@@ -49,7 +49,8 @@
    ``"budget"`` (the default) a proposal after which that set is more symbolic steps away
    than the search has left is skipped (sound: geometry only adds steps), as is one that
    returns to a symbolic state the path has left (``pick(red)`` then ``place(red, rack)``
-   where red was), unless a geometry-only step (``pull``) came between. ``"dead-ends"``
+   where red was) without bringing the set closer, unless a geometry-only step (``pull``)
+   came between. ``"dead-ends"``
    skips only proposals after which the set is unreachable, and undoing ones; ``"none"``
    is the search as Text2Motion's paper has it.
 """
@@ -277,7 +278,9 @@ def text2motion(
     predicted set plus 4 when that is more (a pick and a place per atom, slack for the hook).
     ``shooting``: ``"first"``, ``"fallback"`` or ``"none"`` (module docstring, item 3).
     ``miss_cost``: what a predicted set pays per named object it leaves out
-    (:func:`tamp.llmplan.decoding.decode_goal_sets`).
+    (:func:`tamp.llmplan.decoding.decode_goal_sets`). ``copy_atoms``: the atoms the
+    instruction writes out are constraints on the predicted sets
+    (:func:`tamp.llmplan.decoding.written_atoms`).
     ``retry_beam``: when the search ends without reaching the first predicted set, it runs
     once more from the root with this beam (iterative broadening; module docstring, item 5);
     ``None``: no second search.
@@ -293,6 +296,8 @@ def text2motion(
         raise TampError(f"text2motion shooting must be one of {', '.join(SHOOTING)}, not {shooting!r}")
     if proposal not in ("score", "generate"):
         raise TampError(f"text2motion proposal must be 'score' or 'generate', not {proposal!r}")
+    if not isinstance(copy_atoms, bool):
+        raise TampError(f"text2motion copy_atoms must be True or False, not {copy_atoms!r}")
     if prune not in PRUNE:
         raise TampError(f"text2motion prune must be one of {', '.join(PRUNE)}, not {prune!r}")
     check_normalize(normalize)
@@ -305,7 +310,8 @@ def text2motion(
         goals, decoding, avoid = parsed.items, "given", frozenset()
         posterior = [1.0 / max(1, len(goals))] * len(goals)
     else:
-        decoded = predict_goal_sets(run, normalize=normalize, beam=goal_beam, top=top_k, miss_cost=miss_cost, copy_atoms=copy_atoms)
+        decoded = predict_goal_sets(run, normalize=normalize, beam=goal_beam, top=top_k, miss_cost=miss_cost,
+                                    copy_atoms=copy_atoms)  # fmt: skip
         mass = dict(zip(decoded.sets, softmax(decoded.scores)))
         goals, decoding, avoid = undominated(decoded.sets), "structured", decoded.forbidden
         posterior = [mass[g] for g in goals]

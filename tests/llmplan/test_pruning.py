@@ -22,11 +22,12 @@ def _problem(folder: str, name: str):
                              seed=0)  # fmt: skip
 
 
-def _bfs_distance(task, state: int, mask: int) -> int:
+def _bfs_distance(task, state: int, mask: int, avoid: int = 0) -> int:
+    """Steps to the nearest state holding every bit of ``mask`` and none of ``avoid`` (-1: none)."""
     seen, queue = {state: 0}, collections.deque([state])
     while queue:
         s = queue.popleft()
-        if s & mask == mask:
+        if s & mask == mask and not s & avoid:
             return seen[s]
         for _, nxt in task.successors(s):
             if nxt not in seen:
@@ -128,18 +129,6 @@ def test_distances_count_only_states_where_no_avoided_fact_holds():
     plain, kept = space.distances(hook), space.distances(hook, [index[("on", "cyan", "table")]])
     start = space.find(symbolic.init)
     # the hook is one pick away; with cyan kept off the table, cyan goes to the rack first (pick, place, pick the hook)
-    assert plain[start] == 1 and kept[start] == _bfs_distance_avoiding(symbolic.task, symbolic.init,
+    assert plain[start] == 1 and kept[start] == _bfs_distance(symbolic.task, symbolic.init,
         1 << index[("inhand", "hook")], 1 << index[("on", "cyan", "table")]) == 3  # fmt: skip
 
-
-def _bfs_distance_avoiding(task, state: int, mask: int, avoid: int) -> int:
-    seen, queue = {state: 0}, collections.deque([state])
-    while queue:
-        s = queue.popleft()
-        if s & mask == mask and not s & avoid:
-            return seen[s]
-        for _, nxt in task.successors(s):
-            if nxt not in seen:
-                seen[nxt] = seen[s] + 1
-                queue.append(nxt)
-    return -1
