@@ -185,11 +185,14 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
     ``required``, ``forbidden``: lexical constraints (Hokamp & Liu 2017), the atoms the
     instruction writes out (:func:`written_atoms`): a set closes only once it holds every
     required atom, and never holds a forbidden one; the forbidden atoms are part of the goal
-    (``GoalDecoding.forbidden``: the planners keep them false). Required atoms no reachable
-    state holds together are dropped, so they never leave the decoder without a set."""
+    (``GoalDecoding.forbidden``: the planners keep them false). Required atoms outside the
+    vocabulary, or that no reachable state holds together, are dropped, so they never leave
+    the decoder without a set."""
+    vocabulary = [a for a in vocabulary if a not in forbidden]
+    required = required & frozenset(vocabulary)
     if consistent is not None and required and not consistent(tuple(required)):
         required = frozenset()
-    vocabulary = [a for a in vocabulary if a not in forbidden]
+    max_atoms = max(max_atoms, len(required))  # a set may always hold every atom written out
     texts = {a: _quoted(surface(a)) for a in vocabulary}
     live = [_Hypothesis(0.0, ())]
     finished: list[_Hypothesis] = []

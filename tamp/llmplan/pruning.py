@@ -34,7 +34,8 @@ class Pruner:
     ``mode``: ``"budget"`` prunes undoing steps and those after which ``goal`` is more steps
     away than are left of ``max_steps``; ``"dead-ends"`` prunes undoing steps and those after
     which ``goal`` is unreachable; ``"none"`` prunes nothing. Without an enumerable state
-    space (:mod:`tamp.search.statespace`) nothing is pruned.
+    space (:mod:`tamp.search.statespace`), or when ``goal`` is unreachable from the initial
+    state (a given set may be), nothing is pruned.
     """
 
     def __init__(self, symbolic: Symbolic, space: StateSpace | None, goal: frozenset, mode: str,
@@ -48,6 +49,8 @@ class Pruner:
         index = symbolic.task.fact_index
         if self.space is not None and all(a in index for a in goal):
             self.dist = self.space.distances([index[a] for a in goal], [index[a] for a in avoid if a in index])
+            if self.distance(symbolic.init) < 0:
+                self.dist = None  # the set cannot be reached at all: nothing to steer towards
 
     def distance(self, state: int) -> int | None:
         """Steps from ``state`` to the goal set; -1 when unreachable, None when unknown."""

@@ -248,6 +248,12 @@ def test_written_out_atoms_are_in_every_decoded_set_and_negated_ones_in_none(mod
     dropped = decode_goal_sets(LLMAccount(model), prompt, None, atoms, surface, beam=2, top=3, required=clash,
                                consistent=blue_twice)  # fmt: skip
     assert dropped.sets == plain.sets
+    unknown = decode_goal_sets(LLMAccount(model), prompt, None, atoms, surface, beam=2, top=3,
+                               required=frozenset({("on", "purple", "rack")}), consistent=blue_twice)  # fmt: skip
+    assert unknown.sets == plain.sets  # an atom outside the vocabulary is no constraint
+    many = decode_goal_sets(LLMAccount(model), prompt, None, atoms, surface, beam=2, top=3, max_atoms=1,
+                            required=frozenset(atoms[:3]))  # fmt: skip
+    assert many.sets and all(set(atoms[:3]) <= s for s in many.sets)  # max_atoms grows to what is written out
 
 
 def test_an_atom_written_after_not_is_kept_false_by_the_planners_goal():

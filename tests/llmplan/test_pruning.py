@@ -132,3 +132,11 @@ def test_distances_count_only_states_where_no_avoided_fact_holds():
     assert plain[start] == 1 and kept[start] == _bfs_distance(symbolic.task, symbolic.init,
         1 << index[("inhand", "hook")], 1 << index[("on", "cyan", "table")]) == 3  # fmt: skip
 
+
+
+def test_a_set_unreachable_from_the_start_prunes_nothing():
+    """A given set no state holds (cyan on the rack and on the table): every state would be a
+    dead end, so the pruner steps aside and the search runs as without it."""
+    symbolic, pruner = _pruner([("on", "cyan", "rack"), ("on", "cyan", "table")])
+    assert pruner.distance(symbolic.init) is None
+    assert _why(pruner, symbolic, ["pick(hook)"], "push(cyan, hook, rack)") is None
