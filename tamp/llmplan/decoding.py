@@ -64,6 +64,14 @@ def check_normalize(normalize: str) -> str:
     return normalize
 
 
+def check_copy_atoms(copy_atoms) -> bool:
+    from tamp.errors import TampError
+
+    if not isinstance(copy_atoms, bool):
+        raise TampError(f"copy_atoms must be True or False, not {copy_atoms!r}")
+    return copy_atoms
+
+
 def option_values(account, prompt: str, options: list[str], normalize: str, null_prompt: str | None = None) -> list[float]:
     """One value per option (higher is better) under ``normalize``; ``-inf`` where the
     backend gave none. ``pmi`` needs ``null_prompt``: the content-free variant of ``prompt``."""

@@ -18,13 +18,12 @@ from __future__ import annotations
 from dataclasses import replace
 
 from tamp.deadline import Deadline
-from tamp.errors import TampError
 from tamp.llm.base import LanguageModel
 from tamp.model import Problem
 from tamp.plan import Plan
 from tamp.planning import PLANNERS, register_planner
 from tamp.llmplan.common import Run
-from tamp.llmplan.decoding import MISS_COST, check_normalize, goal_formula, predict_goal_sets
+from tamp.llmplan.decoding import MISS_COST, check_copy_atoms, check_normalize, goal_formula, predict_goal_sets
 
 
 @register_planner("llmp")
@@ -47,8 +46,7 @@ def llmp(
     ``copy_atoms``: the atoms the instruction writes out are constraints
     (:func:`tamp.llmplan.decoding.written_atoms`; those after ``not`` are kept false)."""
     check_normalize(normalize)
-    if not isinstance(copy_atoms, bool):
-        raise TampError(f"llmp copy_atoms must be True or False, not {copy_atoms!r}")
+    check_copy_atoms(copy_atoms)
     run = Run(problem, "llmp", backend, seed, time_limit, examples, adapter=adapter)
     decoded = predict_goal_sets(run, normalize=normalize, beam=beam, top=top_k, miss_cost=miss_cost,
                                 copy_atoms=copy_atoms)  # fmt: skip

@@ -71,7 +71,8 @@ class Pruner:
             return None
         if d < 0:
             return "dead-end"
-        if nxt != node.symbolic and nxt in self._left(node) and d >= self.distance(node.symbolic):
+        # the path is replayed only for a step that brings the set no closer
+        if nxt != node.symbolic and d >= self.distance(node.symbolic) and nxt in self._left(node):
             return "undo"
         if self.mode == "budget" and d > self.max_steps - depth - 1:
             return "budget"

@@ -69,7 +69,7 @@ from tamp.plan import Plan
 from tamp.planning import register_planner
 from tamp.llmplan import prompts
 from tamp.llmplan.common import Run, learned_score, softmax
-from tamp.llmplan.decoding import MISS_COST, check_normalize, holds, predict_goal_sets, undominated
+from tamp.llmplan.decoding import MISS_COST, check_copy_atoms, check_normalize, holds, predict_goal_sets, undominated
 from tamp.llmplan.parsing import DONE, Rejection
 from tamp.llmplan.pruning import PRUNE, Pruner
 from tamp.llmplan.state import Node
@@ -296,8 +296,7 @@ def text2motion(
         raise TampError(f"text2motion shooting must be one of {', '.join(SHOOTING)}, not {shooting!r}")
     if proposal not in ("score", "generate"):
         raise TampError(f"text2motion proposal must be 'score' or 'generate', not {proposal!r}")
-    if not isinstance(copy_atoms, bool):
-        raise TampError(f"text2motion copy_atoms must be True or False, not {copy_atoms!r}")
+    check_copy_atoms(copy_atoms)
     if prune not in PRUNE:
         raise TampError(f"text2motion prune must be one of {', '.join(PRUNE)}, not {prune!r}")
     check_normalize(normalize)

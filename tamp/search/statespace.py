@@ -35,10 +35,14 @@ class StateSpace:
         return bool(self.count(facts))
 
     def count(self, facts) -> int:
-        value = 0
-        for f in facts:
-            value |= 1 << f
-        return int(_covers(self.rows, pack(value, self.words)[None, :]).sum())
+        return int(self.holding(facts).sum())
+
+    def holding(self, facts, avoid=()) -> np.ndarray:
+        """Per state, whether it holds every fact and none of ``avoid`` (indices into ``task.facts``)."""
+        out = _covers(self.rows, pack(sum(1 << f for f in set(facts)), self.words)[None, :])
+        if avoid:
+            out &= _disjoint(self.rows, pack(sum(1 << f for f in set(avoid)), self.words)[None, :])
+        return out
 
     def find_rows(self, rows: np.ndarray) -> np.ndarray:
         """Each row's index in the space, -1 for a row that is not in it."""
@@ -81,12 +85,8 @@ class StateSpace:
         """Per state, the fewest steps to a state that holds every fact and none of ``avoid``
         (indices into ``task.facts``); -1 where no such state is reachable (breadth-first,
         backwards)."""
-        value = sum(1 << f for f in set(facts))
-        unwanted = sum(1 << f for f in set(avoid))
         dist = np.full(len(self.rows), -1, dtype=np.int64)
-        frontier = _covers(self.rows, pack(value, self.words)[None, :])
-        if unwanted:
-            frontier &= _disjoint(self.rows, pack(unwanted, self.words)[None, :])
+        frontier = self.holding(facts, avoid)
         dist[frontier] = 0
         parent, child = self.edges()
         depth = 0
