@@ -157,25 +157,98 @@ _WRITTEN = re.compile(r"(?<![\w-])(not\s+|¬\s*)?([A-Za-z_][\w-]*)\s*\(\s*([^()]
 
 
 def written_atoms(instruction: str, facts) -> tuple[frozenset, frozenset]:
-    """The atoms ``instruction`` writes out in the domain's own syntax (``on(red, rack)``,
-    ``inhand(blue)``), as (asked for, asked against: those after ``not``). Only atoms of
-    ``facts`` (the ground task's fluents) count; ``on(b, rack)`` with ``b`` a variable,
-    an unknown predicate or object, and every word that is not such a call are ignored."""
+    """The atoms ``instruction`` writes out, as (asked for, asked against: those after
+    ``not``): in the domain's own syntax (``on(red, rack)``, ``inhand(blue)``), or a binary
+    predicate written as the word between two object names (``green on red``; a chain ``cyan
+    on yellow on blue`` writes both atoms; ``the`` may come before the second name). Only
+    atoms of ``facts`` (the ground task's fluents) count; ``on(b, rack)`` with ``b`` a
+    variable, an unknown predicate or object, and every word that is not such a call or
+    infix are ignored ("the red box on the rack" names no atom: ``box`` is no object)."""
     known = {(f[0].lower(), *(a.lower() for a in f[1:])): f for f in facts}
+    text = instruction or ""
     want, avoid = set(), set()
-    for m in _WRITTEN.finditer(instruction or ""):
+    for m in _WRITTEN.finditer(text):
         args = tuple(a.strip().lower() for a in m.group(3).split(",")) if m.group(3).strip() else ()
         atom = known.get((m.group(2).lower(), *args))
         if atom is not None:
             (avoid if m.group(1) else want).add(atom)
+    for negated, atom in _infix_atoms(text, known):
+        (avoid if negated else want).add(atom)
     return frozenset(want), frozenset(avoid - want)
+
+
+# Where a clause starts (an infix atom's negation is looked for back to here) and the words
+# that negate it: "never put cyan on the rack" asks against on(cyan, rack).
+_CLAUSE = re.compile(r"[.,;:!?]|\b(?:and|but|then|or)\b", re.I)
+_NEGATION = re.compile(r"\b(?:not|never|no|without)\b|n't\b|\bdont\b", re.I)
+
+
+def _infix_atoms(text: str, known: dict):
+    """(negated, atom) for each ``<object> <predicate> [the] <object>`` in ``text`` whose
+    atom is in ``known`` (lower-case key -> fact); the second name is matched by lookahead
+    so that a chain yields every link. An atom is negated when a negation word comes before
+    it in its clause."""
+    objects = sorted({a for k in known for a in k[1:]}, key=len, reverse=True)
+    binary = sorted({k[0] for k in known if len(k) == 3 and k[0].isalpha()}, key=len, reverse=True)
+    if not objects or not binary:
+        return
+    names = "|".join(map(re.escape, objects))
+    pattern = (rf"(?<![\w-])({names})\s+({'|'.join(binary)})\s+(?:the\s+)?"
+               rf"(?=({names})(?![\w-]))")  # fmt: skip
+    for m in re.finditer(pattern, text, re.I):
+        atom = known.get((m.group(2).lower(), m.group(1).lower(), m.group(3).lower()))
+        if atom is None:
+            continue
+        before = text[: m.start()]
+        starts = [c.end() for c in _CLAUSE.finditer(before)]
+        yield bool(_NEGATION.search(before[starts[-1] if starts else 0:])), atom
+
+
+_NUMBERS = {"two": 2, "both": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9,
+            "ten": 10}  # fmt: skip
+# what a count may not follow (a partitive: "one of the three boxes"; "a set of three boxes"
+# is a count) or come before (a
+# description of the scene, not a request: "both boxes are too far to grab")
+_PARTITIVE = re.compile(r"\bof\s+the\s+$", re.I)
+_DESCRIPTION = re.compile(r"^\s+(?:are|is|were|was|stand|sit|lie)\b", re.I)
+
+
+def counted_objects(instruction: str, problem) -> tuple[tuple[frozenset, int], ...]:
+    """(objects, n) for each count the instruction puts on a type of ``problem`` ("all five
+    boxes", "the other four blocks", "a four-block tower", "both boxes"): a goal set for it
+    mentions at least n objects of that type (a lower bound: "the other four blocks on the
+    blue one" mentions five). Counts above the type's objects, in a negated clause, after
+    "of the" or before "are"/"is" are ignored."""
+    text = instruction or ""
+    types = sorted((t for t in problem.domain.types if t != "object" and t.isalpha()), key=len, reverse=True)
+    if not types:
+        return ()
+    pattern = (rf"(?<![\w-])({'|'.join(_NUMBERS)}|\d+)[\s-]+({'|'.join(types)})(?:es|s)?(?![\w-])")
+    out = {}
+    for m in re.finditer(pattern, text, re.I):
+        word, kind = m.group(1).lower(), m.group(2).lower()
+        n = _NUMBERS.get(word) or int(word)
+        objects = frozenset(problem.objects_of_type(kind))
+        before = text[: m.start()]
+        starts = [c.end() for c in _CLAUSE.finditer(before)]
+        if (n < 2 or n > len(objects) or _PARTITIVE.search(before) or _DESCRIPTION.match(text[m.end():])
+                or _NEGATION.search(before[starts[-1] if starts else 0:])):  # fmt: skip
+            continue
+        out[objects] = max(n, out.get(objects, 0))
+    return tuple(out.items())
+
+
+def _counts_met(atoms, at_least) -> bool:
+    mentioned = {o for a in atoms for o in a[1:]}
+    return all(len(objects & mentioned) >= n for objects, n in at_least)
 
 
 def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: list[GroundAtom], surface,
                      normalize: str = "sum", beam: int = 2, max_atoms: int = 6, top: int = 3,
                      consistent: Callable[[tuple], bool] | None = None,
                      named: frozenset = frozenset(), miss_cost: float = 0.0,
-                     required: frozenset = frozenset(), forbidden: frozenset = frozenset()) -> GoalDecoding:  # fmt: skip
+                     required: frozenset = frozenset(), forbidden: frozenset = frozenset(),
+                     at_least: tuple = ()) -> GoalDecoding:  # fmt: skip
     """Goal sets over ``vocabulary`` (ground atoms; ``surface(atom)`` is how the prompt writes
     one), decoded after ``prompt``, which ends where the goal list opens (``...: [``).
     ``consistent(atoms)``: whether a set of atoms can hold together (options that would make
@@ -195,12 +268,15 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
     required atom, and never holds a forbidden one; the forbidden atoms are part of the goal
     (``GoalDecoding.forbidden``: the planners keep them false). Required atoms outside the
     vocabulary, or that no reachable state holds together, are dropped, so they never leave
-    the decoder without a set."""
+    the decoder without a set.
+
+    ``at_least``: (objects, n) pairs (:func:`counted_objects`): a set closes only once its
+    atoms mention at least n of the objects; when no set can, the counts are dropped."""
     vocabulary = [a for a in vocabulary if a not in forbidden]
     required = required & frozenset(vocabulary)
     if consistent is not None and required and not consistent(tuple(required)):
         required = frozenset()
-    max_atoms = max(max_atoms, len(required))  # a set may always hold every atom written out
+    max_atoms = max(max_atoms, len(required), *(n for _, n in at_least))  # room for what is written out and counted
     texts = {a: _quoted(surface(a)) for a in vocabulary}
     live = [_Hypothesis(0.0, ())]
     finished: list[_Hypothesis] = []
@@ -229,6 +305,9 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
             if required:  # a set may close only once every written-out atom is in it
                 missing = required - set(hyp.atoms)
                 values[: len(rest)] = [v if missing <= {a} else -math.inf for v, a in zip(values, rest)]
+            if at_least:  # nor before it mentions as many objects as the instruction counts
+                values[: len(rest)] = [v if _counts_met((*hyp.atoms, a), at_least) else -math.inf
+                                       for v, a in zip(values, rest)]  # fmt: skip
             calls += 1
             for i in sorted(range(len(options)), key=lambda j: -values[j])[: max(1, beam)]:
                 if not math.isfinite(values[i]):
@@ -245,6 +324,9 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
         done = sorted((h.score for h in finished), reverse=True)
         if normalize == "sum" and len(done) >= top and live[0].score <= done[top - 1]:
             break  # summed log-probabilities only fall: no open set can enter the best `top`
+    if at_least and not finished:  # no set mentions that many: the count was misread
+        return decode_goal_sets(account, prompt, null_prompt, vocabulary, surface, normalize, beam, max_atoms, top,
+                                consistent, named, miss_cost, required, forbidden)  # fmt: skip
     out: dict[frozenset, float] = {}
     for h in sorted(finished, reverse=True):
         out.setdefault(frozenset(h.atoms), h.score)
@@ -260,7 +342,8 @@ def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, 
 
     Only sets that some reachable state satisfies are decoded (when the state space is
     small enough to enumerate, see :mod:`tamp.search.statespace`). ``copy_atoms``: atoms the
-    instruction writes out are constraints (:func:`written_atoms`). The formal goal is
+    instruction writes out (:func:`written_atoms`) and the counts it puts on a type
+    (:func:`counted_objects`) are constraints. The formal goal is
     never read."""
     task = run.symbolic.task
     root = run.root()
@@ -272,9 +355,10 @@ def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, 
         consistent = lambda atoms: space.satisfiable([index[a] for a in atoms])  # noqa: E731
     named = named_subjects(run.problem.instruction or "", task.facts) if miss_cost else frozenset()
     want, avoid = written_atoms(run.problem.instruction or "", task.facts) if copy_atoms else (frozenset(), frozenset())
+    counts = counted_objects(run.problem.instruction or "", run.problem) if copy_atoms else ()
     decoded = decode_goal_sets(run.llm, prompt, null, list(task.facts), run.vocab.atom_surface, normalize=normalize,
                                beam=beam, max_atoms=max_atoms, top=top, consistent=consistent, named=named,
-                               miss_cost=miss_cost, required=want, forbidden=avoid)  # fmt: skip
+                               miss_cost=miss_cost, required=want, forbidden=avoid, at_least=counts)  # fmt: skip
     return changes_first(decoded, set(root.relations(run.problem, run.symbolic)))
 
 

@@ -44,7 +44,8 @@ def llmp(
     geometric verification (see the module docstring). ``miss_cost``: what a set pays per
     named object it leaves out (:func:`tamp.llmplan.decoding.decode_goal_sets`);
     ``copy_atoms``: the atoms the instruction writes out are constraints
-    (:func:`tamp.llmplan.decoding.written_atoms`; those after ``not`` are kept false)."""
+    (:func:`tamp.llmplan.decoding.written_atoms`; those after ``not`` are kept false), and so
+    are the counts it puts on a type (:func:`tamp.llmplan.decoding.counted_objects`)."""
     check_normalize(normalize)
     check_copy_atoms(copy_atoms)
     run = Run(problem, "llmp", backend, seed, time_limit, examples, adapter=adapter)

@@ -1,20 +1,24 @@
-"""Which proposed skills an LLM planner's search need not verify: those after which the
-predicted goal set cannot be reached in the steps left, and those that undo the path.
+"""Which proposed skills an LLM planner's search need not verify (those after which the
+predicted goal set cannot be reached in the steps left) and which it verifies last (those
+that undo the path).
 
 Both are symbolic checks on the ground task, far cheaper than the geometric verification
 they save. The first is sound: every verified plan is symbolically valid, so a state from
 which no symbolic plan reaches the set within the remaining steps has no geometric one
 either (the geometry can only add steps, such as fetching the hook). The second is a rule
 of the search: a greedy search that returns to a symbolic state it has left (``pick(red)``
-then ``place(red, rack)`` with red on the rack before) has spent two steps on nothing.
-Such a return is still allowed when it brings the goal closer (it takes back a step away
-from the goal: putting the hook down again to move a box first), or when a step between
-changed only the geometry (``pull``, whose symbolic effect is empty, brings a box within
-reach).
+then ``place(red, rack)`` with red on the rack before) has spent two steps on nothing. Such
+a return is deferred, not pruned: it is verified only when no other proposal at the node is
+feasible (putting the hook down again, to move a box first, may be the only way on). A
+return after a step that changed only the geometry (``pull``, whose symbolic effect is
+empty, brings a box within reach) is no undo.
 
 Measured on the instruction suites (README, *Pruning the text2motion search*): the search
 had spent its steps putting back what it had just picked up, and had pushed a box under the
-rack that the predicted set wanted on it (after which no ``pick`` of it applies).
+rack that the predicted set wanted on it (after which no ``pick`` of it applies). An earlier
+rule pruned an undo unless it brought the set closer; since picking up a box the set does
+not mention is always a step away, that let picking it up and putting it back through
+(te-v6: a 14-step plan that picked red from the rack and put it back twice).
 """
 
 from __future__ import annotations
@@ -31,9 +35,9 @@ class Pruner:
     """Prunes a node's proposals against ``goal`` (the first predicted set; with ``avoid``
     atoms, a state holds it only where none of them does).
 
-    ``mode``: ``"budget"`` prunes undoing steps and those after which ``goal`` is more steps
-    away than are left of ``max_steps``; ``"dead-ends"`` prunes undoing steps and those after
-    which ``goal`` is unreachable; ``"none"`` prunes nothing. Without an enumerable state
+    ``mode``: ``"budget"`` prunes the steps after which ``goal`` is more steps away than are
+    left of ``max_steps``; ``"dead-ends"`` prunes those after which ``goal`` is unreachable;
+    both defer undoing steps to a last tier; ``"none"`` prunes and defers nothing. Without an enumerable state
     space (:mod:`tamp.search.statespace`), or when ``goal`` is unreachable from the initial
     state (a given set may be), nothing is pruned.
     """
@@ -60,7 +64,8 @@ class Pruner:
         return int(self.dist[i]) if i >= 0 else -1
 
     def why(self, node: Node, step: Step, depth: int) -> str | None:
-        """Why ``step`` at ``node`` (the ``depth``-th step, from 0) is pruned, or None."""
+        """Why ``step`` at ``node`` (the ``depth``-th step, from 0) is pruned (``"dead-end"``,
+        ``"budget"``) or deferred (``"undo"``), or None."""
         if self.mode == "none":
             return None
         nxt = self.symbolic.apply(node.symbolic, step)
@@ -71,19 +76,25 @@ class Pruner:
             return None
         if d < 0:
             return "dead-end"
-        # the path is replayed only for a step that brings the set no closer
-        if nxt != node.symbolic and d >= self.distance(node.symbolic) and nxt in self._left(node):
-            return "undo"
         if self.mode == "budget" and d > self.max_steps - depth - 1:
             return "budget"
+        if nxt != node.symbolic and nxt in self._left(node):
+            return "undo"
         return None
 
-    def prune(self, node: Node, step: Step, depth: int) -> bool:
-        """Whether to skip ``step``; counted by reason."""
-        why = self.why(node, step, depth)
-        if why:
-            self.counts[why] += 1
-        return why is not None
+    def sort(self, node: Node, ranked: list, depth: int) -> tuple[list, list]:
+        """``ranked`` ((step, score) pairs, best first) as (kept, deferred), each in order,
+        without the pruned; counted by reason."""
+        kept, deferred = [], []
+        for pair in ranked:
+            why = self.why(node, pair[0], depth)
+            if why:
+                self.counts[why] += 1
+            if why is None:
+                kept.append(pair)
+            elif why == "undo":
+                deferred.append(pair)
+        return kept, deferred
 
     def _left(self, node: Node) -> set[int]:
         """The symbolic states ``node``'s path left since its last geometry-only step."""

@@ -23,7 +23,6 @@ from __future__ import annotations
 import math
 from typing import Callable
 
-from tamp.errors import TampError
 from tamp.deadline import Deadline
 from tamp.llm.base import LanguageModel
 from tamp.model import Problem

@@ -47,11 +47,11 @@
 6. **Pruning** (``prune``, :mod:`tamp.llmplan.pruning`). Before a proposal is verified, the
    symbolic model says whether it can still lead to the first predicted set: with
    ``"budget"`` (the default) a proposal after which that set is more symbolic steps away
-   than the search has left is skipped (sound: geometry only adds steps), as is one that
-   returns to a symbolic state the path has left (``pick(red)`` then ``place(red, rack)``
-   where red was) without bringing the set closer, unless a geometry-only step (``pull``)
-   came between. ``"dead-ends"``
-   skips only proposals after which the set is unreachable, and undoing ones; ``"none"``
+   than the search has left is skipped (sound: geometry only adds steps); one that returns
+   to a symbolic state the path has left (``pick(red)`` then ``place(red, rack)`` where red
+   was) is verified last, only when nothing else at the node is feasible, unless a
+   geometry-only step (``pull``) came between. ``"dead-ends"`` skips only proposals after
+   which the set is unreachable, and defers undoing ones; ``"none"``
    is the search as Text2Motion's paper has it.
 """
 
@@ -134,12 +134,13 @@ def _learned_geo(run: Run, node: Node, proposals: list, feasibility: Callable) -
 
 def _expand(run: Run, node: Node, ranked: list, setup: "Setup", beam: int, depth: int) -> list:
     """The verified children of ``node``: its top-k proposals (S_geo = 1 when verified, 0 when
-    not), and the rest of the ranking, in order, only while none of those is feasible.
-    Proposals the pruner rejects (module docstring, item 6) are never verified."""
+    not), and the rest of the ranking, in order, only while none of those is feasible; then,
+    while still none is, those the pruner defers (module docstring, item 6). Proposals the
+    pruner prunes are never verified."""
     children: list[Node] = []
     top_k, feasibility = setup.top_k, setup.feasibility
-    ranked = [(step, s_llm) for step, s_llm in ranked if not setup.pruner.prune(node, step, depth)]
-    for tier in (ranked[:top_k], ranked[top_k:]):
+    ranked, deferred = setup.pruner.sort(node, ranked, depth)
+    for tier in (ranked[:top_k], ranked[top_k:], deferred):
         if children or run.out_of_time():
             break
         if feasibility is not None:
@@ -279,13 +280,13 @@ def text2motion(
     ``shooting``: ``"first"``, ``"fallback"`` or ``"none"`` (module docstring, item 3).
     ``miss_cost``: what a predicted set pays per named object it leaves out
     (:func:`tamp.llmplan.decoding.decode_goal_sets`). ``copy_atoms``: the atoms the
-    instruction writes out are constraints on the predicted sets
-    (:func:`tamp.llmplan.decoding.written_atoms`).
+    instruction writes out, and the counts it puts on a type, are constraints on the predicted
+    sets (:func:`tamp.llmplan.decoding.written_atoms`, :func:`~tamp.llmplan.decoding.counted_objects`).
     ``retry_beam``: when the search ends without reaching the first predicted set, it runs
     once more from the root with this beam (iterative broadening; module docstring, item 5);
     ``None``: no second search.
     ``prune``: ``"budget"`` (the default), ``"dead-ends"`` or ``"none"``: which proposals the
-    search skips without verifying them (module docstring, item 6).
+    search skips without verifying them, and which it verifies last (module docstring, item 6).
     ``feasibility``: a learned S_geo, ``fn(problem, scene, step) -> [0, 1]`` (e.g.
     :func:`tamp.learn.affordance`): proposals are ranked by S_llm x S_geo from the model and
     verified exactly in that order until the node has ``beam`` feasible children (for the

@@ -228,6 +228,28 @@ def test_written_atoms_are_the_ground_fluents_the_instruction_spells_out():
         assert written_atoms(text, facts) == (frozenset(), frozenset()), text
 
 
+def test_a_predicate_written_between_two_object_names_is_a_written_atom():
+    from tamp.llmplan.decoding import written_atoms
+
+    facts = tamp.ground(load(BLOCKS, "tower5.pddl")).facts  # red, green, blue, yellow, cyan
+    # a chain writes every link; "the" may come before the second name
+    assert written_atoms("Build two stacks: green on red, and cyan on yellow on the blue.", facts) == (
+        {("on", "green", "red"), ("on", "cyan", "yellow"), ("on", "yellow", "blue")}, frozenset())  # fmt: skip
+    # a negation word before it in its clause asks against it; the next clause is free again
+    assert written_atoms("Never put green on red, but red on green.", facts) == (
+        {("on", "red", "green")}, {("on", "green", "red")})  # fmt: skip
+    assert written_atoms("Red on blue, without putting cyan on blue.", facts) == (
+        {("on", "red", "blue")}, {("on", "cyan", "blue")})  # fmt: skip
+    # a noun between the names, punctuation, a hyphenated or unknown name, a unary predicate: no atom
+    for text in ("Put the green block on the red block.", "green, on red", "blue-green on red", "purple on red",
+                 "ontable red", "green on top of red"):  # fmt: skip
+        assert written_atoms(text, facts) == (frozenset(), frozenset()), text
+    facts = tamp.ground(load(TABLEENV, "task1-all-on-rack.pddl")).facts
+    assert written_atoms("Get blue on the rack and never put red on the rack; green under the rack.", facts) == (
+        {("on", "blue", "rack"), ("under", "green", "rack")}, {("on", "red", "rack")})  # fmt: skip
+    assert written_atoms("Put the red box on the rack.", facts) == (frozenset(), frozenset())
+
+
 def test_written_out_atoms_are_in_every_decoded_set_and_negated_ones_in_none(model):
     """Lexically constrained decoding: the model alone decodes sets without on(blue, rack) or
     with on(green, rack); with the one required and the other forbidden, every set has the
@@ -254,6 +276,44 @@ def test_written_out_atoms_are_in_every_decoded_set_and_negated_ones_in_none(mod
     many = decode_goal_sets(LLMAccount(model), prompt, None, atoms, surface, beam=2, top=3, max_atoms=1,
                             required=frozenset(atoms[:3]))  # fmt: skip
     assert many.sets and all(set(atoms[:3]) <= s for s in many.sets)  # max_atoms grows to what is written out
+
+
+def test_a_count_on_a_type_is_a_lower_bound_on_the_objects_a_set_mentions():
+    from tamp.llmplan.decoding import counted_objects
+
+    blocks = load(BLOCKS, "tower6.pddl")  # six blocks
+    six = frozenset(blocks.objects_of_type("block"))
+    for text, n in (("Stack all six blocks in one column.", 6), ("Pile the other four blocks on the blue one.", 4),
+                    ("Build a four-block tower.", 4), ("Build a pair of two-block stacks.", 2)):  # fmt: skip
+        assert counted_objects(text, blocks) == ((six, n),), text
+    # a partitive, a negated clause, more than there are, one, and a description of the scene count nothing
+    for text in ("Put one of the three blocks on the table.", "Do not move two blocks.", "Stack seven blocks.",
+                 "Pick up one block.", "Two blocks are too far away; stack one on the other."):  # fmt: skip
+        assert counted_objects(text, blocks) == (), text
+    boxes = load(TABLEENV, "task6-primary-to-rack.pddl")
+    assert counted_objects("Put all five boxes on the rack.", boxes) == ((frozenset(boxes.objects_of_type("box")), 5),)
+    assert counted_objects("Put two hooks on the rack.", boxes) == ()  # one hook
+
+
+def test_a_counted_set_closes_only_once_it_mentions_that_many_objects(model):
+    """For "Put the red box on the rack." the model closes sets with fewer than three boxes; with
+    a count of three boxes every set names three, and a count no set can meet is dropped."""
+    from tamp.llmplan.common import LLMAccount
+
+    boxes = ("red", "green", "blue")
+    atoms = [("on", b, "rack") for b in boxes] + [("on", b, "table") for b in boxes]
+    surface = lambda a: f"{a[0]}({', '.join(a[1:])})"  # noqa: E731
+    prompt = "Put the red box on the rack. Goal predicate set: ["
+    plain = decode_goal_sets(LLMAccount(model), prompt, None, atoms, surface, beam=2, top=3)
+    count = ((frozenset(boxes), 3),)
+    assert any(len({a[1] for a in s}) < 3 for s in plain.sets)
+    counted = decode_goal_sets(LLMAccount(model), prompt, None, atoms, surface, beam=2, top=3, at_least=count)
+    assert counted.sets and all(len({a[1] for a in s}) >= 3 for s in counted.sets)
+    one_each = lambda chosen: len({a[1] for a in chosen}) == len(chosen)  # noqa: E731  # a box is in one place
+    never = decode_goal_sets(LLMAccount(model), prompt, None, atoms[:2], surface, beam=2, top=3, at_least=count,
+                             consistent=one_each)  # fmt: skip
+    assert never.sets == decode_goal_sets(LLMAccount(model), prompt, None, atoms[:2], surface, beam=2, top=3,
+                                          consistent=one_each).sets  # fmt: skip
 
 
 def test_an_atom_written_after_not_is_kept_false_by_the_planners_goal():

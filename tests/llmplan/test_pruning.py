@@ -83,13 +83,19 @@ def _why(pruner, symbolic, path: list[str], step: str, depth: int | None = None)
                       len(path) if depth is None else depth)  # fmt: skip
 
 
-def test_putting_back_what_was_just_picked_is_pruned_unless_it_brings_the_goal_closer():
+def test_putting_back_what_was_just_picked_is_deferred_even_when_it_brings_the_goal_closer():
     symbolic, pruner = _pruner([("on", "yellow", "table")])
     assert _why(pruner, symbolic, ["pick(yellow)"], "place(yellow, rack)") == "undo"  # back to the start, 2 steps away
     assert _why(pruner, symbolic, ["pick(yellow)"], "place(yellow, table)") is None
     symbolic, pruner = _pruner([("on", "cyan", "rack")])
-    # yellow back on the rack is the start again, 2 steps from cyan on the rack against 3 with yellow in hand
-    assert _why(pruner, symbolic, ["pick(yellow)"], "place(yellow, rack)") is None
+    # yellow back on the rack is the start again: 2 steps from cyan on the rack against 3 with
+    # yellow in hand, closer, and still an undo (picking up an unmentioned box is always a
+    # step away, so "closer" would let every pick-and-put-back through)
+    assert _why(pruner, symbolic, ["pick(yellow)"], "place(yellow, rack)") == "undo"
+    node = _path(symbolic, ["pick(yellow)"])
+    back, down = (Step("place", ("yellow", "rack")), 0.9), (Step("place", ("yellow", "table")), 0.1)
+    assert pruner.sort(node, [back, down], 1) == ([down], [back])  # deferred to a last tier, not dropped
+    assert pruner.counts == {"undo": 1, "dead-end": 0, "budget": 0}
 
 
 def test_a_return_after_a_geometry_only_step_is_not_an_undo():
@@ -104,7 +110,7 @@ def test_a_step_after_which_the_set_is_unreachable_is_a_dead_end_in_both_modes()
         symbolic, pruner = _pruner([("on", "cyan", "rack")], mode)
         # under the rack, cyan can never be picked again
         assert _why(pruner, symbolic, ["pick(hook)"], "push(cyan, hook, rack)") == "dead-end"
-        assert _why(pruner, symbolic, ["pick(hook)"], "place(hook, table)") is None  # closer: the start again
+        assert _why(pruner, symbolic, ["pick(hook)"], "place(hook, table)") == "undo"  # the start again: deferred
     symbolic, pruner = _pruner([("on", "cyan", "rack")], "none")
     assert _why(pruner, symbolic, ["pick(hook)"], "push(cyan, hook, rack)") is None
 
@@ -118,7 +124,8 @@ def test_a_step_after_which_the_set_is_more_steps_away_than_are_left_is_pruned_b
     assert _why(pruner, symbolic, [], "pick(yellow)") is None
     symbolic, pruner = _pruner([("on", "cyan", "rack")], "budget", max_steps=3)
     node = _path(symbolic, [])
-    assert pruner.prune(node, Step("pick", ("yellow",)), 0) and not pruner.prune(node, Step("pick", ("cyan",)), 0)
+    cyan, yellow = (Step("pick", ("cyan",)), 0.4), (Step("pick", ("yellow",)), 0.6)
+    assert pruner.sort(node, [yellow, cyan], 0) == ([cyan], [])
     assert pruner.counts == {"undo": 0, "dead-end": 0, "budget": 1}
 
 
