@@ -112,7 +112,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--miss-cost", type=float, default=MISS_COST,
                         help=f"nats per named object a set leaves out (the planners' default: {MISS_COST:g})")
     parser.add_argument("--no-copy-atoms", action="store_true",
-                        help="do not take the atoms an instruction writes out, or its counts, as constraints (the planners do)")
+                        help="do not take the atoms an instruction writes out, its counts or the objects it lists as "
+                             "constraints (the planners do)")
     parser.add_argument("--only", default="", help="comma-separated row ids")
     parser.add_argument("--heldout", type=Path, metavar="FILE",
                         help="instead of the suites: the held-out goal-set examples of this train-llm data file")
@@ -123,7 +124,7 @@ def main(argv: list[str] | None = None) -> int:
 
     print(f"environment: {summary(describe())}")
     print(f"decoding: beam {args.beam}, top {args.top}, miss cost {args.miss_cost:g}, "
-          f"written-out atoms and counts {'ignored' if args.no_copy_atoms else 'required'}, scene seed {args.seed}")
+          f"written-out atoms, counts and lists {'ignored' if args.no_copy_atoms else 'required'}, scene seed {args.seed}")
     decode = {"beam": args.beam, "top": args.top, "miss_cost": args.miss_cost, "copy_atoms": not args.no_copy_atoms}
     only = {s for s in args.only.split(",") if s}
     started = time.perf_counter()

@@ -238,6 +238,27 @@ def counted_objects(instruction: str, problem) -> tuple[tuple[frozenset, int], .
     return tuple(out.items())
 
 
+def listed_subjects(instruction: str, facts) -> frozenset[str]:
+    """The objects ``instruction`` lists with "and" ("the red, green and blue boxes", "the
+    yellow and the blue box", "b6 and b5"), among those that are some fact's first argument
+    (:func:`named_subjects`), outside negated clauses: the things the goal is about (on the
+    held-out template data every listed object is in the gold set), so a set mentions each."""
+    subjects = sorted({f[1] for f in facts if len(f) > 1}, key=len, reverse=True)
+    if not subjects:
+        return frozenset()
+    text = instruction or ""
+    name = rf"(?<![\w-])(?:{'|'.join(map(re.escape, subjects))})(?![\w-])"
+    item = rf"(?:the\s+)?{name}"
+    out = set()
+    for m in re.finditer(rf"{item}(?:\s*,\s*{item})*\s*,?\s+and\s+{item}", text, re.I):
+        before = text[: m.start()]
+        starts = [c.end() for c in _CLAUSE.finditer(before)]
+        if not _NEGATION.search(before[starts[-1] if starts else 0:]):
+            out |= {w.lower() for w in re.findall(name, m.group(0), re.I)}
+    lower = {s.lower(): s for s in subjects}
+    return frozenset(lower[w] for w in out)
+
+
 def _counts_met(atoms, at_least) -> bool:
     mentioned = {o for a in atoms for o in a[1:]}
     return all(len(objects & mentioned) >= n for objects, n in at_least)
@@ -342,8 +363,9 @@ def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, 
 
     Only sets that some reachable state satisfies are decoded (when the state space is
     small enough to enumerate, see :mod:`tamp.search.statespace`). ``copy_atoms``: atoms the
-    instruction writes out (:func:`written_atoms`) and the counts it puts on a type
-    (:func:`counted_objects`) are constraints. The formal goal is
+    instruction writes out (:func:`written_atoms`), the counts it puts on a type
+    (:func:`counted_objects`) and the objects it lists (:func:`listed_subjects`) are
+    constraints. The formal goal is
     never read."""
     task = run.symbolic.task
     root = run.root()
@@ -355,7 +377,11 @@ def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, 
         consistent = lambda atoms: space.satisfiable([index[a] for a in atoms])  # noqa: E731
     named = named_subjects(run.problem.instruction or "", task.facts) if miss_cost else frozenset()
     want, avoid = written_atoms(run.problem.instruction or "", task.facts) if copy_atoms else (frozenset(), frozenset())
-    counts = counted_objects(run.problem.instruction or "", run.problem) if copy_atoms else ()
+    counts = ()
+    if copy_atoms:  # what the instruction counts, and each object it lists, a set must mention
+        text = run.problem.instruction or ""
+        listed = listed_subjects(text, task.facts)
+        counts = counted_objects(text, run.problem) + tuple((frozenset({o}), 1) for o in sorted(listed))
     decoded = decode_goal_sets(run.llm, prompt, null, list(task.facts), run.vocab.atom_surface, normalize=normalize,
                                beam=beam, max_atoms=max_atoms, top=top, consistent=consistent, named=named,
                                miss_cost=miss_cost, required=want, forbidden=avoid, at_least=counts)  # fmt: skip

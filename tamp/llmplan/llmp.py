@@ -45,7 +45,8 @@ def llmp(
     named object it leaves out (:func:`tamp.llmplan.decoding.decode_goal_sets`);
     ``copy_atoms``: the atoms the instruction writes out are constraints
     (:func:`tamp.llmplan.decoding.written_atoms`; those after ``not`` are kept false), and so
-    are the counts it puts on a type (:func:`tamp.llmplan.decoding.counted_objects`)."""
+    are the counts it puts on a type and the objects it lists
+    (:func:`tamp.llmplan.decoding.counted_objects`, :func:`~tamp.llmplan.decoding.listed_subjects`)."""
     check_normalize(normalize)
     check_copy_atoms(copy_atoms)
     run = Run(problem, "llmp", backend, seed, time_limit, examples, adapter=adapter)

@@ -112,6 +112,26 @@ def test_live_atoms_written_out_are_required_and_those_after_not_kept_false(plan
     assert all("on(green, rack)" in s and "on(red, rack)" not in s for s in details["predicted_goals"])
 
 
+def test_live_counts_and_listed_objects_are_in_every_predicted_set():
+    """"all three boxes" and "the red and the green box": every set llmp predicts mentions three
+    boxes, or red and green (the model alone leaves one out of its first set in each), and
+    the counted instruction is planned to task 1's own goal, every box on the rack."""
+    import dataclasses
+
+    problem = load("task1-all-on-rack.pddl")
+    counted = dataclasses.replace(problem, instruction="Put all three boxes on the rack.")
+    plan = tamp.plan(counted, "llmp", seed=0, time_limit=120)
+    check_solved(counted, plan)
+    for goal_set in plan.stats["llm"].details["predicted_goals"]:
+        assert all(box in " ".join(goal_set) for box in ("red", "green", "blue")), goal_set
+    listed = dataclasses.replace(problem, instruction="Put the red and the green box on the rack, and push the blue "
+                                                      "box under it.")  # fmt: skip
+    plan = tamp.plan(listed, "llmp", seed=0, time_limit=120)
+    for goal_set in plan.stats["llm"].details["predicted_goals"]:
+        mentioned = " ".join(goal_set)
+        assert "red" in mentioned and "green" in mentioned, goal_set
+
+
 def record() -> None:
     from tamp.llm.factory import make_backend
 

@@ -295,6 +295,21 @@ def test_a_count_on_a_type_is_a_lower_bound_on_the_objects_a_set_mentions():
     assert counted_objects("Put two hooks on the rack.", boxes) == ()  # one hook
 
 
+def test_the_objects_an_instruction_lists_with_and_are_the_subjects_a_set_must_mention():
+    from tamp.llmplan.decoding import listed_subjects
+
+    facts = tamp.ground(load(TABLEENV, "task1-all-on-rack.pddl")).facts  # red, green, blue; the hook
+    assert listed_subjects("Put the red and the blue box on the rack and push the green box under it.", facts) == {
+        "red", "blue"}  # fmt: skip
+    assert listed_subjects("Put the red, green and blue boxes on the rack.", facts) == {"red", "green", "blue"}
+    assert listed_subjects("Red, green and the hook go on the table.", facts) == {"red", "green", "hook"}
+    # "or", a single name, the places (the rack and the table are no fact's first argument), a
+    # negated clause, a hyphenated word: no list
+    for text in ("Put the red or the blue box on the rack.", "Put the red box on the rack and the table.",
+                 "Do not move the red and the blue box.", "Put the blue-green and red boxes away."):  # fmt: skip
+        assert listed_subjects(text, facts) == frozenset(), text
+
+
 def test_a_counted_set_closes_only_once_it_mentions_that_many_objects(model):
     """For "Put the red box on the rack." the model closes sets with fewer than three boxes; with
     a count of three boxes every set names three, and a count no set can meet is dropped."""
