@@ -43,11 +43,11 @@ Option scores (``normalize``):
 from __future__ import annotations
 
 import math
-import re
 from dataclasses import dataclass, field
 from typing import Callable
 
-from tamp.llmplan.parsing import GroundAtom, find_word
+from tamp.llmplan.instruction import Constraints, mentions_enough, named_subjects, read_constraints
+from tamp.llmplan.parsing import GroundAtom
 
 NORMALIZATIONS = ("mean", "sum", "pmi")
 SUPERSET_RISK = 0.5  # the chance that an atom the goal did not ask for breaks it (see the module doc)
@@ -145,125 +145,6 @@ def by_expected_success(sets: list[frozenset], scores: list[float],
     return order, values
 
 
-def named_subjects(instruction: str, facts) -> frozenset[str]:
-    """The objects ``instruction`` names (as a whole word, any case) that are the first
-    argument of some fact: the things a goal can be about (boxes, the hook), not the places
-    named only as where they go (the rack, the table)."""
-    subjects = {f[1] for f in facts if len(f) > 1}
-    return frozenset(o for o in subjects if find_word(instruction, o))
-
-
-_WRITTEN = re.compile(r"(?<![\w-])(not\s+|¬\s*)?([A-Za-z_][\w-]*)\s*\(\s*([^()]*?)\s*\)", re.I)
-
-
-def written_atoms(instruction: str, facts) -> tuple[frozenset, frozenset]:
-    """The atoms ``instruction`` writes out, as (asked for, asked against: those after
-    ``not``): in the domain's own syntax (``on(red, rack)``, ``inhand(blue)``), or a binary
-    predicate written as the word between two object names (``green on red``; a chain ``cyan
-    on yellow on blue`` writes both atoms; ``the`` may come before the second name). Only
-    atoms of ``facts`` (the ground task's fluents) count; ``on(b, rack)`` with ``b`` a
-    variable, an unknown predicate or object, and every word that is not such a call or
-    infix are ignored ("the red box on the rack" names no atom: ``box`` is no object)."""
-    known = {(f[0].lower(), *(a.lower() for a in f[1:])): f for f in facts}
-    text = instruction or ""
-    want, avoid = set(), set()
-    for m in _WRITTEN.finditer(text):
-        args = tuple(a.strip().lower() for a in m.group(3).split(",")) if m.group(3).strip() else ()
-        atom = known.get((m.group(2).lower(), *args))
-        if atom is not None:
-            (avoid if m.group(1) else want).add(atom)
-    for negated, atom in _infix_atoms(text, known):
-        (avoid if negated else want).add(atom)
-    return frozenset(want), frozenset(avoid - want)
-
-
-# Where a clause starts (an infix atom's negation is looked for back to here) and the words
-# that negate it: "never put cyan on the rack" asks against on(cyan, rack).
-_CLAUSE = re.compile(r"[.,;:!?]|\b(?:and|but|then|or)\b", re.I)
-_NEGATION = re.compile(r"\b(?:not|never|no|without)\b|n't\b|\bdont\b", re.I)
-
-
-def _infix_atoms(text: str, known: dict):
-    """(negated, atom) for each ``<object> <predicate> [the] <object>`` in ``text`` whose
-    atom is in ``known`` (lower-case key -> fact); the second name is matched by lookahead
-    so that a chain yields every link. An atom is negated when a negation word comes before
-    it in its clause."""
-    objects = sorted({a for k in known for a in k[1:]}, key=len, reverse=True)
-    binary = sorted({k[0] for k in known if len(k) == 3 and k[0].isalpha()}, key=len, reverse=True)
-    if not objects or not binary:
-        return
-    names = "|".join(map(re.escape, objects))
-    pattern = (rf"(?<![\w-])({names})\s+({'|'.join(binary)})\s+(?:the\s+)?"
-               rf"(?=({names})(?![\w-]))")  # fmt: skip
-    for m in re.finditer(pattern, text, re.I):
-        atom = known.get((m.group(2).lower(), m.group(1).lower(), m.group(3).lower()))
-        if atom is None:
-            continue
-        before = text[: m.start()]
-        starts = [c.end() for c in _CLAUSE.finditer(before)]
-        yield bool(_NEGATION.search(before[starts[-1] if starts else 0:])), atom
-
-
-_NUMBERS = {"two": 2, "both": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9,
-            "ten": 10}  # fmt: skip
-# what a count may not follow (a partitive: "one of the three boxes"; "a set of three boxes"
-# is a count) or come before (a
-# description of the scene, not a request: "both boxes are too far to grab")
-_PARTITIVE = re.compile(r"\bof\s+the\s+$", re.I)
-_DESCRIPTION = re.compile(r"^\s+(?:are|is|were|was|stand|sit|lie)\b", re.I)
-
-
-def counted_objects(instruction: str, problem) -> tuple[tuple[frozenset, int], ...]:
-    """(objects, n) for each count the instruction puts on a type of ``problem`` ("all five
-    boxes", "the other four blocks", "a four-block tower", "both boxes"): a goal set for it
-    mentions at least n objects of that type (a lower bound: "the other four blocks on the
-    blue one" mentions five). Counts above the type's objects, in a negated clause, after
-    "of the" or before "are"/"is" are ignored."""
-    text = instruction or ""
-    types = sorted((t for t in problem.domain.types if t != "object" and t.isalpha()), key=len, reverse=True)
-    if not types:
-        return ()
-    pattern = (rf"(?<![\w-])({'|'.join(_NUMBERS)}|\d+)[\s-]+({'|'.join(types)})(?:es|s)?(?![\w-])")
-    out = {}
-    for m in re.finditer(pattern, text, re.I):
-        word, kind = m.group(1).lower(), m.group(2).lower()
-        n = _NUMBERS.get(word) or int(word)
-        objects = frozenset(problem.objects_of_type(kind))
-        before = text[: m.start()]
-        starts = [c.end() for c in _CLAUSE.finditer(before)]
-        if (n < 2 or n > len(objects) or _PARTITIVE.search(before) or _DESCRIPTION.match(text[m.end():])
-                or _NEGATION.search(before[starts[-1] if starts else 0:])):  # fmt: skip
-            continue
-        out[objects] = max(n, out.get(objects, 0))
-    return tuple(out.items())
-
-
-def listed_subjects(instruction: str, facts) -> frozenset[str]:
-    """The objects ``instruction`` lists with "and" ("the red, green and blue boxes", "the
-    yellow and the blue box", "b6 and b5"), among those that are some fact's first argument
-    (:func:`named_subjects`), outside negated clauses: the things the goal is about (on the
-    held-out template data every listed object is in the gold set), so a set mentions each."""
-    subjects = sorted({f[1] for f in facts if len(f) > 1}, key=len, reverse=True)
-    if not subjects:
-        return frozenset()
-    text = instruction or ""
-    name = rf"(?<![\w-])(?:{'|'.join(map(re.escape, subjects))})(?![\w-])"
-    item = rf"(?:the\s+)?{name}"
-    out = set()
-    for m in re.finditer(rf"{item}(?:\s*,\s*{item})*\s*,?\s+and\s+{item}", text, re.I):
-        before = text[: m.start()]
-        starts = [c.end() for c in _CLAUSE.finditer(before)]
-        if not _NEGATION.search(before[starts[-1] if starts else 0:]):
-            out |= {w.lower() for w in re.findall(name, m.group(0), re.I)}
-    lower = {s.lower(): s for s in subjects}
-    return frozenset(lower[w] for w in out)
-
-
-def _counts_met(atoms, at_least) -> bool:
-    mentioned = {o for a in atoms for o in a[1:]}
-    return all(len(objects & mentioned) >= n for objects, n in at_least)
-
-
 def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: list[GroundAtom], surface,
                      normalize: str = "sum", beam: int = 2, max_atoms: int = 6, top: int = 3,
                      consistent: Callable[[tuple], bool] | None = None,
@@ -282,16 +163,16 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
     starts a new token, so option boundaries are token boundaries of the whole answer.
 
     ``named``, ``miss_cost``: closing a set costs ``miss_cost`` per object of ``named`` that
-    none of its atoms mentions (see :func:`named_subjects`).
+    none of its atoms mentions (see :func:`~tamp.llmplan.instruction.named_subjects`).
 
     ``required``, ``forbidden``: lexical constraints (Hokamp & Liu 2017), the atoms the
-    instruction writes out (:func:`written_atoms`): a set closes only once it holds every
+    instruction writes out (:func:`~tamp.llmplan.instruction.written_atoms`): a set closes only once it holds every
     required atom, and never holds a forbidden one; the forbidden atoms are part of the goal
     (``GoalDecoding.forbidden``: the planners keep them false). Required atoms outside the
     vocabulary, or that no reachable state holds together, are dropped, so they never leave
     the decoder without a set.
 
-    ``at_least``: (objects, n) pairs (:func:`counted_objects`): a set closes only once its
+    ``at_least``: (objects, n) pairs (:func:`~tamp.llmplan.instruction.counted_objects`): a set closes only once its
     atoms mention at least n of the objects; when no set can, the counts are dropped."""
     vocabulary = [a for a in vocabulary if a not in forbidden]
     required = required & frozenset(vocabulary)
@@ -327,7 +208,7 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
                 missing = required - set(hyp.atoms)
                 values[: len(rest)] = [v if missing <= {a} else -math.inf for v, a in zip(values, rest)]
             if at_least:  # nor before it mentions as many objects as the instruction counts
-                values[: len(rest)] = [v if _counts_met((*hyp.atoms, a), at_least) else -math.inf
+                values[: len(rest)] = [v if mentions_enough((*hyp.atoms, a), at_least) else -math.inf
                                        for v, a in zip(values, rest)]  # fmt: skip
             calls += 1
             for i in sorted(range(len(options)), key=lambda j: -values[j])[: max(1, beam)]:
@@ -362,10 +243,9 @@ def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, 
     """Goal sets for ``run``'s instruction, structured-decoded over its ground task's facts.
 
     Only sets that some reachable state satisfies are decoded (when the state space is
-    small enough to enumerate, see :mod:`tamp.search.statespace`). ``copy_atoms``: atoms the
-    instruction writes out (:func:`written_atoms`), the counts it puts on a type
-    (:func:`counted_objects`) and the objects it lists (:func:`listed_subjects`) are
-    constraints. The formal goal is
+    small enough to enumerate, see :mod:`tamp.search.statespace`). ``copy_atoms``: what the
+    instruction says outright (atoms written out, counts, listed objects:
+    :func:`tamp.llmplan.instruction.read_constraints`) constrains the sets. The formal goal is
     never read."""
     task = run.symbolic.task
     root = run.root()
@@ -376,15 +256,11 @@ def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, 
         index = task.fact_index
         consistent = lambda atoms: space.satisfiable([index[a] for a in atoms])  # noqa: E731
     named = named_subjects(run.problem.instruction or "", task.facts) if miss_cost else frozenset()
-    want, avoid = written_atoms(run.problem.instruction or "", task.facts) if copy_atoms else (frozenset(), frozenset())
-    counts = ()
-    if copy_atoms:  # what the instruction counts, and each object it lists, a set must mention
-        text = run.problem.instruction or ""
-        listed = listed_subjects(text, task.facts)
-        counts = counted_objects(text, run.problem) + tuple((frozenset({o}), 1) for o in sorted(listed))
+    said = read_constraints(run.problem.instruction or "", run.problem, task.facts) if copy_atoms else Constraints()
     decoded = decode_goal_sets(run.llm, prompt, null, list(task.facts), run.vocab.atom_surface, normalize=normalize,
                                beam=beam, max_atoms=max_atoms, top=top, consistent=consistent, named=named,
-                               miss_cost=miss_cost, required=want, forbidden=avoid, at_least=counts)  # fmt: skip
+                               miss_cost=miss_cost, required=said.required, forbidden=said.forbidden,
+                               at_least=said.at_least)  # fmt: skip
     return changes_first(decoded, set(root.relations(run.problem, run.symbolic)))
 
 

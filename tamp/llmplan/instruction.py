@@ -1,0 +1,161 @@
+"""What an instruction says outright: the lexical constraints on goal decoding.
+
+The model decodes goal sets (:mod:`tamp.llmplan.decoding`); some of what a set must hold
+can be read off the instruction's words without it, and then binds the decoder (lexically
+constrained decoding, Hokamp & Liu 2017):
+
+- atoms written out, in the domain's syntax (``on(red, rack)``) or as a binary predicate
+  between two object names (``green on red``), required, or forbidden after a negation;
+- counts on a type ("all five boxes"), a lower bound on the objects of that type a set
+  mentions;
+- objects listed with "and" ("the red and the blue box"), each of which a set mentions.
+
+Only ground fluents and objects of the task count, so a word that is no object name is
+never read as one. Measured on held-out template data and the suites in the README (*Atoms
+the instruction writes out*, *Infix atoms, counts and lists*).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from tamp.llmplan.parsing import find_word
+
+
+@dataclass(frozen=True)
+class Constraints:
+    """What a decoded goal set must satisfy: hold every ``required`` atom and no ``forbidden``
+    one, and mention at least n of the objects of each ``(objects, n)`` in ``at_least``."""
+
+    required: frozenset = frozenset()
+    forbidden: frozenset = frozenset()
+    at_least: tuple[tuple[frozenset, int], ...] = ()
+
+
+def read_constraints(instruction: str, problem, facts) -> Constraints:
+    """The constraints ``instruction`` puts on a goal set over ``facts`` (the ground task's
+    fluents) in ``problem``: :func:`written_atoms`, :func:`counted_objects` and one count of
+    one for each of :func:`listed_subjects`."""
+    text = instruction or ""
+    want, avoid = written_atoms(text, facts)
+    listed = tuple((frozenset({o}), 1) for o in sorted(listed_subjects(text, facts)))
+    return Constraints(want, avoid, counted_objects(text, problem) + listed)
+
+
+def named_subjects(instruction: str, facts) -> frozenset[str]:
+    """The objects ``instruction`` names (as a whole word, any case) that are the first
+    argument of some fact: the things a goal can be about (boxes, the hook), not the places
+    named only as where they go (the rack, the table)."""
+    subjects = {f[1] for f in facts if len(f) > 1}
+    return frozenset(o for o in subjects if find_word(instruction, o))
+
+
+_WRITTEN = re.compile(r"(?<![\w-])(not\s+|¬\s*)?([A-Za-z_][\w-]*)\s*\(\s*([^()]*?)\s*\)", re.I)
+# Where a clause starts (a negation is looked for back to here) and the words that negate
+# it: "never put cyan on the rack" asks against on(cyan, rack).
+_CLAUSE = re.compile(r"[.,;:!?]|\b(?:and|but|then|or)\b", re.I)
+_NEGATION = re.compile(r"\b(?:not|never|no|without)\b|n't\b|\bdont\b", re.I)
+
+
+def _negated(text: str, start: int) -> bool:
+    """Whether a negation word comes before ``start`` in its clause of ``text``."""
+    before = text[:start]
+    starts = [c.end() for c in _CLAUSE.finditer(before)]
+    return bool(_NEGATION.search(before[starts[-1] if starts else 0:]))
+
+
+def written_atoms(instruction: str, facts) -> tuple[frozenset, frozenset]:
+    """The atoms ``instruction`` writes out, as (asked for, asked against: those after
+    ``not``): in the domain's own syntax (``on(red, rack)``, ``inhand(blue)``), or a binary
+    predicate written as the word between two object names (``green on red``; a chain ``cyan
+    on yellow on blue`` writes both atoms; ``the`` may come before the second name; a
+    negation word earlier in its clause asks against it). Only atoms of ``facts`` (the
+    ground task's fluents) count; ``on(b, rack)`` with ``b`` a variable, an unknown
+    predicate or object, and every word that is not such a call or infix are ignored ("the
+    red box on the rack" names no atom: ``box`` is no object)."""
+    known = {(f[0].lower(), *(a.lower() for a in f[1:])): f for f in facts}
+    text = instruction or ""
+    want, avoid = set(), set()
+    for m in _WRITTEN.finditer(text):
+        args = tuple(a.strip().lower() for a in m.group(3).split(",")) if m.group(3).strip() else ()
+        atom = known.get((m.group(2).lower(), *args))
+        if atom is not None:
+            (avoid if m.group(1) else want).add(atom)
+    for negated, atom in _infix_atoms(text, known):
+        (avoid if negated else want).add(atom)
+    return frozenset(want), frozenset(avoid - want)
+
+
+def _infix_atoms(text: str, known: dict):
+    """(negated, atom) for each ``<object> <predicate> [the] <object>`` in ``text`` whose
+    atom is in ``known`` (lower-case key -> fact); the second name is matched by lookahead
+    so that a chain yields every link."""
+    objects = sorted({a for k in known for a in k[1:]}, key=len, reverse=True)
+    binary = sorted({k[0] for k in known if len(k) == 3 and k[0].isalpha()}, key=len, reverse=True)
+    if not objects or not binary:
+        return
+    names = "|".join(map(re.escape, objects))
+    pattern = (rf"(?<![\w-])({names})\s+({'|'.join(binary)})\s+(?:the\s+)?"
+               rf"(?=({names})(?![\w-]))")  # fmt: skip
+    for m in re.finditer(pattern, text, re.I):
+        atom = known.get((m.group(2).lower(), m.group(1).lower(), m.group(3).lower()))
+        if atom is not None:
+            yield _negated(text, m.start()), atom
+
+
+_NUMBERS = {"two": 2, "both": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9,
+            "ten": 10}  # fmt: skip
+# A count may not follow "of the" (a partitive: "one of the three boxes"; "a set of three
+# boxes" is a count) nor come before a verb of description (the scene, not a request:
+# "both boxes are too far to grab").
+_PARTITIVE = re.compile(r"\bof\s+the\s+$", re.I)
+_DESCRIPTION = re.compile(r"^\s+(?:are|is|were|was|stand|sit|lie)\b", re.I)
+
+
+def counted_objects(instruction: str, problem) -> tuple[tuple[frozenset, int], ...]:
+    """(objects, n) for each count the instruction puts on a type of ``problem`` ("all five
+    boxes", "the other four blocks", "a four-block tower", "both boxes"): a goal set for it
+    mentions at least n objects of that type (a lower bound: "the other four blocks on the
+    blue one" mentions five). Counts above the type's objects, in a negated clause, after
+    "of the" or before "are"/"is" are ignored."""
+    text = instruction or ""
+    types = sorted((t for t in problem.domain.types if t != "object" and t.isalpha()), key=len, reverse=True)
+    if not types:
+        return ()
+    pattern = rf"(?<![\w-])({'|'.join(_NUMBERS)}|\d+)[\s-]+({'|'.join(types)})(?:es|s)?(?![\w-])"
+    out: dict[frozenset, int] = {}
+    for m in re.finditer(pattern, text, re.I):
+        word = m.group(1).lower()
+        n = _NUMBERS.get(word) or int(word)
+        objects = frozenset(problem.objects_of_type(m.group(2).lower()))
+        if (n < 2 or n > len(objects) or _PARTITIVE.search(text[: m.start()]) or _DESCRIPTION.match(text[m.end():])
+                or _negated(text, m.start())):  # fmt: skip
+            continue
+        out[objects] = max(n, out.get(objects, 0))
+    return tuple(out.items())
+
+
+def listed_subjects(instruction: str, facts) -> frozenset[str]:
+    """The objects ``instruction`` lists with "and" ("the red, green and blue boxes", "the
+    yellow and the blue box", "b6 and b5"), among those that are some fact's first argument
+    (:func:`named_subjects`), outside negated clauses: the things the goal is about (on the
+    held-out template data every listed object is in the gold set), so a set mentions each."""
+    subjects = sorted({f[1] for f in facts if len(f) > 1}, key=len, reverse=True)
+    if not subjects:
+        return frozenset()
+    text = instruction or ""
+    name = rf"(?<![\w-])(?:{'|'.join(map(re.escape, subjects))})(?![\w-])"
+    item = rf"(?:the\s+)?{name}"
+    out = set()
+    for m in re.finditer(rf"{item}(?:\s*,\s*{item})*\s*,?\s+and\s+{item}", text, re.I):
+        if not _negated(text, m.start()):
+            out |= {w.lower() for w in re.findall(name, m.group(0), re.I)}
+    lower = {s.lower(): s for s in subjects}
+    return frozenset(lower[w] for w in out)
+
+
+def mentions_enough(atoms, at_least) -> bool:
+    """Whether ``atoms`` mention at least n of the objects of each ``(objects, n)``."""
+    mentioned = {o for a in atoms for o in a[1:]}
+    return all(len(objects & mentioned) >= n for objects, n in at_least)
