@@ -124,7 +124,8 @@ def main(argv: list[str] | None = None) -> int:
 
     print(f"environment: {summary(describe())}")
     print(f"decoding: beam {args.beam}, top {args.top}, miss cost {args.miss_cost:g}, "
-          f"written-out atoms, counts and lists {'ignored' if args.no_copy_atoms else 'required'}, scene seed {args.seed}")
+          f"written-out atoms, counts and lists {'ignored' if args.no_copy_atoms else 'required'}, "
+          f"scene seed {args.seed}")
     decode = {"beam": args.beam, "top": args.top, "miss_cost": args.miss_cost, "copy_atoms": not args.no_copy_atoms}
     only = {s for s in args.only.split(",") if s}
     started = time.perf_counter()

@@ -166,14 +166,15 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
     none of its atoms mentions (see :func:`~tamp.llmplan.instruction.named_subjects`).
 
     ``required``, ``forbidden``: lexical constraints (Hokamp & Liu 2017), the atoms the
-    instruction writes out (:func:`~tamp.llmplan.instruction.written_atoms`): a set closes only once it holds every
-    required atom, and never holds a forbidden one; the forbidden atoms are part of the goal
+    instruction writes out (:func:`~tamp.llmplan.instruction.written_atoms`): a set closes
+    only once it holds every required atom, and never holds a forbidden one; the forbidden atoms are part of the goal
     (``GoalDecoding.forbidden``: the planners keep them false). Required atoms outside the
     vocabulary, or that no reachable state holds together, are dropped, so they never leave
     the decoder without a set.
 
-    ``at_least``: (objects, n) pairs (:func:`~tamp.llmplan.instruction.counted_objects`): a set closes only once its
-    atoms mention at least n of the objects; when no set can, the counts are dropped."""
+    ``at_least``: (objects, n) pairs (:func:`~tamp.llmplan.instruction.counted_objects`,
+    one per listed object): a set closes only once its atoms mention at least n of the
+    objects; when no set can, the counts are dropped."""
     vocabulary = [a for a in vocabulary if a not in forbidden]
     required = required & frozenset(vocabulary)
     if consistent is not None and required and not consistent(tuple(required)):

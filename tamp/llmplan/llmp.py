@@ -43,10 +43,9 @@ def llmp(
     """LLM+P: predicted goal sets (``top_k`` of them, ``beam`` wide), planned by BFS with
     geometric verification (see the module docstring). ``miss_cost``: what a set pays per
     named object it leaves out (:func:`tamp.llmplan.decoding.decode_goal_sets`);
-    ``copy_atoms``: the atoms the instruction writes out are constraints
-    (:func:`tamp.llmplan.instruction.written_atoms`; those after ``not`` are kept false), and so
-    are the counts it puts on a type and the objects it lists
-    (:func:`tamp.llmplan.decoding.counted_objects`, :func:`~tamp.llmplan.instruction.listed_subjects`)."""
+    ``copy_atoms``: what the instruction says outright constrains the sets: the atoms it
+    writes out (those after ``not`` are kept false), the counts it puts on a type and the
+    objects it lists (:func:`tamp.llmplan.instruction.read_constraints`)."""
     check_normalize(normalize)
     check_copy_atoms(copy_atoms)
     run = Run(problem, "llmp", backend, seed, time_limit, examples, adapter=adapter)

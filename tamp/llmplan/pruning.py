@@ -32,14 +32,14 @@ PRUNE = ("none", "dead-ends", "budget")
 
 
 class Pruner:
-    """Prunes a node's proposals against ``goal`` (the first predicted set; with ``avoid``
-    atoms, a state holds it only where none of them does).
+    """Prunes or defers a node's proposals against ``goal`` (the first predicted set; with
+    ``avoid`` atoms, a state holds it only where none of them does).
 
     ``mode``: ``"budget"`` prunes the steps after which ``goal`` is more steps away than are
     left of ``max_steps``; ``"dead-ends"`` prunes those after which ``goal`` is unreachable;
-    both defer undoing steps to a last tier; ``"none"`` prunes and defers nothing. Without an enumerable state
-    space (:mod:`tamp.search.statespace`), or when ``goal`` is unreachable from the initial
-    state (a given set may be), nothing is pruned.
+    both defer undoing steps to a last tier; ``"none"`` prunes and defers nothing. Without
+    an enumerable state space (:mod:`tamp.search.statespace`), or when ``goal`` is
+    unreachable from the initial state (a given set may be), nothing is pruned.
     """
 
     def __init__(self, symbolic: Symbolic, space: StateSpace | None, goal: frozenset, mode: str,

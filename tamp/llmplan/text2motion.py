@@ -281,8 +281,7 @@ def text2motion(
     ``miss_cost``: what a predicted set pays per named object it leaves out
     (:func:`tamp.llmplan.decoding.decode_goal_sets`). ``copy_atoms``: the atoms the
     instruction writes out, the counts it puts on a type and the objects it lists are
-    constraints on the predicted sets (:func:`tamp.llmplan.instruction.written_atoms`,
-    :func:`~tamp.llmplan.instruction.counted_objects`, :func:`~tamp.llmplan.instruction.listed_subjects`).
+    constraints on the predicted sets (:func:`tamp.llmplan.instruction.read_constraints`).
     ``retry_beam``: when the search ends without reaching the first predicted set, it runs
     once more from the root with this beam (iterative broadening; module docstring, item 5);
     ``None``: no second search.
