@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 
 from tamp.deadline import Deadline
 from tamp.errors import TampError
@@ -208,7 +209,6 @@ class Run:
         if self.adapted and examples is None:
             self.fewshot = FewShot(self.fewshot.header, [], self.fewshot.source)
         self.objects = objects_of(problem)
-        self._space: list = []  # the reachable state space, computed on first use
         self.scene = getattr(problem, "initial_scene", None)
         self.ctx = None
         self.cache: dict = {}
@@ -231,14 +231,13 @@ class Run:
     def root(self) -> Node:
         return Node([], self.symbolic.init, self.scene, [])
 
+    @cached_property
     def state_space(self):
-        """The symbolic task's reachable states (:mod:`tamp.search.statespace`), computed
-        once; None when there are too many to enumerate."""
-        if not self._space:
-            from tamp.search.statespace import reachable_states
+        """The symbolic task's reachable states (:mod:`tamp.search.statespace`), computed on
+        first use; None when there are too many to enumerate."""
+        from tamp.search.statespace import reachable_states
 
-            self._space.append(reachable_states(self.symbolic.task))
-        return self._space[0]
+        return reachable_states(self.symbolic.task)
 
     def relations_text(self, node: Node) -> list[str]:
         return [self.vocab.atom_surface(a) for a in node.relations(self.problem, self.symbolic)]

@@ -43,7 +43,7 @@ Option scores (``normalize``):
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Callable
 
 from tamp.llmplan.instruction import Constraints, mentions_enough, named_subjects, read_constraints
@@ -228,8 +228,9 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
         if normalize == "sum" and len(done) >= top and live[0].score <= done[top - 1]:
             break  # summed log-probabilities only fall: no open set can enter the best `top`
     if at_least and not finished:  # no set mentions that many: the count was misread
-        return decode_goal_sets(account, prompt, null_prompt, vocabulary, surface, normalize, beam, max_atoms, top,
-                                consistent, named, miss_cost, required, forbidden)  # fmt: skip
+        again = decode_goal_sets(account, prompt, null_prompt, vocabulary, surface, normalize, beam, max_atoms, top,
+                                 consistent, named, miss_cost, required, forbidden)  # fmt: skip
+        return replace(again, calls=again.calls + calls)
     out: dict[frozenset, float] = {}
     for h in sorted(finished, reverse=True):
         out.setdefault(frozenset(h.atoms), h.score)
@@ -251,7 +252,7 @@ def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, 
     task = run.symbolic.task
     root = run.root()
     prompt, null = run.prompt_pair("goals", root, normalize)
-    space = run.state_space()
+    space = run.state_space
     consistent = None
     if space is not None:
         index = task.fact_index

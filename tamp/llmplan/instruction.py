@@ -43,12 +43,21 @@ def read_constraints(instruction: str, problem, facts) -> Constraints:
     return Constraints(want, avoid, counted_objects(text, problem) + listed)
 
 
+def _subjects(facts) -> set[str]:
+    """The objects that are the first argument of some fact."""
+    return {f[1] for f in facts if len(f) > 1}
+
+
+def _any_of(words) -> str:
+    """A regex alternation of ``words``, longest first (so "b10" is not read as "b1")."""
+    return "|".join(map(re.escape, sorted(words, key=len, reverse=True)))
+
+
 def named_subjects(instruction: str, facts) -> frozenset[str]:
     """The objects ``instruction`` names (as a whole word, any case) that are the first
     argument of some fact: the things a goal can be about (boxes, the hook), not the places
     named only as where they go (the rack, the table)."""
-    subjects = {f[1] for f in facts if len(f) > 1}
-    return frozenset(o for o in subjects if find_word(instruction, o))
+    return frozenset(o for o in _subjects(facts) if find_word(instruction, o))
 
 
 _WRITTEN = re.compile(r"(?<![\w-])(not\s+|¬\s*)?([A-Za-z_][\w-]*)\s*\(\s*([^()]*?)\s*\)", re.I)
@@ -91,13 +100,12 @@ def _infix_atoms(text: str, known: dict):
     """(negated, atom) for each ``<object> <predicate> [the] <object>`` in ``text`` whose
     atom is in ``known`` (lower-case key -> fact); the second name is matched by lookahead
     so that a chain yields every link."""
-    objects = sorted({a for k in known for a in k[1:]}, key=len, reverse=True)
-    binary = sorted({k[0] for k in known if len(k) == 3 and k[0].isalpha()}, key=len, reverse=True)
+    objects = {a for k in known for a in k[1:]}
+    binary = {k[0] for k in known if len(k) == 3 and k[0].isalpha()}
     if not objects or not binary:
         return
-    names = "|".join(map(re.escape, objects))
-    pattern = (rf"(?<![\w-])({names})\s+({'|'.join(binary)})\s+(?:the\s+)?"
-               rf"(?=({names})(?![\w-]))")  # fmt: skip
+    names = _any_of(objects)
+    pattern = rf"(?<![\w-])({names})\s+({_any_of(binary)})\s+(?:the\s+)?(?=({names})(?![\w-]))"
     for m in re.finditer(pattern, text, re.I):
         atom = known.get((m.group(2).lower(), m.group(1).lower(), m.group(3).lower()))
         if atom is not None:
@@ -120,10 +128,10 @@ def counted_objects(instruction: str, problem) -> tuple[tuple[frozenset, int], .
     blue one" mentions five). Counts above the type's objects, in a negated clause, after
     "of the" or before "are"/"is" are ignored."""
     text = instruction or ""
-    types = sorted((t for t in problem.domain.types if t != "object" and t.isalpha()), key=len, reverse=True)
+    types = [t for t in problem.domain.types if t != "object" and t.isalpha()]
     if not types:
         return ()
-    pattern = rf"(?<![\w-])({'|'.join(_NUMBERS)}|\d+)[\s-]+({'|'.join(types)})(?:es|s)?(?![\w-])"
+    pattern = rf"(?<![\w-])({_any_of(_NUMBERS)}|\d+)[\s-]+({_any_of(types)})(?:es|s)?(?![\w-])"
     out: dict[frozenset, int] = {}
     for m in re.finditer(pattern, text, re.I):
         word = m.group(1).lower()
@@ -141,11 +149,11 @@ def listed_subjects(instruction: str, facts) -> frozenset[str]:
     yellow and the blue box", "b6 and b5"), among those that are some fact's first argument
     (:func:`named_subjects`), outside negated clauses: the things the goal is about (on the
     held-out template data every listed object is in the gold set), so a set mentions each."""
-    subjects = sorted({f[1] for f in facts if len(f) > 1}, key=len, reverse=True)
+    subjects = _subjects(facts)
     if not subjects:
         return frozenset()
     text = instruction or ""
-    name = rf"(?<![\w-])(?:{'|'.join(map(re.escape, subjects))})(?![\w-])"
+    name = rf"(?<![\w-])(?:{_any_of(subjects)})(?![\w-])"
     item = rf"(?:the\s+)?{name}"
     out = set()
     for m in re.finditer(rf"{item}(?:\s*,\s*{item})*\s*,?\s+and\s+{item}", text, re.I):

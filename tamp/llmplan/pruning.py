@@ -63,9 +63,10 @@ class Pruner:
         i = self.space.find(state)
         return int(self.dist[i]) if i >= 0 else -1
 
-    def why(self, node: Node, step: Step, depth: int) -> str | None:
+    def why(self, node: Node, step: Step, depth: int, left: set[int] | None = None) -> str | None:
         """Why ``step`` at ``node`` (the ``depth``-th step, from 0) is pruned (``"dead-end"``,
-        ``"budget"``) or deferred (``"undo"``), or None."""
+        ``"budget"``) or deferred (``"undo"``), or None. ``left``: :meth:`_left` of ``node``,
+        when the caller has it."""
         if self.mode == "none":
             return None
         nxt = self.symbolic.apply(node.symbolic, step)
@@ -78,7 +79,7 @@ class Pruner:
             return "dead-end"
         if self.mode == "budget" and d > self.max_steps - depth - 1:
             return "budget"
-        if nxt != node.symbolic and nxt in self._left(node):
+        if nxt != node.symbolic and nxt in (self._left(node) if left is None else left):
             return "undo"
         return None
 
@@ -86,8 +87,9 @@ class Pruner:
         """``ranked`` ((step, score) pairs, best first) as (kept, deferred), each in order,
         without the pruned; counted by reason."""
         kept, deferred = [], []
+        left = self._left(node) if self.dist is not None else None  # the path replayed once per node
         for pair in ranked:
-            why = self.why(node, pair[0], depth)
+            why = self.why(node, pair[0], depth, left)
             if why:
                 self.counts[why] += 1
             if why is None:

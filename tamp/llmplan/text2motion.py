@@ -335,9 +335,9 @@ def text2motion(
     shown_goals = extra["predicted_goals"]
     if run.adapted:  # an adapter learned next skills given one goal set, or from the instruction alone
         shown_goals = shown_goals[:1] if run.shows_goals else None
-    pruner = Pruner(run.symbolic, run.state_space(), goals[0], prune, max_steps, avoid)
-    setup = Setup(goals, posterior, avoid, held_mass(atoms, goals, posterior, avoid), max_steps, top_k, proposal, normalize,
-                  temperature, feasibility, shown_goals, pruner)  # fmt: skip
+    pruner = Pruner(run.symbolic, run.state_space, goals[0], prune, max_steps, avoid)
+    setup = Setup(goals, posterior, avoid, held_mass(atoms, goals, posterior, avoid), max_steps, top_k, proposal,
+                  normalize, temperature, feasibility, shown_goals, pruner)  # fmt: skip
     extra["prune"] = prune
     found = _search(run, root, setup, beam)
     if found.node is None and retry_beam is not None and retry_beam > beam and not run.out_of_time():
