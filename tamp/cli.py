@@ -35,6 +35,9 @@ class _PlannersHelp(argparse.HelpFormatter):
 
 def _build_parser() -> argparse.ArgumentParser:
     parser = Parser(prog="tamp", description="Symbolic-geometric task and motion planning.")
+    from tamp.version import __version__
+
+    parser.add_argument("--version", action="version", version=f"tamp {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=Parser)
 
     check = sub.add_parser("check", help="parse and check domain and problem files")
@@ -157,6 +160,10 @@ def _plan(args) -> int:
         write_plan_json(args.json, result, problem, seed=args.seed, domain_file=args.domain, problem_file=args.problem,
                         planner_options={k: v for k, v in options.items() if v is not None})  # fmt: skip
     summary = _summary(result)
+    llm = result.stats.llm
+    if llm is not None and llm.adapter_kind == "none" and llm.prompt == "zero-shot":
+        print(f"tamp: note: {domain.name} has neither a trained adapter nor few-shot examples, so the base model "
+              f"plans zero-shot; train one with: tamp train-llm {Path(args.domain).parent}", file=sys.stderr)  # fmt: skip
     if not result.solved:
         print(f"tamp: no plan: {result.reason}", file=sys.stderr)
         print(summary, file=sys.stderr)
@@ -181,8 +188,12 @@ def _summary(result: Plan) -> str:
     times: list[tuple[str, float]] = []
     if llm is not None:  # an LLM planner: its calls, tokens and rejections instead of search nodes
         model = llm.model or llm.backend or "?"
-        if llm.adapter:
+        if llm.adapter_kind == "general":
+            model += " + the general adapter"
+        elif llm.adapter:
             model += f" + adapter {Path(llm.adapter).parent.parent.name}/{Path(llm.adapter).name}"
+        if llm.prompt and llm.prompt != "zero-shot":
+            model += f", {llm.prompt.split(' (')[0]}"
         work = f"{model}, {llm.calls} LLM calls, {llm.tokens} tokens, {llm.rejected} rejected proposals"
         times.append(("LLM", llm.seconds))
     else:

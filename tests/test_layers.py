@@ -35,7 +35,7 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
     ("llm", ("tamp.llm",)),
     ("llmplan", ("tamp.llmplan",)),
     ("apps", ("tamp.compare", "tamp.learn", "tamp.llmtrain", "tamp.execute", "tamp.learnskills", "tamp.learnpred")),
-    ("cli", ("tamp.cli",)),
+    ("cli", ("tamp.cli", "tamp.__main__")),
 ]
 
 

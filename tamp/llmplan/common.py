@@ -74,6 +74,8 @@ class LLMAccount:
 
     model: LanguageModel
     used: LLMUsage = field(default_factory=LLMUsage)
+    adapter_kind: str | None = None
+    prompt: str | None = None
 
     def score(self, prompt: str, options: list[str]) -> ScoreResult | None:
         return self.score_many([(prompt, options)])[0]
@@ -138,6 +140,8 @@ class LLMAccount:
             backend=getattr(self.model, "name", "") or type(self.model).__name__,
             model=getattr(self.model, "model_id", None),
             adapter=getattr(self.model, "adapter", None),
+            adapter_kind=self.adapter_kind,
+            prompt=self.prompt,
             load_seconds=round(float(self.model.stats.extra.get("load_seconds", 0.0)), 4),
             seconds=round(used.seconds, 4),
             seconds_total=round(seconds_total, 4),
@@ -183,6 +187,25 @@ def learned_score(run: "Run", fn, node: Node, step: Step) -> float:
     return min(max(value, 0.0), 1.0) if math.isfinite(value) else 0.0
 
 
+def _pddl(atom_text: str) -> str:
+    """``on(red, rack)`` -> ``(on red rack)``."""
+    name, _, rest = atom_text.partition("(")
+    args = [a.strip() for a in rest.rstrip(")").split(",") if a.strip()]
+    return "(" + " ".join([name.strip(), *args]) + ")"
+
+
+def understood(extra: dict | None) -> str:
+    """What the planner read the instruction as, for a failure's message: its first decoded
+    goal set in the domain's syntax (``decoded the goal as (and (at ball1 roomb)); ``), or nothing."""
+    sets = (extra or {}).get("predicted_goals") or []
+    if not sets:
+        return ""
+    atoms = " ".join(_pddl(a) for a in sets[0])
+    forbidden = " ".join(f"(not {_pddl(a)})" for a in (extra or {}).get("forbidden", []))
+    more = f" (and {len(sets) - 1} more)" if len(sets) > 1 else ""
+    return f"decoded the goal as (and {atoms}{' ' + forbidden if forbidden else ''}){more}; "
+
+
 class Run:
     """One LLM planning run: problem, vocabulary, symbolic model, geometry, clock, accounting."""
 
@@ -192,8 +215,12 @@ class Run:
         for none, or ``None`` (the default) for the domain's own (``<domain>/llm/adapter``)
         unless ``TAMP_LLM_ADAPTER=none``. A model with an adapter was trained on prompts
         without few-shot examples, so it gets none unless ``examples`` are given."""
-        from tamp.llmplan.prompts import FewShot, adapter_folder, adapter_shows_goals, load_fewshot
+        from tamp.llmplan.prompts import FewShot, adapter_folder, adapter_kind, adapter_shows_goals, load_fewshot
 
+        if not (problem.instruction or "").strip():
+            where = problem.file or f"problem {problem.name}"
+            raise TampError(f"{where}: no (:instruction \"...\") to plan from; the {planner} planner reads the task "
+                            "from the instruction, not the formal goal")  # fmt: skip
         self.deadline = Deadline.of(time_limit)  # the call's one clock: LLM calls and verification share it
         self.start = self.deadline.start
         self.problem = problem
@@ -208,6 +235,9 @@ class Run:
         self.shows_goals = not self.adapted or adapter_shows_goals(adapter_folder(problem, self.llm.model.adapter))
         if self.adapted and examples is None:
             self.fewshot = FewShot(self.fewshot.header, [], self.fewshot.source)
+        self.llm.prompt = (f"few-shot: {len(self.fewshot.examples)} examples ({self.fewshot.source or 'given'})"
+                           if self.fewshot.examples else "zero-shot")  # fmt: skip
+        self.llm.adapter_kind = adapter_kind(problem, getattr(self.llm.model, "adapter", None))
         self.objects = objects_of(problem)
         self.scene = getattr(problem, "initial_scene", None)
         self.ctx = None
@@ -348,6 +378,7 @@ class Run:
             plan.reason = (why_not + "; " if why_not else "") + f"geometric verification failed at {verification.message()}"
         if not plan.solved:
             plan.steps = list(steps)  # the attempted plan, for inspection (not solved)
+            plan.reason = understood(extra) + plan.reason
         plan.stats.llm = self.llm.usage(self.elapsed(), extra)
         if self.ctx is not None:
             from tamp.verify.planner import geometry_stats

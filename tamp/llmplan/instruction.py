@@ -37,10 +37,26 @@ def read_constraints(instruction: str, problem, facts) -> Constraints:
     """The constraints ``instruction`` puts on a goal set over ``facts`` (the ground task's
     fluents) in ``problem``: :func:`written_atoms`, :func:`counted_objects` and one count of
     one for each of :func:`listed_subjects`."""
-    text = instruction or ""
+    text = written_names(instruction or "", problem.all_objects())
     want, avoid = written_atoms(text, facts)
     listed = tuple((frozenset({o}), 1) for o in sorted(listed_subjects(text, facts)))
     return Constraints(want, avoid, counted_objects(text, problem) + listed)
+
+
+def written_names(instruction: str, objects) -> str:
+    """``instruction`` with each object said in words written as its name: "room b" ->
+    ``roomb``, "loc x 1 y 0" -> ``loc-x1-y0`` (:func:`tamp.llmplan.verbalise.sibling_splits`),
+    so the readers below find objects of names an instruction does not spell out. Names
+    that read as themselves (``red``, ``rack``) are left alone."""
+    from tamp.llmplan.verbalise import sibling_splits
+
+    spoken = {words: name for name, words in sibling_splits(objects).items() if words != name.lower()}
+    if not spoken:
+        return instruction
+    gap = r"[\s-]+"
+    said = [gap.join(map(re.escape, w.split())) for w in sorted(spoken, key=len, reverse=True)]
+    pattern = r"(?<![\w-])(" + "|".join(said) + r")(?![\w-])"
+    return re.sub(pattern, lambda m: spoken[" ".join(re.split(gap, m.group(1).lower()))], instruction, flags=re.I)
 
 
 def _subjects(facts) -> set[str]:

@@ -45,13 +45,39 @@ def fewshot_path(problem: Problem) -> Path | None:
     return path if path.exists() else None
 
 
-def adapter_path(problem: Problem) -> Path | None:
+# The adapter shipped with the package, trained across many domains with sampled goals and
+# renamed copies (its training.json holds the command): used for any domain without its own.
+GENERAL_ADAPTER = Path(__file__).resolve().parents[1] / "llm" / "adapters" / "general"
+
+
+def own_adapter(problem: Problem) -> Path | None:
     """The domain's trained LoRA adapter (``<domain folder>/llm/adapter``, made by ``tamp train-llm``), if any."""
     file = getattr(problem.domain, "file", None)
     if not file:
         return None
     path = Path(file).resolve().parent / "llm" / "adapter"
     return path if (path / "adapter_config.json").is_file() else None
+
+
+def general_adapter() -> Path | None:
+    return GENERAL_ADAPTER if (GENERAL_ADAPTER / "adapter_config.json").is_file() else None
+
+
+def adapter_path(problem: Problem) -> Path | None:
+    """The adapter a local model uses for ``problem`` by default: the domain's own, else the general one."""
+    return own_adapter(problem) or general_adapter()
+
+
+def adapter_kind(problem: Problem, adapter: str | None) -> str:
+    """``domain``, ``general`` or ``given`` (a path chosen by the caller), or ``none``."""
+    if not adapter:
+        return "none"
+    here = Path(adapter).resolve() if Path(adapter).is_dir() else None
+    if here is not None and here == (own_adapter(problem) or Path("/nonexistent")).resolve():
+        return "domain"
+    if here is not None and here == GENERAL_ADAPTER.resolve():
+        return "general"
+    return "given"
 
 
 def adapter_folder(problem: Problem, adapter: str | None) -> Path | None:

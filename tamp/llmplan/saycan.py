@@ -119,6 +119,7 @@ def saycan(
             why = "no option is feasible"
             break
         if options[best].skill == DONE:
+            why = f"chose done() after {len(node.steps)} step{'s' * (len(node.steps) != 1)}"
             break
         node = best_node
     else:

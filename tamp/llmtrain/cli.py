@@ -1,7 +1,9 @@
 """``tamp train-llm DOMAIN_DIR``: distil BFS with geometric verification into the embedded model (LoRA).
 
 Generates data from ``DOMAIN_DIR/llm/instructions.json`` and the domain's problem files as
-scene templates (:mod:`tamp.llmtrain.data`), trains a LoRA adapter (:mod:`tamp.llmtrain.train`),
+scene templates (:mod:`tamp.llmtrain.data`), or, without that file, from goals sampled in
+the problems and generic phrasings (:mod:`tamp.llmtrain.sampled`; several folders and
+renamed copies of them: :mod:`tamp.llmtrain.corpus`, how the general adapter is made), trains a LoRA adapter (:mod:`tamp.llmtrain.train`),
 saves it to ``--out`` (default ``DOMAIN_DIR/llm/adapter/``) with ``training.json`` beside it,
 and prints the held-out goal-set exact match and next-skill accuracy. Progress goes to
 stderr, the metrics to stdout. Exit 0 when an adapter was saved, 2 on bad input.
@@ -21,8 +23,19 @@ from tamp.cli_parser import EXIT_INPUT, EXIT_OK, Parser, input_error
 from tamp.llm.platform import cpu_name, versions
 
 
+SAMPLED_MINUTES = 15.0  # the default training budget for one domain's sampled data (issue 29: at most 20 min)
+
+
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("domain_dir", metavar="DOMAIN_DIR", help="a folder with domain.pddl, problems/*.pddl and llm/instructions.json")
+    p.add_argument("domain_dir", metavar="DOMAIN_DIR", nargs="+",
+                   help="a folder with domain.pddl and problems/*.pddl (and optionally llm/instructions.json); "
+                        "several folders train one adapter across them (give --out)")
+    p.add_argument("--sampled", action="store_true",
+                   help="sampled goals and generic phrasings even where llm/instructions.json exists (without "
+                        "that file they are the default: tamp/llmtrain/sampled.py)")
+    p.add_argument("--renamed", type=int, default=0, metavar="K",
+                   help="also K copies of each folder with fresh predicate, skill, type and object names "
+                        "(tamp/llmtrain/rename.py), so the model reads names instead of memorising them")
     p.add_argument("--examples", type=int, default=230, metavar="N",
                    help="training instructions (each gives a goal-set, a whole-plan and one next-skill example per step; default 230)")
     p.add_argument("--phrasings", type=int, default=2, metavar="K",
@@ -31,23 +44,27 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--goals-only", action="store_true",
                    help="generate goal-set examples alone, labelled by symbolic BFS (no geometry: fast); goal-heavy "
                         "data to mix with full data files (--save-data, then --data A --data B)")
-    p.add_argument("--goal-order", choices=("sorted", "mention"), default="sorted",
-                   help="how goal-set targets list their atoms: sorted (default; the committed TableEnv adapter), or "
-                        "mention, in the order the instruction names their objects (the committed blocks adapter); "
-                        "applies to --data files too")
+    p.add_argument("--goal-order", choices=("sorted", "mention"),
+                   help="how goal-set targets list their atoms: sorted (the default with templates; the committed "
+                        "TableEnv adapter), or mention, in the order the instruction names their objects (the "
+                        "default for sampled data; the blocks and general adapters); applies to --data files too")
     p.add_argument("--heldout", type=int, default=40, metavar="N", help="held-out instructions for the metrics (default 40)")
     p.add_argument("--steps", type=int, default=250, metavar="N", help="optimisation steps (default 250)")
     p.add_argument("--batch", type=int, default=8, metavar="B", help="examples per step (default 8)")
     p.add_argument("--lr", type=float, default=1e-3, help="peak learning rate (default 1e-3)")
     p.add_argument("--rank", type=int, default=8, help="LoRA rank (default 8)")
     p.add_argument("--seed", type=int, default=0, metavar="S")
-    p.add_argument("--max-minutes", type=float, metavar="M", help="stop training after M minutes (the adapter is still saved)")
+    p.add_argument("--max-minutes", type=float, metavar="M",
+                   help="stop training after M minutes (the adapter is still saved; default none, or "
+                        f"{SAMPLED_MINUTES:g} for one domain's sampled data)")
     p.add_argument("--out", metavar="DIR", help="adapter folder (default DOMAIN_DIR/llm/adapter)")
     p.add_argument("--data", metavar="FILE", action="append",
                    help="read the examples from FILE (written by --save-data; repeatable) instead of generating")
     p.add_argument("--save-data", metavar="FILE", help="also write the generated examples to FILE (JSON lines)")
     p.add_argument("--init", metavar="DIR",
                    help="start from this adapter (same base model and rank) instead of a fresh LoRA: continued training")
+    p.add_argument("--fresh", action="store_true",
+                   help="a new LoRA even for one domain's sampled data (by default that starts from the general adapter)")
     p.add_argument("--baseline", action="store_true", help="also report the metrics of the base model without the adapter")
     p.add_argument("--threads", type=int, default=2, help="torch threads (default 2)")
     p.add_argument("--evaluate-only", action="store_true",
@@ -78,35 +95,56 @@ def _print_metrics(name: str, m) -> None:
 def command(args) -> int:
     from tamp.errors import TampError
 
-    domain_dir = Path(args.domain_dir)
-    if not domain_dir.is_dir():
-        return input_error(f"{args.domain_dir}: not a folder")
-    if min(args.examples, args.steps, args.batch, args.rank, args.threads) < 1 or args.heldout < 0:
+    dirs = [Path(d) for d in args.domain_dir]
+    for d in dirs:
+        if not d.is_dir():
+            return input_error(f"{d}: not a folder")
+    if len(dirs) > 1 and not args.out:
+        return input_error("several DOMAIN_DIRs train one adapter: give its folder with --out")
+    if min(args.examples, args.steps, args.batch, args.rank, args.threads) < 1 or min(args.heldout, args.renamed) < 0:
         return input_error("--examples, --steps, --batch, --rank and --threads must be positive")
     if args.goals_only and args.data:
         return input_error("--goals-only generates data; --data reads it: give one of them")
     try:
-        return _run(args, domain_dir)
+        return _run(args, dirs)
     except TampError as err:
         print(err.render(), file=sys.stderr)
         return EXIT_INPUT
 
 
-def _run(args, domain_dir: Path) -> int:
-    from tamp.llmtrain import data as datamod
-    from tamp.llmtrain.templates import load_templates
+def _templated(args, dirs: list[Path]) -> bool:
+    """Whether the data comes from the domain's own instruction templates (one folder that has them)."""
+    from tamp.llmtrain.templates import FILE
 
-    templates = load_templates(domain_dir)  # a missing or bad file is reported before any work
+    return len(dirs) == 1 and not args.sampled and not args.renamed and (dirs[0] / FILE).is_file()
+
+
+def _run(args, dirs: list[Path]) -> int:
+    from tamp.llmtrain import data as datamod
+    from tamp.llmtrain.templates import Templates, load_templates
+
+    domain_dir = dirs[0]
+    templated = _templated(args, dirs)
+    args.goal_order = args.goal_order or ("sorted" if templated or args.data else "mention")
+    # a bad template file is reported before any work
+    templates = load_templates(domain_dir) if templated else Templates([], {}, "")
     if args.data:
         dataset, leaked = datamod.drop_leaks(datamod.merge([datamod.load(f) for f in args.data]), domain_dir)
         if leaked:
             print(f"data: dropped {leaked} instructions that leak protected ones", file=sys.stderr)
         print(f"data: read {len(dataset.train)} training and {len(dataset.heldout)} held-out examples from "
               f"{', '.join(args.data)}", file=sys.stderr)  # fmt: skip
-    else:
+    elif templated:
         dataset = datamod.generate(domain_dir, args.examples, args.heldout, args.seed, phrasings=args.phrasings,
                                    goals_only=args.goals_only)  # fmt: skip
-    dataset = datamod.order_goal_targets(dataset, args.goal_order, templates.lexicon.words())
+    else:
+        from tamp.llmtrain.corpus import generate_corpus
+
+        dataset = generate_corpus(dirs, args.examples, args.heldout, args.seed, renamed=args.renamed,
+                                  phrasings=args.phrasings, goals_only=args.goals_only,
+                                  goal_order=args.goal_order)  # fmt: skip
+    if templated or args.data:  # sampled data is ordered per domain, with its split names as aliases
+        dataset = datamod.order_goal_targets(dataset, args.goal_order, templates.lexicon.words())
     if args.save_data and not args.data:
         datamod.save(dataset, args.save_data)
     from tamp.llm.local import MODEL_ID, cached_folder
@@ -116,10 +154,18 @@ def _run(args, domain_dir: Path) -> int:
     if args.evaluate_only:
         return _evaluate_only(args, out, dataset)
 
+    minutes = args.max_minutes
+    if minutes is None and not templated and len(dirs) == 1:  # a user's own domain: a bounded run by default
+        minutes = SAMPLED_MINUTES
     config = TrainConfig(steps=args.steps, batch=args.batch, lr=args.lr, rank=args.rank, alpha=2 * args.rank,
-                         seed=args.seed, max_minutes=args.max_minutes, threads=args.threads)  # fmt: skip
+                         seed=args.seed, max_minutes=minutes, threads=args.threads,
+                         bucket=not templated)  # sampled data: lengths vary across domains  # fmt: skip
     tokenizer, model = base_model(cached_folder())
-    peft_model, result = train(model, tokenizer, dataset.train, config, init=args.init)
+    init = _start_from(args, dirs, templated)
+    from tamp.progress import shown
+
+    with shown("train-llm", total=config.steps):
+        peft_model, result = train(model, tokenizer, dataset.train, config, init=init)
     save_adapter(peft_model, out, MODEL_ID)
     del peft_model, model
     stats = dataset.stats
@@ -129,18 +175,20 @@ def _run(args, domain_dir: Path) -> int:
         "adapter": {"type": "LoRA", "rank": config.rank, "alpha": config.alpha, "dropout": config.dropout,
                     "target_modules": list(out_modules(out))},  # fmt: skip
         "training": {**dataclasses.asdict(result), "batch": config.batch, "lr": config.lr, "warmup": config.warmup,
-                     "planned_steps": config.steps, "max_minutes": config.max_minutes, "threads": config.threads},  # fmt: skip
+                     "planned_steps": config.steps, "max_minutes": config.max_minutes, "threads": config.threads,
+                     "bucket": config.bucket},  # fmt: skip
         "data": {"templates": _relative(dataset.templates, domain_dir), "train_examples": len(dataset.train),
                  "heldout_examples": len(dataset.heldout), "phrasings": args.phrasings,
                  "train_seeds": sorted({e.seed for e in dataset.train}),
                  "heldout_seeds": sorted({e.seed for e in dataset.heldout}),
-                 "families": [f.name for f in templates.families],
+                 "families": [f.name for f in templates.families] or sorted(stats.by_family),
+                 "domains": [_relative(str(d), Path.cwd()) for d in dirs], "renamed_copies": args.renamed,
                  "goal_shown": goal_shown_fraction(dataset.train), "goal_order": args.goal_order,
                  **dataclasses.asdict(stats),
                  # every training instruction, so a later benchmark file can be checked against them
                  "train_instructions": sorted({e.instruction for e in dataset.train})},  # fmt: skip
         "seed": args.seed,
-        **({"init": _init_record(Path(args.init))} if args.init else {}),
+        **({"init": _init_record(Path(init))} if init else {}),
         "command": "tamp train-llm " + " ".join(sys.argv[2:] if sys.argv[1:2] == ["train-llm"] else sys.argv[1:]),
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
         "git_commit": _git_commit(domain_dir),
@@ -187,6 +235,19 @@ def _evaluate_only(args, out: Path, dataset) -> int:
     file.write_text(json.dumps(manifest, indent=2) + "\n")
     print(f"updated {file}")
     return EXIT_OK
+
+
+def _start_from(args, dirs: list[Path], templated: bool) -> str | None:
+    """The adapter training starts from: ``--init``; else, for one domain's sampled data, the
+    general adapter (unless ``--fresh``), which already reads names and generic phrasings."""
+    if args.init or args.fresh or templated or len(dirs) > 1:
+        return args.init
+    from tamp.llmplan.prompts import general_adapter
+
+    general = general_adapter()
+    if general is not None:
+        print(f"train-llm: starting from the general adapter ({general}; --fresh for a new LoRA)", file=sys.stderr)
+    return str(general) if general is not None else None
 
 
 def goal_shown_fraction(examples) -> float:

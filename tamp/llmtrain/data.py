@@ -440,7 +440,10 @@ def load(path: str | Path) -> Dataset:
 def drop_leaks(dataset: Dataset, domain_dir: str | Path) -> tuple[Dataset, int]:
     """``dataset`` without the instances whose instruction leaks a protected one as of now (a data
     file may predate a benchmark file), and how many instructions were dropped."""
-    templates = load_templates(domain_dir)
+    from tamp.llmtrain.templates import FILE
+
+    has_templates = (Path(domain_dir) / FILE).is_file()
+    templates = load_templates(domain_dir) if has_templates else Templates([], {}, "")
     protected = protected_instructions(domain_dir)
     names = object_names(Path(domain_dir), templates)
     texts = {e.instruction for e in [*dataset.train, *dataset.heldout]}

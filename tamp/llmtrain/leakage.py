@@ -53,11 +53,18 @@ def protected_instructions(domain_dir: str | Path) -> list[str]:
     return out
 
 
-def similarity(a: str, b: str) -> tuple[float, float]:
-    """(difflib ratio, token Jaccard) of two normalised texts."""
+def similarity(a: str, b: str, at_least: float = 0.0) -> tuple[float, float]:
+    """(difflib ratio, token Jaccard) of two normalised texts. With ``at_least``, a ratio that
+    difflib's upper bounds (``real_quick_ratio``, ``quick_ratio``) put below it is returned as
+    that bound instead of computed: the same verdict against ``at_least``, far fewer full ratios."""
     ta, tb = set(a.split()), set(b.split())
     jaccard = len(ta & tb) / len(ta | tb) if ta | tb else 1.0
-    return difflib.SequenceMatcher(None, a, b, autojunk=False).ratio(), jaccard
+    matcher = difflib.SequenceMatcher(None, a, b, autojunk=False)
+    for bound in (matcher.real_quick_ratio, matcher.quick_ratio):
+        value = bound()
+        if value < at_least:
+            return value, jaccard
+    return matcher.ratio(), jaccard
 
 
 def find_leaks(texts, protected, names: set[str]) -> list[Leak]:
@@ -70,7 +77,7 @@ def find_leaks(texts, protected, names: set[str]) -> list[Leak]:
         if norm not in found:
             found[norm] = []
             for original, p in guarded:
-                ratio, jaccard = similarity(norm, p)
+                ratio, jaccard = similarity(norm, p, at_least=RATIO)
                 if ratio >= RATIO or jaccard >= JACCARD:
                     found[norm].append((original, round(ratio, 3), round(jaccard, 3)))
         # every text is reported: texts that differ only in object names leak alike

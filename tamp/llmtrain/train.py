@@ -12,6 +12,7 @@ tokenised as one text and a token belongs to the target when it holds any of its
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import random
@@ -23,6 +24,7 @@ from pathlib import Path
 
 from tamp.errors import TampError
 from tamp.llmtrain.data import Example
+from tamp.progress import tick
 
 TARGET_MODULES = ("q_proj", "k_proj", "v_proj", "o_proj")
 
@@ -41,6 +43,7 @@ class TrainConfig:
     max_tokens: int = 640  # longer examples are dropped (none are near this)
     threads: int = 2
     dtype: str = "auto"  # autocast: auto | bfloat16 | float32
+    bucket: bool = False  # batches of similar lengths (less padding: see _next_batch)
 
 
 @dataclass
@@ -124,6 +127,37 @@ def return_freed_memory() -> bool:
     return bool(mallopt(M_MMAP_THRESHOLD, 64 * 1024)) and bool(mallopt(M_TRIM_THRESHOLD, 0))
 
 
+BUCKET_POOL = 16  # batches drawn at once and cut by length when bucketing
+
+
+def _next_batch(encoded: list, order: list[int], config: TrainConfig, rng: random.Random) -> tuple[list, list[int]]:
+    """The next batch of shuffled epochs, and the indices still to come. With ``bucket``, the
+    next ``BUCKET_POOL`` batches' examples are sorted by length and cut into batches in a
+    shuffled order: data whose lengths vary (sampled data across domains: 60 to 600 tokens)
+    pads each batch to far fewer tokens, for the same examples in each pool."""
+    if not order:
+        order = list(range(len(encoded)))
+        rng.shuffle(order)
+        if config.bucket:
+            pools = [order[i : i + config.batch * BUCKET_POOL] for i in range(0, len(order), config.batch * BUCKET_POOL)]
+            order = []
+            for pool in pools:
+                pool.sort(key=lambda i: len(encoded[i][0]))
+                cuts = [pool[i : i + config.batch] for i in range(0, len(pool), config.batch)]
+                rng.shuffle(cuts)
+                order += [i for cut in cuts for i in cut]
+            order.reverse()  # popped from the end
+    batch = []
+    while len(batch) < config.batch:
+        if not order:
+            break
+        batch.append(encoded[order.pop()])
+    if len(batch) < config.batch:  # an epoch's last, short batch: filled from the next epoch
+        more, order = _next_batch(encoded, [], dataclasses.replace(config, batch=config.batch - len(batch)), rng)
+        batch += more
+    return batch, order
+
+
 def train(model, tokenizer, examples: list[Example], config: TrainConfig, log=sys.stderr,
           init: str | Path | None = None) -> tuple[object, TrainResult]:  # fmt: skip
     """Train LoRA on ``examples`` (from the adapter ``init`` when given); returns (the peft model, the result)."""
@@ -165,13 +199,7 @@ def train(model, tokenizer, examples: list[Example], config: TrainConfig, log=sy
         if progress >= 1.0:
             result.capped = True
             break
-        # Shuffled epochs; a batch is sorted by nothing (lengths vary little, padding is cheap).
-        batch = []
-        while len(batch) < config.batch:
-            if not order:
-                order = list(range(len(encoded)))
-                rng.shuffle(order)
-            batch.append(encoded[order.pop()])
+        batch, order = _next_batch(encoded, order, config, rng)
         width = max(len(ids) for ids, _ in batch)
         ids = torch.full((len(batch), width), pad, dtype=torch.long)
         labels = torch.full((len(batch), width), -100, dtype=torch.long)
@@ -197,6 +225,7 @@ def train(model, tokenizer, examples: list[Example], config: TrainConfig, log=sy
         result.tokens += int(mask.sum())
         result.target_tokens += int((labels != -100).sum())
         window.append(value)
+        tick(f"loss {value:.3f}")
         if log is not None and (result.steps % 10 == 0 or result.steps == 1):
             mean = sum(window) / len(window)
             result.losses.append(round(mean, 4))

@@ -94,3 +94,12 @@ def test_read_constraints_gathers_written_atoms_counts_and_listed_objects():
     assert said.at_least == ((frozenset({"blue"}), 1), (frozenset({"red"}), 1))
     said = read_constraints("Put all three boxes on the rack.", problem, facts)
     assert said.at_least == ((frozenset(problem.objects_of_type("box")), 3),) and not said.required
+
+
+def test_objects_said_in_words_are_read_as_their_names():
+    from tamp.llmplan.instruction import written_names
+
+    objects = ["rooma", "roomb", "parcel1", "parcel2", "loc-x1-y0", "red", "cutting-board"]
+    text = "Take parcel 1 and Parcel 2 to room b, then loc x 1 y 0; put red on the cutting board."
+    assert written_names(text, objects) == "Take parcel1 and parcel2 to roomb, then loc-x1-y0; put red on the cutting-board."
+    assert written_names("Put red on the rack.", ["red", "rack"]) == "Put red on the rack."

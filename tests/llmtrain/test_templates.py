@@ -84,9 +84,10 @@ def _cli(*args, **kw):
 
 def test_cli_missing_or_bad_instruction_file_is_one_line_and_exit_2(tmp_path):
     (tmp_path / "domain.pddl").write_text((TABLE / "domain.pddl").read_text())
+    # without an instruction file the data is sampled from the problems: none is one line too
     r = _cli("train-llm", str(tmp_path))
     assert r.returncode == 2, r.stderr
-    assert "no instruction file" in r.stderr and "instructions.json" in r.stderr
+    assert "no problems/*.pddl" in r.stderr and str(tmp_path) in r.stderr
     assert "Traceback" not in r.stderr and len(r.stderr.strip().splitlines()) == 1
     _write(tmp_path, "[1, 2")
     r = _cli("train-llm", str(tmp_path))

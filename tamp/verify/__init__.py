@@ -1,0 +1,1 @@
+"""Geometric verification: scene, collision, IK and motion for a plan's steps."""

@@ -1,0 +1,84 @@
+"""LLM planning on a domain written as a new user would (IPC style, no :text, no adapter of
+its own): the general adapter by default, train-llm with no templates, input errors and
+failure messages, through the tamp command."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+from tamp.llmplan.common import understood
+from tamp.llmplan.prompts import GENERAL_ADAPTER
+
+COURIER = Path(__file__).resolve().parents[1] / "llmtrain" / "data" / "courier"
+
+
+def tamp_cli(*args):
+    return subprocess.run([sys.executable, "-m", "tamp.cli", *map(str, args)], capture_output=True, text=True)
+
+
+def problem(tmp_path: Path, instruction: str | None, goal: str) -> Path:
+    line = f'(:instruction "{instruction}")' if instruction is not None else ""
+    path = tmp_path / "problems" / "task.pddl"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(f"""(define (problem task) (:domain courier) {line}
+  (:objects rooma roomb - room parcel1 parcel2 - parcel)
+  (:init (robot-at rooma) (parcel-at parcel1 rooma) (parcel-at parcel2 roomb) (hand-free)
+         (linked rooma roomb) (linked roomb rooma))
+  (:goal {goal}))""")
+    shutil.copy(COURIER / "domain.pddl", tmp_path / "domain.pddl")
+    return path
+
+
+def test_zero_shot_llmp_uses_the_general_adapter_and_says_so(tmp_path):
+    task = problem(tmp_path, "Take parcel 1 to room b.", "(parcel-at parcel1 roomb)")
+    out = tamp_cli("plan", tmp_path / "domain.pddl", task, "--planner", "llmp", "--json", tmp_path / "p.json")
+    assert out.returncode == 0, out.stderr
+    llm = json.loads((tmp_path / "p.json").read_text())["stats"]["llm"]
+    assert llm["adapter_kind"] == "general" and llm["adapter"] == str(GENERAL_ADAPTER)
+    assert llm["prompt"] == "zero-shot" and "general adapter" in out.stderr
+    assert out.stdout.splitlines() == ["(grab parcel1 rooma)", "(walk rooma roomb)", "(drop parcel1 roomb)"]
+
+
+def test_missing_instruction_is_an_input_error_for_llm_planners(tmp_path):
+    task = problem(tmp_path, None, "(parcel-at parcel1 roomb)")
+    for planner in ("llmp", "saycan"):
+        out = tamp_cli("plan", tmp_path / "domain.pddl", task, "--planner", planner)
+        assert out.returncode == 2, out.stderr
+        assert len(out.stderr.strip().splitlines()) == 1 and "no (:instruction" in out.stderr
+        assert "Traceback" not in out.stderr
+    assert tamp_cli("plan", tmp_path / "domain.pddl", task).returncode == 0  # bfs reads the formal goal
+
+
+def test_a_failure_names_the_goal_it_decoded(tmp_path):
+    # the instruction asks for something else than the formal goal: the plan reaches what was decoded
+    task = problem(tmp_path, "Walk to room b.", "(parcel-at parcel1 roomb)")
+    out = tamp_cli("plan", tmp_path / "domain.pddl", task, "--planner", "llmp")
+    assert out.returncode == 1
+    first = out.stderr.splitlines()[0]
+    assert first.startswith("tamp: no plan: decoded the goal as (and (") and "the plan does not reach the goal" in first
+
+
+def test_understood_writes_the_first_set_in_pddl():
+    extra = {"predicted_goals": [["on(red, rack)", "handempty()"], ["on(red, table)"]], "forbidden": ["on(blue, rack)"]}
+    assert understood(extra) == "decoded the goal as (and (on red rack) (handempty) (not (on blue rack))) (and 1 more); "
+    assert understood({}) == "" and understood(None) == ""
+
+
+def test_train_llm_without_templates_then_plan_with_the_adapter(tmp_path):
+    shutil.copytree(COURIER, tmp_path / "courier")
+    domain = tmp_path / "courier"
+    out = tamp_cli("train-llm", domain, "--examples", "4", "--heldout", "1", "--steps", "1", "--phrasings", "0",
+                   )
+    assert out.returncode == 0, out.stderr
+    adapter = domain / "llm" / "adapter"
+    record = json.loads((adapter / "training.json").read_text())
+    assert record["data"]["templates"].startswith("sampled goals") and record["data"]["train_examples"] > 4
+    assert record["init"]["adapter_sha"]
+    out = tamp_cli("plan", domain / "domain.pddl", domain / "problems" / "two-rooms.pddl", "--planner", "llmp",
+                   "--json", tmp_path / "p.json")
+    llm = json.loads((tmp_path / "p.json").read_text())["stats"]["llm"]
+    assert llm["adapter_kind"] == "domain" and llm["adapter"] == str(adapter.resolve())

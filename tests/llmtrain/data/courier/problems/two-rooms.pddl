@@ -1,0 +1,7 @@
+(define (problem two-rooms)
+  (:domain courier)
+  (:instruction "Take parcel 1 to room b.")
+  (:objects rooma roomb - room parcel1 parcel2 - parcel)
+  (:init (robot-at rooma) (parcel-at parcel1 rooma) (parcel-at parcel2 roomb) (hand-free)
+         (linked rooma roomb) (linked roomb rooma))
+  (:goal (parcel-at parcel1 roomb)))

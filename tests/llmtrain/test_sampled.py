@@ -1,0 +1,115 @@
+"""Training data without templates: sampled goals, generic phrasings, words from names."""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import tamp
+from tamp.llmtrain import sampled
+from tamp.llmtrain.phrasing import FAMILIES, FRAMES
+from tamp.llmtrain.rename import renamed_copy
+from tamp.llmplan.verbalise import Words, sibling_splits, split_words
+
+COURIER = Path(__file__).parent / "data" / "courier"
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def courier():
+    domain = tamp.load_domain(COURIER / "domain.pddl")
+    return tamp.load_problem(COURIER / "problems" / "two-rooms.pddl", domain)
+
+
+def test_names_split_at_separators_digits_and_sibling_letters():
+    assert split_words("at-robby") == ["at", "robby"]
+    assert split_words("car1") == ["car", "1"]
+    assert split_words("power_on") == ["power", "on"]
+    assert split_words("isOpen") == ["is", "open"]
+    assert sibling_splits(["rooma", "roomb", "parcel1"]) == {"rooma": "room a", "roomb": "room b", "parcel1": "parcel 1"}
+    # a lone name ending in a letter is not split: nothing tells it apart from a sibling
+    assert sibling_splits(["kitchen"]) == {"kitchen": "kitchen"}
+
+
+def test_atoms_without_templates_read_from_their_names():
+    words = Words(courier())
+    assert words.atom(("robot-at", "roomb")) == "robot is at room b"
+    assert words.atom(("parcel-at", "parcel1", "roomb")) == "parcel 1 is at room b"
+    assert words.atom(("hand-free",)) == "hand free"
+    assert words.atom(("holding", "parcel2")) == "parcel 2 holding"
+    assert words.atom(("is-at", "roomb")) == "room b is at"
+    assert words.step("grab", ("parcel1", "rooma")) == "grab parcel 1 room a"
+    assert Words(courier(), split=False).atom(("parcel-at", "parcel1", "roomb")) == "parcel1 is at roomb"
+
+
+def test_templates_are_used_where_the_domain_has_them():
+    domain = tamp.load_domain(ROOT / "domains" / "blocks" / "domain.pddl")
+    problem = tamp.load_problem(ROOT / "domains" / "blocks" / "problems" / "stack3.pddl", domain)
+    words = Words(problem)
+    assert words.atom(("on", "red", "green")) == "red is on top of green"
+    assert words.step("pick", ("red",)) == "pick up red from the table"
+
+
+def test_generation_is_deterministic_for_a_seed_and_differs_across_seeds():
+    a = sampled.generate(COURIER, 12, 3, seed=4, log=None)
+    b = sampled.generate(COURIER, 12, 3, seed=4, log=None)
+    c = sampled.generate(COURIER, 12, 3, seed=5, log=None)
+    assert [dataclasses.asdict(e) for e in a.train + a.heldout] == [dataclasses.asdict(e) for e in b.train + b.heldout]
+    assert [e.instruction for e in a.train] != [e.instruction for e in c.train]
+
+
+def test_sampled_goals_are_reachable_changes_labelled_by_bfs():
+    data = sampled.generate(COURIER, 20, 5, seed=0, log=None)
+    problem = courier()
+    init = {(a.predicate, *a.args) for a in problem.init}
+    goals = [e for e in data.train + data.heldout if e.kind == "goals"]
+    assert goals and data.stats.instances == 20 and data.stats.heldout_instances == 5
+    kinds = {e.kind for e in data.train}
+    assert kinds == {"goals", "next", "plan"}
+    for e in goals:
+        assert e.gold and e.target.startswith("[") and e.target.endswith("]]")
+        # never a goal that already holds: some gold atom is false at the start
+        parsed = {tuple(a.replace("(", " ").replace(")", "").replace(",", " ").split()) for a in e.gold}
+        assert not parsed <= init, e.instruction
+    for e in data.train:
+        if e.kind == "plan":  # the whole plan, ending in done(), as the planners score it
+            assert e.target.endswith("'done()']")
+
+
+def test_held_out_instances_use_only_held_out_frames():
+    data = sampled.generate(COURIER, 5, 25, seed=1, log=None)
+    trained = {f for family in FAMILIES for f in FRAMES[family][1]}
+    held = {f for family in FAMILIES for f in FRAMES[family][2]}
+    assert not trained & held
+    for e in data.heldout:
+        assert e.heldout and e.family in FAMILIES
+
+
+def test_renamed_copies_keep_the_structure_with_fresh_names(tmp_path):
+    copy = renamed_copy(COURIER, tmp_path / "copy", seed=3)
+    text = (copy / "domain.pddl").read_text()
+    for old in ("robot-at", "parcel-at", "holding", "walk", "grab"):
+        assert old not in text
+    domain = tamp.load_domain(copy / "domain.pddl")
+    problem = tamp.load_problem(next((copy / "problems").glob("*.pddl")), domain)
+    assert len(domain.skills) == 3 and len(domain.predicates) == 5 and len(problem.objects) == 4
+    assert tamp.plan(problem, "bfs").solved and len(tamp.plan(problem, "bfs")) == 3
+
+
+def test_bucketed_batches_cover_each_epoch_once_with_less_padding():
+    import random
+
+    from tamp.llmtrain.train import TrainConfig, _next_batch
+
+    rng = random.Random(0)
+    encoded = [([0] * rng.randint(20, 600), []) for _ in range(8 * 16 * 2)]
+    for bucket in (False, True):
+        config, order, seen, padded = TrainConfig(batch=8, bucket=bucket), [], [], 0
+        r = random.Random(1)
+        for _ in range(32):  # one epoch
+            batch, order = _next_batch(encoded, order, config, r)
+            seen += [id(b) for b in batch]
+            padded += 8 * max(len(ids) for ids, _ in batch)
+        assert sorted(seen) == sorted(id(e) for e in encoded)
+        if bucket:
+            assert padded < 0.75 * unbucketed
+        unbucketed = padded
