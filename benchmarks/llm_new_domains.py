@@ -30,6 +30,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks"))  # llm_planning's report helpers
 
 DOMAINS = sorted(p.parent.parent for p in (ROOT / "benchmarks" / "new_domains").glob("*/eval/instructions.tsv"))
 LLM_PLANNERS = "saycan,text2motion,hierarchical,llmp"
@@ -161,12 +162,9 @@ def main(argv: list[str] | None = None) -> int:
     stamp = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
     (out / "summary.md").write_text(f"{len(rows)} runs, {stamp}, {time.perf_counter() - start:.0f} s\n\n{table}\n")
     print(f"\n{len(rows)} runs in {time.perf_counter() - start:.0f} s; {out}/results.csv\n\n{table}\n")
-    for text, ok in met:
-        print(f"{'met   ' if ok else 'MISSED'} {text}")
-    errors = [r for r in rows if r["error"]]
-    for r in errors[:10]:
-        print(f"error: {r['planner']} {r['problem']}: {r['error']}")
-    return 1 if errors else 0
+    from llm_planning import close
+
+    return close(met, rows)
 
 
 if __name__ == "__main__":

@@ -166,6 +166,11 @@ def main(argv: list[str] | None = None) -> int:
           + (f" and {out}/suite/" if suite_rows else "") + "\n")  # fmt: skip
     targets = report(task_rows, suite_rows, domain_of)
     print()
+    return close(targets, rows)
+
+
+def close(targets: list[tuple[str, bool]], rows: list[dict]) -> int:
+    """Print each target, met or missed, and the first errors; the exit code (1 if a run crashed)."""
     for text, ok in targets:
         print(f"{'met   ' if ok else 'MISSED'} {text}")
     errors = [r for r in rows if r["error"]]

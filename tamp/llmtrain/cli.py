@@ -119,15 +119,11 @@ def _templated(args, dirs: list[Path]) -> bool:
     return len(dirs) == 1 and not args.sampled and not args.renamed and (dirs[0] / FILE).is_file()
 
 
-def _run(args, dirs: list[Path]) -> int:
+def _dataset(args, dirs: list[Path], templated: bool, templates):
+    """The examples: read (``--data``), made from the templates, or sampled (:mod:`tamp.llmtrain.corpus`)."""
     from tamp.llmtrain import data as datamod
-    from tamp.llmtrain.templates import Templates, load_templates
 
     domain_dir = dirs[0]
-    templated = _templated(args, dirs)
-    args.goal_order = args.goal_order or ("sorted" if templated or args.data else "mention")
-    # a bad template file is reported before any work
-    templates = load_templates(domain_dir) if templated else Templates([], {}, "")
     if args.data:
         dataset, leaked = datamod.drop_leaks(datamod.merge([datamod.load(f) for f in args.data]), domain_dir)
         if leaked:
@@ -147,6 +143,18 @@ def _run(args, dirs: list[Path]) -> int:
         dataset = datamod.order_goal_targets(dataset, args.goal_order, templates.lexicon.words())
     if args.save_data and not args.data:
         datamod.save(dataset, args.save_data)
+    return dataset
+
+
+def _run(args, dirs: list[Path]) -> int:
+    from tamp.llmtrain.templates import Templates, load_templates
+
+    domain_dir = dirs[0]
+    templated = _templated(args, dirs)
+    args.goal_order = args.goal_order or ("sorted" if templated or args.data else "mention")
+    # a bad template file is reported before any work
+    templates = load_templates(domain_dir) if templated else Templates([], {}, "")
+    dataset = _dataset(args, dirs, templated, templates)
     from tamp.llm.local import MODEL_ID, cached_folder
     from tamp.llmtrain.train import TrainConfig, base_model, save_adapter, train
 

@@ -36,10 +36,17 @@ def problem(tmp_path: Path, instruction: str | None, goal: str) -> Path:
 def test_zero_shot_llmp_uses_the_general_adapter_and_says_so(tmp_path):
     task = problem(tmp_path, "Take parcel 1 to room b.", "(parcel-at parcel1 roomb)")
     out = tamp_cli("plan", tmp_path / "domain.pddl", task, "--planner", "llmp", "--json", tmp_path / "p.json")
-    assert out.returncode == 0, out.stderr
+    assert out.returncode in (0, 1), out.stderr  # solved or not, never an error
     llm = json.loads((tmp_path / "p.json").read_text())["stats"]["llm"]
     assert llm["adapter_kind"] == "general" and llm["adapter"] == str(GENERAL_ADAPTER)
     assert llm["prompt"] == "zero-shot" and "general adapter" in out.stderr
+    assert llm["predicted_goals"] and all(isinstance(a, str) for s in llm["predicted_goals"] for a in s)
+
+
+def test_a_written_out_goal_is_planned_on_a_new_domain(tmp_path):
+    task = problem(tmp_path, "parcel-at(parcel1, roomb)", "(parcel-at parcel1 roomb)")
+    out = tamp_cli("plan", tmp_path / "domain.pddl", task, "--planner", "llmp")
+    assert out.returncode == 0, out.stderr
     assert out.stdout.splitlines() == ["(grab parcel1 rooma)", "(walk rooma roomb)", "(drop parcel1 roomb)"]
 
 

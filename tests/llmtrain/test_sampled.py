@@ -102,14 +102,13 @@ def test_bucketed_batches_cover_each_epoch_once_with_less_padding():
 
     rng = random.Random(0)
     encoded = [([0] * rng.randint(20, 600), []) for _ in range(8 * 16 * 2)]
+    padded = {}
     for bucket in (False, True):
-        config, order, seen, padded = TrainConfig(batch=8, bucket=bucket), [], [], 0
+        config, order, seen, padded[bucket] = TrainConfig(batch=8, bucket=bucket), [], [], 0
         r = random.Random(1)
         for _ in range(32):  # one epoch
             batch, order = _next_batch(encoded, order, config, r)
             seen += [id(b) for b in batch]
-            padded += 8 * max(len(ids) for ids, _ in batch)
+            padded[bucket] += 8 * max(len(ids) for ids, _ in batch)
         assert sorted(seen) == sorted(id(e) for e in encoded)
-        if bucket:
-            assert padded < 0.75 * unbucketed
-        unbucketed = padded
+    assert padded[True] < 0.75 * padded[False]
