@@ -10,10 +10,9 @@ from __future__ import annotations
 
 import sys
 import tempfile
-
-from tamp.errors import TampError
 from pathlib import Path
 
+from tamp.errors import TampError
 from tamp.llmtrain import data as datamod
 from tamp.llmtrain import sampled
 from tamp.llmtrain.rename import renamed_copy

@@ -60,9 +60,8 @@ def _weight(atom: Atom) -> float:
 
 
 def changed_atoms(symbolic: Symbolic, state: int) -> list[Atom]:
-    task = symbolic.task
-    new = state & ~task.init
-    return [task.facts[i] for i in range(task.num_facts) if new >> i & 1]
+    """The atoms true in ``state`` that were false initially."""
+    return symbolic.atoms(state & ~symbolic.init)
 
 
 def pick_atoms(changed: list[Atom], rng: random.Random) -> list[Atom]:
@@ -87,10 +86,11 @@ def describe(problem: Problem, words: Words, obj: str, init_atoms: list[Atom]) -
     noun = words.type_words(obj)
     if not peers:
         return f"the {noun}"
+    initially = set(init_atoms)
     for atom in init_atoms:
         if len(atom) < 2 or atom[1] != obj:
             continue
-        twins = [p for p in peers if (atom[0], p, *atom[2:]) in set(init_atoms)]
+        twins = [p for p in peers if (atom[0], p, *atom[2:]) in initially]
         text = words.atom(atom, {obj: "\x00"})
         if not twins and text.startswith("\x00 "):
             return f"the {noun} that {text[2:]}"
@@ -207,9 +207,14 @@ def generate(domain_dir: str | Path, n_train: int, n_heldout: int, seed: int = 0
                 stats.dropped_trivial += result.solved
                 continue
             if len(result.steps) == 1 and rng.random() < STEP_RATE:
-                instance = step_instance(problem, instance, result.steps, rng)
-                task = dataclasses.replace(task, instruction=instance.instruction)
-            others = [] if heldout else _others(problem, symbolic, instance, rng, phrasings)
+                said = step_instance(problem, instance, result.steps, rng)
+                if not find_leaks([said.instruction], protected, names):
+                    instance = said
+                    task = dataclasses.replace(task, instruction=instance.instruction)
+            others = [] if heldout else _others(problem, instance, rng, phrasings)
+            kept = [o for o in others if not find_leaks([o.instruction], protected, names)]
+            stats.dropped_leak += len(others) - len(kept)
+            others = kept
             stem = Path(problem.file or "").stem or domain_dir.name
             walk_seed = first + seed * 100000 + attempt
             exs = (goal_examples_of(task, result.steps, instance, stem, walk_seed, others) if goals_only
@@ -230,14 +235,14 @@ def generate(domain_dir: str | Path, n_train: int, n_heldout: int, seed: int = 0
     return Dataset(data[False], data[True], stats, SOURCE)
 
 
-def _others(problem: Problem, symbolic: Symbolic, instance: Instance, rng: random.Random, k: int) -> list[Instance]:
+def _others(problem: Problem, instance: Instance, rng: random.Random, k: int) -> list[Instance]:
     """Up to ``k`` other phrasings of the same goal (families that fit it, same goal text)."""
     if instance.family in ("exists", "count", "described", "step") or k <= 0:
         return []
     from tamp.lang import parse_formula
 
     formula = parse_formula(instance.goal)
-    atoms = [(a.predicate, *a.args) for a in getattr(formula, "parts", ())] or []
+    atoms = [(a.predicate, *a.args) for a in getattr(formula, "parts", ())]
     atoms = [a for a in atoms if all(isinstance(x, str) for x in a)]
     if not atoms:
         return []

@@ -112,3 +112,20 @@ def test_bucketed_batches_cover_each_epoch_once_with_less_padding():
             padded[bucket] += 8 * max(len(ids) for ids, _ in batch)
         assert sorted(seen) == sorted(id(e) for e in encoded)
     assert padded[True] < 0.75 * padded[False]
+
+
+def test_rephrasings_and_step_wordings_that_leak_a_protected_instruction_are_dropped(tmp_path):
+    import shutil
+
+    from tamp.llmtrain.leakage import find_leaks, protected_instructions
+
+    shutil.copytree(COURIER, tmp_path / "courier")
+    first = sampled.generate(tmp_path / "courier", 30, 0, seed=0, log=None, phrasings=2)
+    said = sorted({e.instruction for e in first.train})[::2]  # half of what the data says becomes protected
+    (tmp_path / "courier" / "eval").mkdir()
+    rows = [f"x{i}\tprimitive\ttwo-rooms.pddl\t{t}\t(hand-free)" for i, t in enumerate(said)]
+    (tmp_path / "courier" / "eval" / "instructions.tsv").write_text("id\tfamily\tscene\tinstruction\tgoal\n" + "\n".join(rows) + "\n")
+    data = sampled.generate(tmp_path / "courier", 30, 0, seed=0, log=None, phrasings=2)
+    names = {o.lower() for o in courier().all_objects()}
+    assert data.stats.dropped_leak > 0
+    assert find_leaks({e.instruction for e in data.train}, protected_instructions(tmp_path / "courier"), names) == []
