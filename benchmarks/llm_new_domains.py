@@ -1,9 +1,16 @@
 """LLM planning on domains the general adapter never saw: zero-shot, after train-llm, and the base model.
 
-The six domains under ``benchmarks/new_domains/`` (three plain IPC-style without ``:text``,
-three with templates) were written for this benchmark only: they are kept out of the
-general adapter's training data (``tests/llmtrain/test_general_adapter.py`` checks it), and
-each has an instruction suite (``eval/instructions.tsv``) over SayCan's seven families.
+Two sets of domains, written for this benchmark only by a helper that saw only the file
+formats, each with an instruction suite (``eval/instructions.tsv``) over SayCan's seven
+families, all kept out of the general adapter's training data
+(``tests/llmtrain/test_general_adapter.py`` checks it):
+
+- ``dev``: the six under ``benchmarks/new_domains/`` (three plain IPC-style without ``:text``,
+  three with templates). Their failures have been read while the planners and the data
+  generator were changed, so their figures flatter;
+- ``heldout``: the three under ``benchmarks/heldout_domains/``, written later and not read
+  (not their instructions, nor their failures) while anything was changed: report them apart.
+
 Every run goes through ``tamp compare``'s runner, which judges success against the row's
 formal goal; bfs runs beside the LLM planners. Conditions:
 
@@ -15,6 +22,7 @@ formal goal; bfs runs beside the LLM planners. Conditions:
     python benchmarks/llm_new_domains.py                       # general and base, every planner
     python benchmarks/llm_new_domains.py --train --conditions general,trained,base
     python benchmarks/llm_new_domains.py --quick               # smoke: 2 rows per domain, llmp
+    python benchmarks/llm_new_domains.py --sets heldout        # one set
 
 Writes ``results.csv`` and ``summary.md`` into ``--out``. Exit 0 when every run completed.
 """
@@ -32,7 +40,8 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))  # llm_planning's report helpers
 
-DOMAINS = sorted(p.parent.parent for p in (ROOT / "benchmarks" / "new_domains").glob("*/eval/instructions.tsv"))
+SETS = {"dev": ROOT / "benchmarks" / "new_domains", "heldout": ROOT / "benchmarks" / "heldout_domains"}
+DOMAINS = {name: sorted(p.parent.parent for p in folder.glob("*/eval/instructions.tsv")) for name, folder in SETS.items()}
 LLM_PLANNERS = "saycan,text2motion,hierarchical,llmp"
 CONDITIONS = ("general", "trained", "base")
 # (planner, condition, lowest success rate) from issue 29
@@ -125,7 +134,8 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--planners", default=LLM_PLANNERS, help=f"LLM planners (default {LLM_PLANNERS}); bfs is added")
     ap.add_argument("--conditions", default="general,base", help="of general, trained, base (default general,base)")
-    ap.add_argument("--domains", default="", help="comma-separated domain names (default all six)")
+    ap.add_argument("--sets", default="dev,heldout", help=f"of {', '.join(SETS)} (default both, reported apart)")
+    ap.add_argument("--domains", default="", help="comma-separated domain names (default every one of the sets)")
     ap.add_argument("--train", action="store_true", help="first run tamp train-llm on each domain (for 'trained')")
     ap.add_argument("--train-minutes", type=float, default=4.0, help="--max-minutes per train-llm run (default 4)")
     ap.add_argument("--time-limit", type=float, default=30.0, help="seconds per run (default 30)")
@@ -135,11 +145,12 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     out = Path(args.out)
     wanted = {d.strip() for d in args.domains.split(",") if d.strip()}
-    domains = [d for d in DOMAINS if not wanted or d.name in wanted]
+    sets = [s.strip() for s in args.sets.split(",") if s.strip()]
     conditions = [c.strip() for c in args.conditions.split(",") if c.strip()]
-    bad = [c for c in conditions if c not in CONDITIONS]
+    bad = [c for c in conditions if c not in CONDITIONS] + [s for s in sets if s not in SETS]
+    domains = [d for s in sets if s in SETS for d in DOMAINS[s] if not wanted or d.name in wanted]
     if bad or not domains:
-        print(f"llm_new_domains: unknown condition {bad} or no domain", file=sys.stderr)
+        print(f"llm_new_domains: unknown condition or set {bad}, or no domain", file=sys.stderr)
         return 2
     planners = [p.strip() for p in args.planners.split(",") if p.strip() and p.strip() != "bfs"]
     if args.train:
@@ -156,12 +167,19 @@ def main(argv: list[str] | None = None) -> int:
                                                                file=sys.stderr, flush=True))  # fmt: skip
     out.mkdir(parents=True, exist_ok=True)
     for row, (planner, condition, domain) in zip(rows, keys):
-        row.update(condition=condition, domain=domain)
+        row.update(condition=condition, domain=domain,
+                   set=next(name for name, found in DOMAINS.items() if domain in {d.name for d in found}))  # fmt: skip
     write_csv(rows, out / "results.csv")
-    table, met = report(rows, keys)
     stamp = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
-    (out / "summary.md").write_text(f"{len(rows)} runs, {stamp}, {time.perf_counter() - start:.0f} s\n\n{table}\n")
-    print(f"\n{len(rows)} runs in {time.perf_counter() - start:.0f} s; {out}/results.csv\n\n{table}\n")
+    text, met = f"{len(rows)} runs, {stamp}, {time.perf_counter() - start:.0f} s\n", []
+    for name in sets:
+        mine = [i for i, (_, _, domain) in enumerate(keys) if domain in {d.name for d in DOMAINS[name]}]
+        if mine:
+            table, targets = report([rows[i] for i in mine], [keys[i] for i in mine])
+            text += f"\n## {name}\n\n{table}\n"
+            met += [(f"{name}: {what}", ok) for what, ok in targets]
+    (out / "summary.md").write_text(text)
+    print(f"\n{out}/results.csv\n{text}")
     from llm_planning import close
 
     return close(met, rows)

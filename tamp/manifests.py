@@ -4,9 +4,27 @@ one clear error when they are missing or broken."""
 from __future__ import annotations
 
 import json
+import subprocess
 from pathlib import Path
 
 from tamp.errors import TampError
+
+
+def git_commit(where: str | Path | None = None) -> str | None:
+    """The commit checked out at ``where`` (default: this package's folder), or None outside git."""
+    where = Path(where) if where is not None else Path(__file__).resolve().parent
+    try:
+        out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=where, capture_output=True, text=True, timeout=10)
+    except (OSError, subprocess.SubprocessError):
+        return None
+    return out.stdout.strip() or None
+
+
+def write_json(path: Path, data: dict) -> None:
+    """``data`` as indented JSON at ``path``, atomically."""
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text(json.dumps(data, indent=1))
+    tmp.replace(path)  # a run stopped mid-write leaves the old manifest, not half a new one
 
 
 def read_manifest(path: str | Path, missing: str, kind: str) -> dict:

@@ -41,7 +41,7 @@ if TYPE_CHECKING:
 FIELDS = (
     "problem", "family", "scene", "planner", "seed", "success", "verdict", "solved", "subgoals", "length",
     "seconds", "llm_calls", "llm_tokens", "geo_samples", "geo_motion_plans", "status", "error",
-    "executed", "exec_success", "exec_replans", "exec_seconds", "exec_reason",
+    "executed", "exec_success", "exec_replans", "exec_seconds", "exec_reason", "instruction", "decoded_goal", "reason",
 )  # fmt: skip
 
 
@@ -91,6 +91,10 @@ class Run:
     exec_replans: int = 0
     exec_seconds: float = 0.0
     exec_reason: str = ""
+    # what explains a failure without rerunning it
+    instruction: str = ""
+    decoded_goal: str = ""  # an LLM planner's first decoded goal set, in PDDL
+    reason: str = ""  # why the planner stopped (its message)
 
     def row(self) -> dict:
         return asdict(self)
@@ -233,6 +237,8 @@ def run_job(job: Job) -> dict:
         plan = tamp.plan(problem, name, **options)
         run.seconds = round(time.perf_counter() - start, 4)
         run.solved, run.status, run.length = bool(plan.solved), plan.status, len(plan.steps)
+        run.instruction, run.reason = problem.instruction or "", plan.reason
+        run.decoded_goal = decoded_goal(plan)
         llm, geo = plan.stats.llm, plan.stats.geometry
         if llm is not None:
             run.llm_calls, run.llm_load_seconds, run.llm_tokens = llm.calls, llm.load_seconds, llm.tokens
@@ -252,6 +258,14 @@ def run_job(job: Job) -> dict:
         if os.environ.get("TAMP_COMPARE_DEBUG"):
             traceback.print_exc()
     return run.row()
+
+
+def decoded_goal(plan: Plan) -> str:
+    """An LLM planner's first decoded goal set as a PDDL conjunction, or ``""``."""
+    from tamp.llmplan.common import first_goal
+
+    llm = plan.stats.llm
+    return first_goal(llm.details if llm is not None else None)
 
 
 def execute_plan(run: Run, problem: Problem, planner: str, options: dict, plan: Plan, skills: str = "planned",

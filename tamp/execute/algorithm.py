@@ -276,6 +276,35 @@ class _Run:
         return ExecutionStatus.PLAN_EXHAUSTED, why
 
 
+def _loop(run: "_Run", max_replans: int, deadline: Deadline) -> tuple[ExecutionStatus, str, int]:
+    """Algorithm 1's outer loop: observe; done when the goal holds; else plan from the
+    observed state and execute, replanning on failure up to ``max_replans`` times. Returns
+    (status, reason, plans made)."""
+    status, reason, attempt = ExecutionStatus.NO_PLAN, "", 0
+    caption = "start"
+    while True:
+        if run.observe(caption):
+            return ExecutionStatus.SUCCESS, "", attempt
+        if attempt > max_replans or deadline.expired():
+            if deadline.expired():
+                last = f"; last: {reason}" if reason else ""
+                status, reason = ExecutionStatus.TIME_LIMIT, f"{deadline.describe()} reached{last}"
+            return status, reason, attempt
+        caption = None
+        if attempt > 0:
+            run.trace.append(Replanned(run.now, attempt, reason))
+        steps = run.make_plan(attempt)
+        attempt += 1
+        if steps is None:
+            last = run.trace[-1]
+            status = ExecutionStatus.TIME_LIMIT if deadline.expired() else ExecutionStatus.NO_PLAN
+            # nothing has moved since: planning again from the same state would find the same nothing
+            return status, f"no plan from the observed state: {last.reason}", attempt
+        status, reason = run.execute_plan(steps)
+        if status in (ExecutionStatus.SUCCESS, ExecutionStatus.TIME_LIMIT):
+            return status, reason, attempt
+
+
 def execute(
     problem: Problem,
     planner: str = "bfs",
@@ -316,34 +345,11 @@ def execute(
     seed = problem.planning_seed(seed)
     start = time.perf_counter()
     deadline = Deadline.after(time_limit)
-    status, reason, attempt = ExecutionStatus.NO_PLAN, "", 0
     with PhysicsWorld(problem.initial_scene, seed=seed) as world:
         motions = MotionPlanner(problem.initial_scene, seed)
         run = _Run(problem, planner, seed, world, Faults(spec, seed), motions, deadline, max_retrials,
                    dict(planner_options or {}), plan_time_limit, given=plan, predicates=predicates)  # fmt: skip
-        caption = "start"
-        while True:
-            if run.observe(caption):
-                status, reason = ExecutionStatus.SUCCESS, ""
-                break
-            if attempt > max_replans or deadline.expired():
-                if deadline.expired():
-                    last = f"; last: {reason}" if reason else ""
-                    status, reason = ExecutionStatus.TIME_LIMIT, f"{deadline.describe()} reached{last}"
-                break
-            caption = None
-            if attempt > 0:
-                run.trace.append(Replanned(run.now, attempt, reason))
-            steps = run.make_plan(attempt)
-            attempt += 1
-            if steps is None:
-                last = run.trace[-1]
-                status = ExecutionStatus.TIME_LIMIT if deadline.expired() else ExecutionStatus.NO_PLAN
-                reason = f"no plan from the observed state: {last.reason}"
-                break  # nothing has moved since: planning again from the same state would find the same nothing
-            status, reason = run.execute_plan(steps)
-            if status in (ExecutionStatus.SUCCESS, ExecutionStatus.TIME_LIMIT):
-                break
+        status, reason, attempt = _loop(run, max_replans, deadline)
         final, fingers, sim_time = world.observe(), world.fingers(), float(world.time)
         rtf = world.real_time_factor
         stepping = sim_time / rtf if 0 < rtf < float("inf") else 0.0

@@ -90,7 +90,7 @@ def render(result, out: str) -> Path:
     import numpy as np
     from PIL import Image
 
-    from tamp.sim.render import CAPTION, HEIGHT, WIDTH, _caption, fit_camera, snapshot, world_bounds
+    from tamp.sim.render import CAPTION, HEIGHT, WIDTH, captioned, fit_camera, snapshot, world_bounds
     from tamp.sim.world import PyBulletWorld
 
     first = result.key_frames[0].scene
@@ -105,7 +105,7 @@ def render(result, out: str) -> Path:
         camera = fit_camera(lo, hi)
         for frame in result.key_frames:
             world.set_scene(frame.scene)
-            images.append(_caption(snapshot(world, camera), f"{frame.caption}  (t = {frame.sim_time:.1f} s)"))
+            images.append(captioned(snapshot(world, camera), f"{frame.caption}  (t = {frame.sim_time:.1f} s)"))
     path = Path(out)
     if path.suffix.lower() == ".gif":
         images[0].save(path, save_all=True, append_images=images[1:], duration=700, loop=0)

@@ -121,9 +121,9 @@ class PlannedMotion(Policy):
         self.speed = {**SPEED, **(speed or {})}
         self.control_steps = control_steps
 
-    def start(self, world: "PhysicsWorld", step: "Step", termination: TerminationCondition, hooks: Hooks) -> "_Run":
+    def start(self, world: "PhysicsWorld", step: "Step", termination: TerminationCondition, hooks: Hooks) -> "PolicyRun":
         """The bookkeeping of one execution (a subclass tracks segments its own way here)."""
-        return _Run(world, step, termination, hooks, self.control_steps)
+        return PolicyRun(world, step, termination, hooks, self.control_steps)
 
     def execute(self, world: "PhysicsWorld", step: "Step", motion: dict, termination: TerminationCondition,
                 hooks: Hooks) -> SkillRun:  # fmt: skip
@@ -145,7 +145,7 @@ class PlannedMotion(Policy):
         return run.result()
 
 
-class _Run:
+class PolicyRun:
     """One skill execution's bookkeeping: ticks, the trajectory, slip, what ended it."""
 
     def __init__(self, world: "PhysicsWorld", step: "Step", termination: TerminationCondition, hooks: Hooks,

@@ -327,6 +327,43 @@ def _no_single(q: np.ndarray) -> bool:
     raise AssertionError("the batch motion validator checks in batches only")
 
 
+def _joint_box(lower: np.ndarray, upper: np.ndarray) -> Any:
+    """OMPL's state space: the joint box."""
+    space = ob.RealVectorStateSpace(len(lower))
+    bounds = ob.RealVectorBounds(len(lower))
+    for j in range(len(lower)):
+        bounds.setLow(j, float(lower[j]))
+        bounds.setHigh(j, float(upper[j]))
+    space.setBounds(bounds)
+    return space
+
+
+def _run_solve(setup: Any, time_limit: float, check_limit: int | None, checked: list[int]) -> Any:
+    """``setup.solve`` until ``time_limit`` seconds, or (``check_limit``) that many checked states."""
+    if check_limit is None:
+        return setup.solve(float(time_limit))
+    end = time.perf_counter() + float(time_limit)
+    budget = int(check_limit)
+    ptc = ob.PlannerTerminationCondition(lambda: checked[0] >= budget or time.perf_counter() >= end)
+    status = setup.solve(ptc)
+    del ptc
+    return status
+
+
+def _simplify(si: Any, path: Any) -> None:
+    """Shorten ``path`` in place with fixed passes, not a time budget, so a seeded result
+    does not depend on the machine's speed. reduceVertices drops vertices that can be
+    skipped; ropeShortcutPath pulls the path tight through points *along* its segments
+    (measured on the motion benchmark: ~40 % shorter paths than vertex-only shortcutting in
+    about the same time, and ~6x faster than simplifyMax, whose B-spline smoothing and
+    repair passes cost many more checks). A second reduceVertices after the rope pass made
+    blocked queries ~12 % slower (median CPU 16.3 -> 14.4 ms without it) for paths ~3 %
+    shorter (2.57 vs 2.64 rad): dropped."""
+    simplifier = og.PathSimplifier(si)
+    simplifier.reduceVertices(path)
+    simplifier.ropeShortcutPath(path)
+
+
 def _ompl_solve(
     valid: Validity,
     start: np.ndarray,
@@ -351,14 +388,7 @@ def _ompl_solve(
     if seed is not None:
         _seed_ompl(seed)  # before any OMPL object that owns an RNG is made
     dof = len(start)
-
-    # State space: the joint box.
-    space = ob.RealVectorStateSpace(dof)
-    bounds = ob.RealVectorBounds(dof)
-    for j in range(dof):
-        bounds.setLow(j, float(lower[j]))
-        bounds.setHigh(j, float(upper[j]))
-    space.setBounds(bounds)
+    space = _joint_box(lower, upper)
 
     # Validity checker: OMPL hands us a state; the user's callable gets a numpy vector.
     checked = [0]  # states checked by the search (and the simplifier), single and batched
@@ -395,14 +425,7 @@ def _ompl_solve(
     # Planner, made last: its RNG seeds come from the generator seeded above.
     setup.setPlanner(planner_cls(si))
     solve_start = time.perf_counter()
-    if check_limit is not None and planner in COUNTED_PLANNERS:
-        end = solve_start + float(time_limit)
-        budget = int(check_limit)
-        ptc = ob.PlannerTerminationCondition(lambda: checked[0] >= budget or time.perf_counter() >= end)
-        status = setup.solve(ptc)
-        del ptc
-    else:
-        status = setup.solve(float(time_limit))
+    status = _run_solve(setup, time_limit, check_limit if planner in COUNTED_PLANNERS else None, checked)
     solve_seconds = time.perf_counter() - solve_start
     solve_checks = checked[0]
     status_name = status.getStatus().name
@@ -410,22 +433,30 @@ def _ompl_solve(
         return None, status_name, solve_seconds, solve_checks
     path = setup.getSolutionPath()
     if simplify:
-        # Fixed passes, not a time budget, so a seeded result does not depend on the
-        # machine's speed. reduceVertices drops vertices that can be skipped;
-        # ropeShortcutPath pulls the path tight through points *along* its segments
-        # (measured on the motion benchmark: ~40 % shorter paths than vertex-only
-        # shortcutting in about the same time, and ~6x faster than simplifyMax, whose
-        # B-spline smoothing and repair passes cost many more checks). A second
-        # reduceVertices after the rope pass made blocked queries ~12 % slower (median CPU
-        # 16.3 -> 14.4 ms without it) for paths ~3 % shorter (2.57 vs 2.64 rad): dropped.
-        simplifier = og.PathSimplifier(si)
-        simplifier.reduceVertices(path)
-        simplifier.ropeShortcutPath(path)
+        _simplify(si, path)
     waypoints = np.array([[st[j] for j in range(dof)] for st in path.getStates()], dtype=float)
     return waypoints, status_name, solve_seconds, solve_checks
 
 
 # ---------------------------------------------------------------------- planning
+
+
+def _vectors(*arrays) -> list[np.ndarray]:
+    """``arrays`` (start, goal, lower, upper) as flat float vectors of one length."""
+    out = [np.asarray(a, dtype=float).reshape(-1) for a in arrays]
+    if len({len(v) for v in out}) != 1:
+        raise ValueError(f"start, goal, lower and upper must have one length, got {', '.join(str(len(v)) for v in out)}")
+    return out
+
+
+def _out_of_budget(status_name: str, time_used: bool, checks_used: bool) -> str:
+    """``"checks"`` or ``"time"`` when a failed search ran out of that budget, else ``""``.
+    Sampling planners run until the limit unless they succeed (OMPL then says TIMEOUT, or
+    APPROXIMATE_SOLUTION when it kept the closest approach); batch planners such as FMT can
+    give up sooner, having used their samples."""
+    if status_name not in ("TIMEOUT", "APPROXIMATE_SOLUTION"):
+        return ""
+    return "checks" if checks_used else "time" if time_used else ""
 
 
 def plan_motion(
@@ -463,13 +494,7 @@ def plan_motion(
     depend on the machine's speed or load.
     """
     t0 = time.perf_counter()
-    start_q = np.asarray(start, dtype=float).reshape(-1)
-    goal_q = np.asarray(goal, dtype=float).reshape(-1)
-    lo = np.asarray(lower, dtype=float).reshape(-1)
-    hi = np.asarray(upper, dtype=float).reshape(-1)
-    dof = len(start_q)
-    if not (len(goal_q) == len(lo) == len(hi) == dof):
-        raise ValueError(f"start, goal, lower and upper must have one length, got {dof}, {len(goal_q)}, {len(lo)}, {len(hi)}")
+    start_q, goal_q, lo, hi = _vectors(start, goal, lower, upper)
     if min(resolution, edge_step, search_step) <= 0:
         raise ValueError(f"resolution, edge_step and search_step must be positive, got {resolution}, {edge_step}, {search_step}")
     _planner_class(planner)  # an unknown name is an error even when no planner runs
@@ -488,48 +513,68 @@ def plan_motion(
     if _states_valid(densify(line, edge_step)[1:-1], valid, valid_batch):
         return result(line, "solved", "straight line is free", straight=True)
 
-    # A sampling planner, searching and simplifying with edges checked at search_step. If
-    # its path fails the final check, plan again with every check at edge_step; failing
-    # then means `valid` is not a pure function (or a state rounded across a surface).
+    query = _Query(valid, valid_batch, start_q, goal_q, lo, hi, planner, seed, simplify, resolution, edge_step)
+    return result(*_sampled(query, t0, time_limit, search_step, check_limit))
+
+
+@dataclass(frozen=True)
+class _Query:
+    """What every sampling attempt of one :func:`plan_motion` call shares."""
+
+    valid: Validity
+    valid_batch: BatchValidity | None
+    start: np.ndarray
+    goal: np.ndarray
+    lower: np.ndarray
+    upper: np.ndarray
+    planner: str
+    seed: int | None
+    simplify: bool
+    resolution: float
+    edge_step: float
+
+
+def _sampled(q: _Query, t0: float, time_limit: float, search_step: float,
+             check_limit: int | None) -> tuple[np.ndarray | None, str, str]:  # fmt: skip
+    """(path, status, reason) of a sampling planner, searching and simplifying with edges
+    checked at search_step. If its path fails the final check, it plans again with every
+    check at edge_step; failing then means `valid` is not a pure function (or a state
+    rounded across a surface)."""
+    planner = q.planner
     counted = check_limit is not None and planner in COUNTED_PLANNERS
     checks_left = int(check_limit) if counted else None
     no_path_in_time = f"no path within {float(time_limit)} s ({planner})"
     no_path_in_checks = f"no path within {checks_left} checked states ({planner})"
-    for step in (max(search_step, edge_step), edge_step):
+    for step in (max(search_step, q.edge_step), q.edge_step):
         remaining = time_limit - (time.perf_counter() - t0)
-        if remaining <= 0:
-            return result(None, "timeout", no_path_in_time)
-        if checks_left is not None and checks_left <= 0:
-            return result(None, "timeout", no_path_in_checks)
+        if remaining <= 0 or (checks_left is not None and checks_left <= 0):
+            return None, "timeout", no_path_in_time if remaining <= 0 else no_path_in_checks
         try:
             waypoints, status_name, solve_seconds, solve_checks = _ompl_solve(
-                valid, start_q, goal_q, lo, hi, planner, remaining, step, seed, simplify, valid_batch, checks_left
-            )
+                q.valid, q.start, q.goal, q.lower, q.upper, planner, remaining, step, q.seed, q.simplify,
+                q.valid_batch, checks_left,
+            )  # fmt: skip
         except BaseException as exc:
             # The traceback's frames hold the OMPL objects; free them now, not at exit.
             traceback.clear_frames(exc.__traceback__)
             raise
         if waypoints is None:
-            # Sampling planners run until the limit unless they succeed (OMPL then says
-            # TIMEOUT, or APPROXIMATE_SOLUTION when it kept the closest approach);
-            # batch planners such as FMT can give up sooner, having used their samples.
-            if status_name in ("TIMEOUT", "APPROXIMATE_SOLUTION"):
-                if checks_left is not None and solve_checks >= checks_left:
-                    return result(None, "timeout", no_path_in_checks)
-                if solve_seconds >= 0.95 * remaining:
-                    return result(None, "timeout", no_path_in_time)
+            out_of = _out_of_budget(status_name, solve_seconds >= 0.95 * remaining,
+                                    checks_left is not None and solve_checks >= checks_left)  # fmt: skip
+            if out_of:
+                return None, "timeout", no_path_in_checks if out_of == "checks" else no_path_in_time
             detail = status_name.lower().replace("_", " ")
-            return result(None, "no-path", f"{planner} found no path after {solve_seconds:.2f} s ({detail})")
+            return None, "no-path", f"{planner} found no path after {solve_seconds:.2f} s ({detail})"
         # OMPL's path ends at the goal up to rounding: pin the ends exactly.
-        waypoints[0], waypoints[-1] = start_q, goal_q
-        path = interpolate(waypoints, resolution)
+        waypoints[0], waypoints[-1] = q.start, q.goal
+        path = interpolate(waypoints, q.resolution)
         # One batch, not coarse states first: the search checked every edge at search_step,
         # so this check rarely fails and a second call would only add its fixed cost.
-        if _all_valid(densify(path, edge_step)[1:-1], valid, valid_batch).all():
-            return result(path, "solved", f"{planner} path with {len(waypoints)} vertices")
+        if _all_valid(densify(path, q.edge_step)[1:-1], q.valid, q.valid_batch).all():
+            return path, "solved", f"{planner} path with {len(waypoints)} vertices"
         if checks_left is not None:
             checks_left -= solve_checks
-    return result(None, "no-path", f"{planner}'s path failed the final check of its edges (is `valid` deterministic?)")
+    return None, "no-path", f"{planner}'s path failed the final check of its edges (is `valid` deterministic?)"
 
 
 # ---------------------------------------------------------------------- Cartesian
@@ -611,28 +656,9 @@ def cartesian_path(
     if not (_in_limits(q, lower, upper) and valid(q)):
         return result(None, "start-invalid", _describe("start", q, lower, upper, explain))
 
-    begin = np.asarray(robot.tcp(q), dtype=float)
-    p0, p1 = begin[:3, 3], target[:3, 3]
-    r0 = begin[:3, :3]
-    rot = _rotation_log(target[:3, :3] @ r0.T)  # total rotation, world frame
-    distance = float(np.linalg.norm(p1 - p0))
-    n = max(1, math.ceil(max(distance / step, float(np.linalg.norm(rot)) / 0.05) - 1e-9))
-
-    def pose_at(s: float) -> np.ndarray:
-        t = np.eye(4)
-        t[:3, :3] = rotation_exp(s * rot) @ r0
-        t[:3, 3] = p0 + s * (p1 - p0)
-        return t
-
-    def deviation(qk: np.ndarray, s: float) -> tuple[float, float]:
-        """Distance of the tcp from the segment p0-p1, and angle from the pose at s."""
-        tk = np.asarray(robot.tcp(qk), dtype=float)
-        p = tk[:3, 3]
-        u = float(np.clip(np.dot(p - p0, p1 - p0) / max(distance**2, 1e-18), 0.0, 1.0))
-        off = float(np.linalg.norm(p - (p0 + u * (p1 - p0))))
-        ang = float(np.linalg.norm(_rotation_log(pose_at(s)[:3, :3] @ tk[:3, :3].T)))
-        return off, ang
-
+    line = _Line.between(np.asarray(robot.tcp(q), dtype=float), target)
+    distance, pose_at = line.distance, line.pose_at
+    n = max(1, math.ceil(max(distance / step, float(np.linalg.norm(line.rot)) / 0.05) - 1e-9))
     path = [q.copy()]
     s, ds = 0.0, 1.0 / n
     while s < 1.0 - 1e-12:
@@ -646,13 +672,9 @@ def cartesian_path(
             if pos_err > 1e-3 or ang_err > 1e-2:
                 error = f"tcp error {1000 * pos_err:.1f} mm, {ang_err:.3f} rad"
                 return result(None, "ik-failed", f"IK diverged at {where(s_next)} of the Cartesian path ({error})")
-            return result(
-                None,
-                "joint-jump",
-                f"Cartesian path needs a joint jump of {jump:.3f} rad (> {max_joint_step:g}) at {where(s_next)},"
-                " near a singularity or joint limit",
-            )
-        off, ang = deviation(q_next, s_next)
+            return result(None, "joint-jump", f"Cartesian path needs a joint jump of {jump:.3f} rad (> "
+                          f"{max_joint_step:g}) at {where(s_next)}, near a singularity or joint limit")  # fmt: skip
+        off, ang = line.deviation(np.asarray(robot.tcp(q_next), dtype=float), s_next)
         if off > CARTESIAN_POSITION_TOLERANCE or ang > CARTESIAN_ANGLE_TOLERANCE:
             where_off = f"tcp {1000 * off:.1f} mm, {ang:.3f} rad off"
             return result(None, "deviation", f"Cartesian path leaves the line at {where(s_next)}: {where_off}")
@@ -663,12 +685,52 @@ def cartesian_path(
         q, s = q_next, s_next
         ds = min(1.0 / n, ds * 2)  # grow back after a hard stretch
     waypoints = np.array(path)
-    bad = first_invalid_edge(waypoints, valid, valid_batch, edge_step)
-    if bad is not None:
-        # A corner clipped between two free waypoints (they are up to max_joint_step apart).
-        states = densify(waypoints[bad : bad + 2], edge_step)
-        q_bad = states[~_all_valid(states, valid, valid_batch)][0]
-        detail = explain(q_bad) if explain is not None else None
-        at = where((bad + 1) / (len(waypoints) - 1))
-        return result(None, "blocked", f"Cartesian path blocked between waypoints near {at}" + (f": {detail}" if detail else ""))
+    clipped = _clipped_corner(waypoints, valid, valid_batch, edge_step, explain)
+    if clipped is not None:
+        return result(None, "blocked", clipped)
     return result(waypoints, "solved", f"Cartesian path of {distance * 100:.1f} cm in {len(path) - 1} steps")
+
+
+@dataclass(frozen=True)
+class _Line:
+    """The tcp's straight line: position from ``p0`` to ``p1``, orientation from ``r0``
+    along the geodesic ``rot`` (world frame)."""
+
+    p0: np.ndarray
+    p1: np.ndarray
+    r0: np.ndarray
+    rot: np.ndarray
+    distance: float
+
+    @staticmethod
+    def between(begin: np.ndarray, target: np.ndarray) -> "_Line":
+        p0, p1, r0 = begin[:3, 3], target[:3, 3], begin[:3, :3]
+        return _Line(p0, p1, r0, _rotation_log(target[:3, :3] @ r0.T), float(np.linalg.norm(p1 - p0)))
+
+    def pose_at(self, s: float) -> np.ndarray:
+        t = np.eye(4)
+        t[:3, :3] = rotation_exp(s * self.rot) @ self.r0
+        t[:3, 3] = self.p0 + s * (self.p1 - self.p0)
+        return t
+
+    def deviation(self, tk: np.ndarray, s: float) -> tuple[float, float]:
+        """Distance of the tcp pose ``tk`` from the segment p0-p1, and angle from the pose at s."""
+        p0, p1, p = self.p0, self.p1, tk[:3, 3]
+        u = float(np.clip(np.dot(p - p0, p1 - p0) / max(self.distance**2, 1e-18), 0.0, 1.0))
+        off = float(np.linalg.norm(p - (p0 + u * (p1 - p0))))
+        ang = float(np.linalg.norm(_rotation_log(self.pose_at(s)[:3, :3] @ tk[:3, :3].T)))
+        return off, ang
+
+
+def _clipped_corner(waypoints: np.ndarray, valid: Validity, valid_batch: BatchValidity | None, edge_step: float,
+                    explain: Explain | None) -> str | None:  # fmt: skip
+    """Why the path is blocked between two free waypoints (a corner clipped: they are up to
+    max_joint_step apart), or None when every edge is free."""
+    bad = first_invalid_edge(waypoints, valid, valid_batch, edge_step)
+    if bad is None:
+        return None
+    states = densify(waypoints[bad : bad + 2], edge_step)
+    q_bad = states[~_all_valid(states, valid, valid_batch)][0]
+    detail = explain(q_bad) if explain is not None else None
+    at = f"{100 * (bad + 1) / (len(waypoints) - 1):.0f}%"
+    return f"Cartesian path blocked between waypoints near {at}" + (f": {detail}" if detail else "")

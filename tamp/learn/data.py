@@ -155,35 +155,8 @@ def generate(
                 skeleton = None
                 if plans[path] and rng.random() < guided:
                     skeleton = plans[path][int(rng.integers(len(plans[path])))]
-                state = task.init
-                for depth in range(max_walk):
-                    ops = [i for i, _ in task.successors(state) if task.ops[i].name in impls]
-                    rng.shuffle(ops)
-                    if skeleton is not None:
-                        if depth >= len(skeleton):
-                            break
-                        planned = [i for i in ops if _key(task.ops[i]) == skeleton[depth]]
-                        # the alternative is labelled first, so the walk still follows the plan
-                        ops = [i for i in ops if i not in planned][:1] + planned
-                    advanced = False
-                    for i in ops[:3] if skeleton is None else ops:
-                        op = task.ops[i]
-                        impl = impls[op.name]
-                        on_plan = skeleton is not None and _key(op) == skeleton[depth]
-                        feasible = []
-                        for params in list(impl.sample(ctx, scene, op.args))[:params_per_step]:
-                            outcome = impl.check(ctx, scene, op.args, params)
-                            record(problem.name, scene_seed, scene, op.name, op.args, params, outcome.ok, outcome.reason)
-                            if outcome.ok:
-                                feasible.append(outcome)
-                                if not on_plan:  # a planned step labels all samples and goes on with a random feasible one
-                                    break
-                        if feasible and (skeleton is None or on_plan):
-                            outcome = feasible[int(rng.integers(len(feasible)))]
-                            scene, state, advanced = outcome.scene, op.apply(state), True
-                            break
-                    if not advanced:
-                        break
+                _walk(task, impls, ctx, scene, skeleton, rng, max_walk, params_per_step,
+                      lambda *a: record(problem.name, scene_seed, *a))  # fmt: skip
             stalled = stalled + 1 if len(data.examples) == before else 0
             if stalled >= 3:
                 break
@@ -191,6 +164,43 @@ def generate(
         pass
     data.seconds = time.perf_counter() - start
     return data
+
+
+def _walk(task, impls: dict, ctx, scene, skeleton: list | None, rng: np.random.Generator, max_walk: int,
+          params_per_step: int, record: Callable) -> None:  # fmt: skip
+    """One labelled walk from the task's initial state: at each depth up to 3 random
+    applicable skills (or, following ``skeleton``, one alternative and then the planned
+    step) have up to ``params_per_step`` samples checked and recorded (``record(scene,
+    skill, args, params, ok, reason)``); the walk goes on from a feasible one."""
+    state = task.init
+    for depth in range(max_walk):
+        ops = [i for i, _ in task.successors(state) if task.ops[i].name in impls]
+        rng.shuffle(ops)
+        if skeleton is not None:
+            if depth >= len(skeleton):
+                break
+            planned = [i for i in ops if _key(task.ops[i]) == skeleton[depth]]
+            # the alternative is labelled first, so the walk still follows the plan
+            ops = [i for i in ops if i not in planned][:1] + planned
+        advanced = False
+        for i in ops[:3] if skeleton is None else ops:
+            op = task.ops[i]
+            impl = impls[op.name]
+            on_plan = skeleton is not None and _key(op) == skeleton[depth]
+            feasible = []
+            for params in list(impl.sample(ctx, scene, op.args))[:params_per_step]:
+                outcome = impl.check(ctx, scene, op.args, params)
+                record(scene, op.name, op.args, params, outcome.ok, outcome.reason)
+                if outcome.ok:
+                    feasible.append(outcome)
+                    if not on_plan:  # a planned step labels all samples and goes on with a random feasible one
+                        break
+            if feasible and (skeleton is None or on_plan):
+                outcome = feasible[int(rng.integers(len(feasible)))]
+                scene, state, advanced = outcome.scene, op.apply(state), True
+                break
+        if not advanced:
+            break
 
 
 def stderr_progress(label: str = "data") -> Callable[[int, int], None]:

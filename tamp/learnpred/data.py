@@ -45,13 +45,13 @@ from pathlib import Path
 import numpy as np
 
 from tamp.errors import TampError
-from tamp.manifests import read_manifest
+from tamp.manifests import git_commit, read_manifest, write_json
 from tamp.geometry.robot import FINGER_OPENING
 from tamp.geometry.scene import Box, Grasp, Scene
 from tamp.geometry.transforms import Pose
 from tamp.learnpred.clouds import HAND, Renderer, cameras
 from tamp.learnpred.model import LEARNED, POINTS, instance, layout, layout_mismatch
-from tamp.learnskills.demos import MIN_SEED, _git_commit, _write_json
+from tamp.learnskills.demos import MIN_SEED
 
 MANIFEST = "manifest.json"
 FORMAT = 1
@@ -267,12 +267,8 @@ def load_manifest(out: str | Path) -> dict:
                          "predicate-data manifest")  # fmt: skip
 
 
-def build(domain_dirs: list[str | Path], out: str | Path, train_seeds: list[int], held_out_seeds: list[int],
-          resume: bool = False, problems: str = "*", command: str = "", log=sys.stderr,
-          balance: bool = True) -> dict:  # fmt: skip
-    """Make (or, with ``resume``, complete) the data of ``domain_dirs`` in ``out``; the manifest.
-    ``balance=False``: keep every negative (every ground atom of every state)."""
-    import tamp
+def _jobs(domain_dirs: list, problems: str, train_seeds: list[int], held_out_seeds: list[int]) -> list[tuple]:
+    """(domain dir, domain, problem path, split, seed) per set to make; bad seeds raise."""
     from tamp.learn.data import domain_problems
 
     if not train_seeds and not held_out_seeds:
@@ -289,6 +285,57 @@ def build(domain_dirs: list[str | Path], out: str | Path, train_seeds: list[int]
             raise TampError(f"{domain_dir}: no problem with a scene matches {problems!r}")
         for split, seeds in (("train", list(train_seeds)), ("held_out", list(held_out_seeds))):
             jobs += [(domain_dir, domain, path, split, seed) for seed in seeds for path in paths]
+    return jobs
+
+
+def _instances(problem, states, rng: np.random.Generator, kept: dict[str, list[int]],
+               balance: bool) -> tuple[list[tuple], dict, dict]:  # fmt: skip
+    """The rows of one scene set (each state's instances, in a random order, negatives kept
+    up to the ratio unless hard), the kept (negatives, positives) per predicate and the
+    hard negatives; ``kept`` (the split's running counts) is updated."""
+    rows: list[tuple] = []
+    counts = {p: [0, 0] for p in LEARNED}
+    hard = {p: 0 for p in LEARNED}
+    with Renderer(problem.initial_scene) as renderer:
+        for f, state in enumerate(states):
+            items = state_instances(problem, renderer, state, rng)
+            for j in rng.permutation(len(items)):
+                name, args, value, points, segments = items[j]
+                neg, pos = kept[name]
+                near_hand = bool(np.any(segments == 2))  # a hard negative: the hand is by the object
+                if balance and not (value or near_hand) and neg >= NEGATIVE_RATIO * pos + NEGATIVE_SLACK:
+                    continue
+                if value or not near_hand or not balance:  # hard negatives do not use up the others' share
+                    kept[name][int(value)] += 1
+                    counts[name][int(value)] += 1
+                else:
+                    hard[name] += 1
+                rows.append((name, args, value, points, segments, f, state.kind))
+    return rows, counts, hard
+
+
+def _save_rows(path: Path, rows: list[tuple]) -> None:
+    m = len(rows)
+    np.savez_compressed(
+        path,
+        points=np.asarray([r[3] for r in rows], np.float16).reshape(m, POINTS, 3),
+        segments=np.asarray([r[4] for r in rows], np.int8).reshape(m, POINTS),
+        label=np.asarray([r[2] for r in rows], np.uint8),
+        predicate=np.asarray([LEARNED.index(r[0]) for r in rows], np.int8),
+        frame=np.asarray([r[5] for r in rows], np.int16),
+        kind=np.asarray([KINDS.index(r[6]) for r in rows], np.int8),
+        args=np.asarray([(list(r[1]) + [""])[:2] for r in rows], dtype=str).reshape(m, 2),
+    )  # fmt: skip
+
+
+def build(domain_dirs: list[str | Path], out: str | Path, train_seeds: list[int], held_out_seeds: list[int],
+          resume: bool = False, problems: str = "*", command: str = "", log=sys.stderr,
+          balance: bool = True) -> dict:  # fmt: skip
+    """Make (or, with ``resume``, complete) the data of ``domain_dirs`` in ``out``; the manifest.
+    ``balance=False``: keep every negative (every ground atom of every state)."""
+    import tamp
+
+    jobs = _jobs(domain_dirs, problems, train_seeds, held_out_seeds)
     target = Path(out)
     target.mkdir(parents=True, exist_ok=True)
     settings = {"format": FORMAT, "predicates": list(LEARNED), "kinds": list(KINDS), "layout": layout(),
@@ -301,7 +348,7 @@ def build(domain_dirs: list[str | Path], out: str | Path, train_seeds: list[int]
     manifest = {**settings, "domains": [str(Path(d)) for d in domain_dirs], "train_seeds": list(train_seeds),
                 "held_out_seeds": list(held_out_seeds), "problems": problems,
                 "arrays": {n: {"shape": s, "meaning": m} for n, (s, m) in ARRAYS.items()},
-                "command": command, "git_commit": _git_commit(), "kept": {}, "sets": []}  # fmt: skip
+                "command": command, "git_commit": git_commit(), "kept": {}, "sets": []}  # fmt: skip
     done: dict[str, dict] = {}
     if resume and (target / MANIFEST).is_file():
         old = load_manifest(target)
@@ -326,36 +373,10 @@ def build(domain_dirs: list[str | Path], out: str | Path, train_seeds: list[int]
         rng = np.random.default_rng(_seed_of(seed, domain.name, path.stem))
         problem = tamp.load_problem(str(path), domain, seed=seed)
         states = scene_set(problem, seed, rng)
-        rows: list[tuple] = []
-        counts = {p: [0, 0] for p in LEARNED}
-        hard = {p: 0 for p in LEARNED}
-        with Renderer(problem.initial_scene) as renderer:
-            for f, state in enumerate(states):
-                items = state_instances(problem, renderer, state, rng)
-                for j in rng.permutation(len(items)):
-                    name, args, value, points, segments = items[j]
-                    neg, pos = kept[split][name]
-                    near_hand = bool(np.any(segments == 2))  # a hard negative: the hand is by the object
-                    if balance and not (value or near_hand) and neg >= NEGATIVE_RATIO * pos + NEGATIVE_SLACK:
-                        continue
-                    if value or not near_hand or not balance:  # hard negatives do not use up the others' share
-                        kept[split][name][int(value)] += 1
-                        counts[name][int(value)] += 1
-                    else:
-                        hard[name] += 1
-                    rows.append((name, args, value, points, segments, f, state.kind))
+        rows, counts, hard = _instances(problem, states, rng, kept[split], balance)
         file = f"part_{zlib.crc32(key.encode()):08x}.npz"
         m = len(rows)
-        np.savez_compressed(
-            target / file,
-            points=np.asarray([r[3] for r in rows], np.float16).reshape(m, POINTS, 3),
-            segments=np.asarray([r[4] for r in rows], np.int8).reshape(m, POINTS),
-            label=np.asarray([r[2] for r in rows], np.uint8),
-            predicate=np.asarray([LEARNED.index(r[0]) for r in rows], np.int8),
-            frame=np.asarray([r[5] for r in rows], np.int16),
-            kind=np.asarray([KINDS.index(r[6]) for r in rows], np.int8),
-            args=np.asarray([(list(r[1]) + [""])[:2] for r in rows], dtype=str).reshape(m, 2),
-        )  # fmt: skip
+        _save_rows(target / file, rows)
         seconds = time.perf_counter() - start
         plan_states_n = sum(s.kind == "plan" for s in states)
         entry = {"key": key, "domain": str(domain_dir), "problem": path.stem, "seed": seed, "split": split,
@@ -363,13 +384,13 @@ def build(domain_dirs: list[str | Path], out: str | Path, train_seeds: list[int]
                  "kept": counts, "hard_negatives": hard, "seconds": round(seconds, 2)}  # fmt: skip
         manifest["sets"].append(entry)
         manifest["kept"] = kept
-        _write_json(target / MANIFEST, manifest)
+        write_json(target / MANIFEST, manifest)
         positives = ", ".join(f"{n} {c[1]}/{c[0] + c[1] + hard[n]}" for n, c in counts.items() if c[0] + c[1] + hard[n])
         print(f"{prefix}: {len(states)} states ({plan_states_n} along the plan), {m} instances "
               f"(positives {positives}), {seconds:.1f} s", file=log)  # fmt: skip
     manifest["kept"] = kept
     manifest["seconds"] = round(time.perf_counter() - start_all, 1)
-    _write_json(target / MANIFEST, manifest)
+    write_json(target / MANIFEST, manifest)
     return manifest
 
 

@@ -23,7 +23,7 @@ import torch
 from tamp.errors import TampError
 from tamp.learnpred.data import Split, load
 from tamp.learnpred.model import LEARNED, PointNet, PredicateModel, inputs, save
-from tamp.learnskills.demos import _git_commit
+from tamp.manifests import git_commit
 
 BATCH = 128
 LR = 2e-3
@@ -178,7 +178,7 @@ def train_predicates(domain_dirs: list[str | Path], data: str | Path, out: str |
     extra = {
         "command": command,
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-        "git_commit": _git_commit(),
+        "git_commit": git_commit(),
         "domains": [str(d) for d in domain_dirs],
         "data": str(data),
         "data_command": manifest.get("command", ""),

@@ -18,8 +18,6 @@ Seeds 0-9 are the benchmarks' and are refused.
 from __future__ import annotations
 
 import fnmatch
-import json
-import subprocess
 import sys
 import time
 from dataclasses import dataclass, field
@@ -29,7 +27,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from tamp.errors import TampError
-from tamp.manifests import read_manifest
+from tamp.manifests import git_commit, read_manifest, write_json
 from tamp.execute.interfaces import Hooks, Termination, TerminationCondition, Tick
 from tamp.geometry.transforms import Pose
 
@@ -291,21 +289,6 @@ def record_episode(problem, seed: int, skills: list[str], k: int, point_cloud: b
     return arrays, result
 
 
-def _git_commit() -> str | None:
-    try:
-        out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=Path(__file__).resolve().parent, capture_output=True,
-                             text=True, timeout=10)  # fmt: skip
-    except (OSError, subprocess.SubprocessError):
-        return None
-    return out.stdout.strip() or None
-
-
-def _write_json(path: Path, data: dict) -> None:
-    tmp = path.with_suffix(".tmp")
-    tmp.write_text(json.dumps(data, indent=1))
-    tmp.replace(path)  # a run stopped mid-write leaves the old manifest, not half a new one
-
-
 def load_manifest(out: str | Path) -> dict:
     return read_manifest(Path(out) / MANIFEST, "no demonstrations manifest (record some with: tamp demos DOMAIN_DIR)",
                          "demonstrations manifest")  # fmt: skip
@@ -334,7 +317,7 @@ def record(domain_dir: str | Path, episodes: int, out: str | Path | None = None,
                 "phases": list(PHASES), "max_arguments": k, "point_clouds": point_cloud,
                 "points_per_object": POINTS_PER_OBJECT if point_cloud else 0, "camera": CAMERA,
                 "arrays": {n: {"shape": s, "meaning": m} for n, (s, m) in ARRAYS.items()},
-                "command": command, "git_commit": _git_commit(), "episodes": []}  # fmt: skip
+                "command": command, "git_commit": git_commit(), "episodes": []}  # fmt: skip
     done: dict[int, dict] = {}
     if resume and (target / MANIFEST).is_file():
         old = load_manifest(target)
@@ -358,12 +341,12 @@ def record(domain_dir: str | Path, episodes: int, out: str | Path | None = None,
         np.savez_compressed(target / result.file, **arrays)
         manifest["episodes"].append(result.to_dict())
         manifest["episodes"].sort(key=lambda e: e["index"])
-        _write_json(target / MANIFEST, manifest)
+        write_json(target / MANIFEST, manifest)
         status = "ok" if result.success else f"failed ({result.reason})"
         print(f"demos: episode {i + 1}/{episodes} seed {seed + i} {path.stem}: {status}, {result.skills} skills, "
               f"{result.ticks} ticks, {result.seconds:.1f} s", file=log)  # fmt: skip
     manifest["episodes"].sort(key=lambda e: e["index"])
-    _write_json(target / MANIFEST, manifest)
+    write_json(target / MANIFEST, manifest)
     return manifest
 
 

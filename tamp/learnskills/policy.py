@@ -38,7 +38,7 @@ import numpy as np
 from tamp.errors import TampError
 from tamp.execute.control import JointTrajectory
 from tamp.execute.interfaces import POLICIES, Hooks, Termination, TerminationCondition
-from tamp.execute.policies import CONTROL_STEPS, DEFAULT_SPEED, PlannedMotion, _Run
+from tamp.execute.policies import CONTROL_STEPS, DEFAULT_SPEED, PlannedMotion, PolicyRun
 from tamp.learnskills.model import LearnedSkills, SkillModel, feature_size
 from tamp.learnskills.observation import observation
 
@@ -68,7 +68,7 @@ class LearnedPolicy(PlannedMotion):
         self.skills = skills if isinstance(skills, LearnedSkills) else LearnedSkills.load(skills)
         self.max_step = max_step
 
-    def start(self, world: "PhysicsWorld", step: "Step", termination: TerminationCondition, hooks: Hooks) -> "_Run":
+    def start(self, world: "PhysicsWorld", step: "Step", termination: TerminationCondition, hooks: Hooks) -> "PolicyRun":
         model = self.skills.skill(step.skill)
         k = self.skills.max_arguments
         if model.input_size != feature_size(k):
@@ -78,8 +78,8 @@ class LearnedPolicy(PlannedMotion):
                            max_step=self.max_step)  # fmt: skip
 
 
-class _LearnedRun(_Run):
-    """:class:`~tamp.execute.policies._Run` whose segments follow the network, checked tick by tick."""
+class _LearnedRun(PolicyRun):
+    """:class:`~tamp.execute.policies.PolicyRun` whose segments follow the network, checked tick by tick."""
 
     def __init__(self, *args, model: SkillModel, k: int, max_step: float, **kw) -> None:
         super().__init__(*args, **kw)

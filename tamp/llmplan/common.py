@@ -188,7 +188,9 @@ def learned_score(run: "Run", fn, node: Node, step: Step) -> float:
 
 
 def _pddl(atom_text: str) -> str:
-    """``on(red, rack)`` -> ``(on red rack)``."""
+    """``on(red, rack)`` -> ``(on red rack)``; ``not on(red, rack)`` -> ``(not (on red rack))``."""
+    if atom_text.startswith("not "):
+        return f"(not {_pddl(atom_text[4:])})"
     name, _, rest = atom_text.partition("(")
     args = [a.strip() for a in rest.rstrip(")").split(",") if a.strip()]
     return "(" + " ".join([name.strip(), *args]) + ")"
@@ -200,10 +202,18 @@ def understood(extra: dict | None) -> str:
     sets = (extra or {}).get("predicted_goals") or []
     if not sets:
         return ""
-    atoms = " ".join(_pddl(a) for a in sets[0])
-    forbidden = " ".join(f"(not {_pddl(a)})" for a in (extra or {}).get("forbidden", []))
     more = f" (and {len(sets) - 1} more)" if len(sets) > 1 else ""
-    return f"decoded the goal as (and {atoms}{' ' + forbidden if forbidden else ''}){more}; "
+    return f"decoded the goal as {first_goal(extra)}{more}; "
+
+
+def first_goal(extra: dict | None) -> str:
+    """The first decoded goal set of a planner's details, as a PDDL conjunction (with the
+    atoms kept false), or ``""`` when none was decoded."""
+    sets = (extra or {}).get("predicted_goals") or []
+    if not sets:
+        return ""
+    atoms = [_pddl(a) for a in sets[0]] + [f"(not {_pddl(a)})" for a in (extra or {}).get("forbidden", [])]
+    return f"(and {' '.join(atoms)})"
 
 
 class Run:

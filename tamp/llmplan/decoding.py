@@ -47,7 +47,7 @@ from dataclasses import dataclass, field, replace
 from typing import Callable
 
 from tamp.llmplan.instruction import Constraints, mentions_enough, named_subjects, read_constraints
-from tamp.llmplan.parsing import GroundAtom
+from tamp.llmplan.parsing import GroundAtom, arguments, is_negative, negative, positive
 
 NORMALIZATIONS = ("mean", "sum", "pmi")
 SUPERSET_RISK = 0.5  # the chance that an atom the goal did not ask for breaks it (see the module doc)
@@ -112,6 +112,10 @@ def _by_option(result, options: list[str], key: str) -> list[float]:
 class _Hypothesis:
     score: float
     atoms: tuple[GroundAtom, ...] = field(compare=False)
+
+
+def _complement(literal: GroundAtom) -> GroundAtom:
+    return positive(literal) if is_negative(literal) else negative(literal)
 
 
 def _quoted(atom_text: str) -> str:
@@ -188,29 +192,16 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
         grown: list[_Hypothesis] = []
         asked = []  # (hypothesis, its remaining atoms, its scoring request): one pass for the whole beam
         for hyp in live:
-            chosen = set(hyp.atoms)
-            written = "[" + " ".join(texts[a] + "," for a in hyp.atoms)
-            rest = [a for a in vocabulary if a not in chosen]
-            if consistent is not None:  # with the written-out atoms still to come: the set must be able to take them
-                needed = tuple(required - chosen)
-                rest = [a for a in rest if consistent((*hyp.atoms, a, *needed))]
-            if not rest:
-                continue
-            sep = " " if hyp.atoms else ""
-            more = depth + 1 < max_atoms
-            options = [sep + texts[a] + "]]" for a in rest] + ([sep + texts[a] + "," for a in rest] if more else [])
-            asked.append((hyp, rest, (prompt + written, options, None if null_prompt is None else null_prompt + written)))
+            rest = _extensions(hyp.atoms, vocabulary, consistent, required)
+            if rest:
+                written = "[" + " ".join(texts[a] + "," for a in hyp.atoms)
+                sep = " " if hyp.atoms else ""
+                options = [sep + texts[a] + "]]" for a in rest]
+                options += [sep + texts[a] + "," for a in rest] if depth + 1 < max_atoms else []
+                asked.append((hyp, rest, (prompt + written, options, None if null_prompt is None else null_prompt + written)))
         answers = option_values_many(account, [request for _, _, request in asked], normalize) if asked else []
         for (hyp, rest, (_, options, _)), values in zip(asked, answers):
-            if miss_cost and named:
-                covered = {o for a in hyp.atoms for o in a[1:]}
-                values[: len(rest)] = [v - miss_cost * len(named - covered - set(a[1:])) for v, a in zip(values, rest)]
-            if required:  # a set may close only once every written-out atom is in it
-                missing = required - set(hyp.atoms)
-                values[: len(rest)] = [v if missing <= {a} else -math.inf for v, a in zip(values, rest)]
-            if at_least:  # nor before it mentions as many objects as the instruction counts
-                values[: len(rest)] = [v if mentions_enough((*hyp.atoms, a), at_least) else -math.inf
-                                       for v, a in zip(values, rest)]  # fmt: skip
+            _close_only_when_said(values, hyp.atoms, rest, named, miss_cost, required, at_least)
             calls += 1
             for i in sorted(range(len(options)), key=lambda j: -values[j])[: max(1, beam)]:
                 if not math.isfinite(values[i]):
@@ -240,6 +231,33 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
                         forbidden)  # fmt: skip
 
 
+def _extensions(atoms: tuple, vocabulary: list, consistent, required: frozenset) -> list:
+    """The literals of ``vocabulary`` that may join the set ``atoms``: not in it, not its
+    complement's negation, and (``consistent``) leaving room for the ``required`` ones."""
+    chosen = set(atoms)
+    rest = [a for a in vocabulary if a not in chosen and _complement(a) not in chosen]
+    if consistent is not None:  # with the written-out atoms still to come: the set must be able to take them
+        needed = tuple(required - chosen)
+        rest = [a for a in rest if consistent((*atoms, a, *needed))]
+    return rest
+
+
+def _close_only_when_said(values: list[float], atoms: tuple, rest: list, named: frozenset, miss_cost: float,
+                          required: frozenset, at_least: tuple) -> None:  # fmt: skip
+    """Adjust, in place, the values of closing the set ``atoms`` with each of ``rest`` (the
+    first ``len(rest)`` options): ``miss_cost`` per named object left out; never before the
+    set holds every ``required`` atom and mentions as many objects as ``at_least`` counts."""
+    n = len(rest)
+    if miss_cost and named:
+        covered = {o for a in atoms for o in arguments(a)}
+        values[:n] = [v - miss_cost * len(named - covered - set(arguments(a))) for v, a in zip(values, rest)]
+    if required:  # a set may close only once every written-out atom is in it
+        missing = required - set(atoms)
+        values[:n] = [v if missing <= {a} else -math.inf for v, a in zip(values, rest)]
+    if at_least:  # nor before it mentions as many objects as the instruction counts
+        values[:n] = [v if mentions_enough((*atoms, a), at_least) else -math.inf for v, a in zip(values, rest)]
+
+
 def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, max_atoms: int = 6,
                       miss_cost: float = MISS_COST, copy_atoms: bool = True) -> GoalDecoding:  # fmt: skip
     """Goal sets for ``run``'s instruction, structured-decoded over its ground task's facts.
@@ -256,14 +274,30 @@ def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, 
     consistent = None
     if space is not None:
         index = task.fact_index
-        consistent = lambda atoms: space.satisfiable([index[a] for a in atoms])  # noqa: E731
+        consistent = lambda atoms: bool(space.holding(*_indices(atoms, index)).any())  # noqa: E731
     named = named_subjects(run.problem.instruction or "", task.facts) if miss_cost else frozenset()
     said = read_constraints(run.problem.instruction or "", run.problem, task.facts) if copy_atoms else Constraints()
-    decoded = decode_goal_sets(run.llm, prompt, null, list(task.facts), run.vocab.atom_surface, normalize=normalize,
+    decoded = decode_goal_sets(run.llm, prompt, null, literals(task), run.vocab.atom_surface, normalize=normalize,
                                beam=beam, max_atoms=max_atoms, top=top, consistent=consistent, named=named,
                                miss_cost=miss_cost, required=said.required, forbidden=said.forbidden,
                                at_least=said.at_least)  # fmt: skip
     return changes_first(decoded, set(root.relations(run.problem, run.symbolic)))
+
+
+def literals(task) -> list[GroundAtom]:
+    """What a goal set is decoded from: the task's facts, then the negation of each fact that
+    holds initially and some skill can make false ("turn off lamp 2" asks for ``not
+    lamp-on(lamp2)``). An instruction asks for changes (:func:`changes_first`), and the
+    negation of a fact that is false already asks for none, as in the sampled training data
+    (:mod:`tamp.llmtrain.sampled`); leaving those out keeps the options few."""
+    deleted = sorted({i for op in task.ops for i in op.delete if task.init >> i & 1})
+    return [*task.facts, *(negative(task.facts[i]) for i in deleted)]
+
+
+def _indices(literals, index: dict) -> tuple[list[int], list[int]]:
+    """(facts to hold, facts to be false) of ``literals``, as indices into the task's facts."""
+    return ([index[a] for a in literals if not is_negative(a)],
+            [index[positive(a)] for a in literals if is_negative(a)])  # fmt: skip
 
 
 def changes_first(decoded: GoalDecoding, now: set) -> GoalDecoding:
@@ -278,8 +312,11 @@ def changes_first(decoded: GoalDecoding, now: set) -> GoalDecoding:
 
 
 def holds(goal_set: frozenset, forbidden: frozenset, atoms) -> bool:
-    """Whether a decoded goal holds in ``atoms``: every atom of the set, none of ``forbidden``."""
-    return goal_set <= atoms and not (forbidden & atoms)
+    """Whether a decoded goal holds in ``atoms``: every positive literal of the set, none of
+    the atoms its negative literals name, none of ``forbidden``."""
+    atoms = atoms if isinstance(atoms, (set, frozenset)) else set(atoms)
+    return all((positive(a) not in atoms) if is_negative(a) else (a in atoms) for a in goal_set) and not (
+        forbidden & atoms)
 
 
 def goal_formula(goal_set: frozenset, forbidden: frozenset = frozenset()):
@@ -287,8 +324,9 @@ def goal_formula(goal_set: frozenset, forbidden: frozenset = frozenset()):
     ``forbidden`` (sorted, so the same set is the same formula)."""
     from tamp.model.formulas import And, Atom, Not
 
-    atoms = tuple(Atom(a[0], tuple(a[1:])) for a in sorted(goal_set))
-    return And(atoms + tuple(Not(Atom(a[0], tuple(a[1:]))) for a in sorted(forbidden)))
+    atoms = tuple(Atom(a[0], tuple(a[1:])) for a in sorted(a for a in goal_set if not is_negative(a)))
+    false = sorted({positive(a) for a in goal_set if is_negative(a)} | set(forbidden))
+    return And(atoms + tuple(Not(Atom(a[0], tuple(a[1:]))) for a in false))
 
 
 def undominated(sets: list[frozenset]) -> list[frozenset]:

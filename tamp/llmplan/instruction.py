@@ -4,7 +4,8 @@ The model decodes goal sets (:mod:`tamp.llmplan.decoding`); some of what a set m
 can be read off the instruction's words without it, and then binds the decoder (lexically
 constrained decoding, Hokamp & Liu 2017):
 
-- atoms written out, in the domain's syntax (``on(red, rack)``) or as a binary predicate
+- atoms written out, in the domain's syntax (``on(red, rack)``, ``(on red rack)``, ``(not
+  (on red rack))``) or as a binary predicate
   between two object names (``green on red``), required, or forbidden after a negation;
 - counts on a type ("all five boxes"), a lower bound on the objects of that type a set
   mentions;
@@ -107,9 +108,30 @@ def written_atoms(instruction: str, facts) -> tuple[frozenset, frozenset]:
         atom = known.get((m.group(2).lower(), *args))
         if atom is not None:
             (avoid if m.group(1) else want).add(atom)
+    for negated, atom in _pddl_atoms(text, known):
+        (avoid if negated else want).add(atom)
     for negated, atom in _infix_atoms(text, known):
         (avoid if negated else want).add(atom)
     return frozenset(want), frozenset(avoid - want)
+
+
+_PDDL_NOT = re.compile(r"\(\s*not\s*(\([^()]*\))\s*\)", re.I)
+_PDDL_ATOM = re.compile(r"\(\s*([A-Za-z_][\w-]*)((?:\s+[\w-]+)*)\s*\)")
+
+
+def _pddl_atoms(text: str, known: dict):
+    """(negated, atom) for each atom written in PDDL, ``(lamp-on lamp2)`` or ``(not (lamp-on
+    lamp2))``, that is in ``known`` (lower-case key -> fact)."""
+    def atom(written: str):
+        m = _PDDL_ATOM.fullmatch(written.strip())
+        return None if m is None else known.get((m.group(1).lower(), *m.group(2).lower().split()))
+
+    for m in _PDDL_NOT.finditer(text):
+        if (found := atom(m.group(1))) is not None:
+            yield True, found
+    for m in _PDDL_ATOM.finditer(_PDDL_NOT.sub(" ", text)):
+        if (found := atom(m.group(0))) is not None:
+            yield False, found
 
 
 def _infix_atoms(text: str, known: dict):
@@ -181,5 +203,7 @@ def listed_subjects(instruction: str, facts) -> frozenset[str]:
 
 def mentions_enough(atoms, at_least) -> bool:
     """Whether ``atoms`` mention at least n of the objects of each ``(objects, n)``."""
-    mentioned = {o for a in atoms for o in a[1:]}
+    from tamp.llmplan.parsing import arguments
+
+    mentioned = {o for a in atoms for o in arguments(a)}
     return all(len(objects & mentioned) >= n for objects, n in at_least)

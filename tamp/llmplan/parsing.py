@@ -30,6 +30,31 @@ MAX_TEXT = 20000  # longer LLM output is cut before parsing (bounded work)
 MAX_ITEMS = 64
 
 GroundAtom = tuple[str, ...]  # (predicate, arg, ...)
+# A negative goal literal is (NOT, predicate, arg, ...): "not" is reserved in PDDL, so no
+# predicate of a domain can be called that.
+NOT = "not"
+
+
+_NEGATED = re.compile(r"\(\s*not\s+(\(.*\))\s*\)|not\s+(\S.*)", re.I)
+
+
+def negative(atom: GroundAtom) -> GroundAtom:
+    """The literal that asks ``atom`` to be false."""
+    return (NOT, *atom)
+
+
+def is_negative(literal: GroundAtom) -> bool:
+    return bool(literal) and literal[0] == NOT
+
+
+def positive(literal: GroundAtom) -> GroundAtom:
+    """The atom of a literal: ``literal`` itself, or what a negative one asks to be false."""
+    return tuple(literal[1:]) if is_negative(literal) else tuple(literal)
+
+
+def arguments(literal: GroundAtom) -> tuple[str, ...]:
+    """The objects a literal mentions."""
+    return positive(literal)[1:]
 
 
 @dataclass(frozen=True)
@@ -198,7 +223,10 @@ class Vocabulary:
         return f"{skill}({', '.join(args)})"
 
     def atom_surface(self, atom: GroundAtom) -> str:
-        """Atoms are always written functionally in prompts: ``on(red, rack)``."""
+        """Atoms are always written functionally in prompts: ``on(red, rack)``; a negative
+        literal as ``not on(red, rack)``."""
+        if is_negative(atom):
+            return "not " + self.atom_surface(positive(atom))
         return f"{atom[0]}({', '.join(atom[1:])})"
 
     def _split(self, text: str, templates, names) -> tuple[str, list[str]] | None:
@@ -250,8 +278,14 @@ class Vocabulary:
         return parsed if isinstance(parsed, Rejection) else Step(*parsed)
 
     def parse_atom(self, text) -> GroundAtom | Rejection:
-        parsed = self._parse_call(_clean(text), self._pred_templates, self.predicates, "predicate", "empty atom",
+        """An atom, or a negative literal written ``not on(red, rack)`` / ``(not (on red rack))``."""
+        cleaned = _clean(text)
+        parsed = self._parse_call(cleaned, self._pred_templates, self.predicates, "predicate", "empty atom",
                                   "an atom such as on(red, rack)")  # fmt: skip
+        m = _NEGATED.fullmatch(_norm(cleaned)) if isinstance(parsed, Rejection) else None
+        if m is not None:  # a template may itself start with "not": the plain reading comes first
+            inner = self.parse_atom(m.group(1) or m.group(2))
+            return inner if isinstance(inner, Rejection) else negative(inner)
         return parsed if isinstance(parsed, Rejection) else (parsed[0], *parsed[1])
 
     def _parse_call(self, raw: str, templates, decls: dict, what: str, empty: str, example: str):

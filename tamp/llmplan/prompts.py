@@ -171,9 +171,19 @@ def build(fewshot: FewShot, mode: str, objects, relationships, instruction: str,
     return text + pre + "Robot action sequence: [" + done
 
 
+def may_stop(executed, applicable: int) -> bool:
+    """Whether ``done()`` is an option after the ``executed`` steps: not before the first one
+    unless no skill applies. An instruction asks for a change (as
+    :func:`tamp.llmplan.decoding.changes_first` assumes), and no training plan is empty; zero-shot
+    on the dev domains of ``benchmarks/llm_new_domains.py``, SayCan gave ``done()`` 0.5-0.9995
+    of the mass at the first step and returned an empty plan for all but 1 of 107 rows."""
+    return bool(executed) or applicable == 0
+
+
 def next_options(executed, texts: list[str], done: bool = True) -> list[str]:
     """The continuations scored for the next action after a ``plan`` prompt: ``'skill'``
-    (``, 'skill'`` after the first action) per option, and ``'done()'`` for done."""
+    (``, 'skill'`` after the first action) per option, and ``'done()'`` for done where it
+    may be chosen (:func:`may_stop`)."""
     sep = ", " if executed else ""
     out = [f"{sep}{t!r}" for t in texts]
-    return [*out, f"{sep}'done()'"] if done else out
+    return [*out, f"{sep}'done()'"] if done and may_stop(executed, len(texts)) else out

@@ -62,52 +62,18 @@ def saycan(
         if run.out_of_time():
             why = f"{run.deadline.describe()} reached"
             break
-        options = [*run.symbolic.applicable(node.symbolic), Step(DONE)]
-        texts = [run.vocab.surface(s.skill, s.args) for s in options]
         executed = run.executed_text(node)
-        scored = prompts.next_options(executed, texts[:-1], done=True)  # done() last
+        applicable = run.symbolic.applicable(node.symbolic)
+        options = [*applicable, *([Step(DONE)] if prompts.may_stop(executed, len(applicable)) else [])]
+        texts = [run.vocab.surface(s.skill, s.args) for s in options]
+        scored = prompts.next_options(executed, texts[: len(applicable)], done=True)  # done() last, where allowed
         values = run.option_values("plan", node, scored, normalize, executed=executed)
         if not any(math.isfinite(v) for v in values):
             why = "the language model failed: " + (run.llm.used.errors[-1] if run.llm.used.errors else "?")
             break
         p_llm = softmax(values)
         order = sorted(range(len(options)), key=lambda i: -p_llm[i])
-        evaluated: dict[str, float] = {}
-        known: dict[int, tuple[float, Node | None]] = {}  # option -> (affordance, verified successor)
-
-        def afford(i: int) -> tuple[float, Node | None]:
-            if i not in known:
-                step = options[i]
-                if step.skill == DONE:
-                    known[i] = (1.0, node)
-                elif affordance is not None:
-                    known[i] = (learned_score(run, affordance, node, step), None)
-                else:
-                    nxt = run.extend(node, step)
-                    if isinstance(nxt, Rejection):
-                        run.llm.reject(nxt, f"step {len(node.steps) + 1}: affordance")
-                    known[i] = (0.0, None) if isinstance(nxt, Rejection) else (1.0, nxt)
-                evaluated[texts[i]] = round(known[i][0], 3)
-            return known[i]
-
-        while True:
-            best, best_score, best_node = None, -1.0, None
-            for i in order:
-                if p_llm[i] <= best_score:  # affordance <= 1: no later option can win
-                    break
-                aff, nxt = afford(i)
-                if p_llm[i] * aff > best_score:
-                    best, best_score, best_node = i, p_llm[i] * aff, nxt
-            if best is None or best_score <= 0.0 or best_node is not None:
-                break
-            # chosen by a learned affordance: verified before it is executed; a failure
-            # rules the option out (affordance 0) and the next best is chosen
-            best_node = run.extend(node, options[best])
-            if not isinstance(best_node, Rejection):
-                break
-            run.llm.reject(best_node, f"step {len(node.steps) + 1}: execution")
-            known[best] = (0.0, None)
-            evaluated[texts[best]] = 0.0
+        best, best_score, best_node, evaluated = _choose(run, node, options, texts, p_llm, order, affordance)
         trace.append({
             "step": len(node.steps) + 1,
             "options": len(options),
@@ -126,3 +92,45 @@ def saycan(
         why = f"step limit of {max_steps} reached without done()"
     return run.finish(node.steps, why, {"trace": trace, "normalize": normalize})
 
+
+def _choose(run: Run, node: Node, options: list[Step], texts: list[str], p_llm: list[float], order: list[int],
+            affordance: Callable | None) -> tuple[int | None, float, Node | None, dict[str, float]]:  # fmt: skip
+    """The option maximising p_LLM x p_affordance, affordances evaluated lazily, best p_LLM
+    first (see the module doc): (its index, its product, its verified successor, the
+    affordances evaluated by option text)."""
+    evaluated: dict[str, float] = {}
+    known: dict[int, tuple[float, Node | None]] = {}  # option -> (affordance, verified successor)
+
+    def afford(i: int) -> tuple[float, Node | None]:
+        if i not in known:
+            step = options[i]
+            if step.skill == DONE:
+                known[i] = (1.0, node)
+            elif affordance is not None:
+                known[i] = (learned_score(run, affordance, node, step), None)
+            else:
+                nxt = run.extend(node, step)
+                if isinstance(nxt, Rejection):
+                    run.llm.reject(nxt, f"step {len(node.steps) + 1}: affordance")
+                known[i] = (0.0, None) if isinstance(nxt, Rejection) else (1.0, nxt)
+            evaluated[texts[i]] = round(known[i][0], 3)
+        return known[i]
+
+    while True:
+        best, best_score, best_node = None, -1.0, None
+        for i in order:
+            if p_llm[i] <= best_score:  # affordance <= 1: no later option can win
+                break
+            aff, nxt = afford(i)
+            if p_llm[i] * aff > best_score:
+                best, best_score, best_node = i, p_llm[i] * aff, nxt
+        if best is None or best_score <= 0.0 or best_node is not None:
+            return best, best_score, best_node, evaluated
+        # chosen by a learned affordance: verified before it is executed; a failure
+        # rules the option out (affordance 0) and the next best is chosen
+        best_node = run.extend(node, options[best])
+        if not isinstance(best_node, Rejection):
+            return best, best_score, best_node, evaluated
+        run.llm.reject(best_node, f"step {len(node.steps) + 1}: execution")
+        known[best] = (0.0, None)
+        evaluated[texts[best]] = 0.0

@@ -247,6 +247,25 @@ def _shoot(run: Run, goal: frozenset, avoid: frozenset, width: int, max_steps: i
 SHOOTING = ("none", "first", "fallback")
 
 
+def _check_options(shooting: str, proposal: str, copy_atoms, prune: str, normalize: str) -> None:
+    if shooting not in SHOOTING:
+        raise TampError(f"text2motion shooting must be one of {', '.join(SHOOTING)}, not {shooting!r}")
+    if proposal not in ("score", "generate"):
+        raise TampError(f"text2motion proposal must be 'score' or 'generate', not {proposal!r}")
+    check_copy_atoms(copy_atoms)
+    if prune not in PRUNE:
+        raise TampError(f"text2motion prune must be one of {', '.join(PRUNE)}, not {prune!r}")
+    check_normalize(normalize)
+
+
+def _given_goals(run: Run, goals: str | list) -> list[frozenset]:
+    """The caller's goal sets, parsed and checked as the LLM's would be (rejections recorded)."""
+    parsed = run.vocab.parse_goal_sets(goals if isinstance(goals, str) else repr([list(g) for g in goals]))
+    for r in parsed.rejections:
+        run.llm.reject(r, "given goals")
+    return parsed.items
+
+
 @register_planner("text2motion")
 def text2motion(
     problem: Problem,
@@ -293,21 +312,11 @@ def text2motion(
     successor scenes and the returned plan), instead of running the motion planners for
     every proposal.
     """
-    if shooting not in SHOOTING:
-        raise TampError(f"text2motion shooting must be one of {', '.join(SHOOTING)}, not {shooting!r}")
-    if proposal not in ("score", "generate"):
-        raise TampError(f"text2motion proposal must be 'score' or 'generate', not {proposal!r}")
-    check_copy_atoms(copy_atoms)
-    if prune not in PRUNE:
-        raise TampError(f"text2motion prune must be one of {', '.join(PRUNE)}, not {prune!r}")
-    check_normalize(normalize)
+    _check_options(shooting, proposal, copy_atoms, prune, normalize)
     run = Run(problem, "text2motion", backend, seed, time_limit, examples, adapter=adapter)
     top_k, beam = max(1, int(top_k)), max(1, int(beam))
     if goals is not None:
-        parsed = run.vocab.parse_goal_sets(goals if isinstance(goals, str) else repr([list(g) for g in goals]))
-        for r in parsed.rejections:
-            run.llm.reject(r, "given goals")
-        goals, decoding, avoid = parsed.items, "given", frozenset()
+        goals, avoid, decoding = _given_goals(run, goals), frozenset(), "given"
         posterior = [1.0 / max(1, len(goals))] * len(goals)
     else:
         decoded = predict_goal_sets(run, normalize=normalize, beam=goal_beam, top=top_k, miss_cost=miss_cost,
@@ -327,9 +336,8 @@ def text2motion(
     atoms = set(root.relations(run.problem, run.symbolic))
     if holds(goals[0], avoid, atoms):
         return run.finish([], "", extra)
-    if max_steps is None:
-        max_steps = max(10, 2 * len(goals[0]) + 4)
-    extra["shooting"] = shooting
+    max_steps = max(10, 2 * len(goals[0]) + 4) if max_steps is None else max_steps
+    extra.update(shooting=shooting, prune=prune)
     if shooting == "first" and (shot := _shoot(run, goals[0], avoid, top_k, max_steps, normalize, extra)) is not None:
         return shot
     shown_goals = extra["predicted_goals"]
@@ -338,7 +346,14 @@ def text2motion(
     pruner = Pruner(run.symbolic, run.state_space, goals[0], prune, max_steps, avoid)
     setup = Setup(goals, posterior, avoid, held_mass(atoms, goals, posterior, avoid), max_steps, top_k, proposal,
                   normalize, temperature, feasibility, shown_goals, pruner)  # fmt: skip
-    extra["prune"] = prune
+    return _search_and_finish(run, root, setup, beam, retry_beam, shooting, extra)
+
+
+def _search_and_finish(run: Run, root: Node, setup: Setup, beam: int, retry_beam: int | None, shooting: str,
+                       extra: dict) -> Plan:  # fmt: skip
+    """The integrated search (with one broadened retry), then shooting as a fallback, then
+    the plan of most posterior mass (module docstring, items 3-5)."""
+    goals, avoid = setup.goals, setup.avoid
     found = _search(run, root, setup, beam)
     if found.node is None and retry_beam is not None and retry_beam > beam and not run.out_of_time():
         # iterative broadening (Ginsberg & Harvey 1992): the greedy search missed the first set
@@ -346,14 +361,14 @@ def text2motion(
         extra["retry_beam"] = retry_beam
         if retry.node is not None or retry.fallback_mass > found.fallback_mass:
             found = retry
-    extra["pruned"] = dict(pruner.counts)
+    extra["pruned"] = dict(setup.pruner.counts)
     if found.node is not None:
         if "retry_beam" in extra:
             extra["ended_at"] = "retry"
         return run.finish(found.node.steps, "", extra)
     why = found.why
     if shooting == "fallback" and not run.out_of_time():
-        if (shot := _shoot(run, goals[0], avoid, top_k, max_steps, normalize, extra)) is not None:
+        if (shot := _shoot(run, goals[0], avoid, setup.top_k, setup.max_steps, setup.normalize, extra)) is not None:
             return shot
     if found.fallback_mass > 0:
         extra["ended_at"] = "most posterior mass"

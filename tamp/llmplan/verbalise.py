@@ -47,6 +47,18 @@ def sibling_splits(names) -> dict[str, str]:
     return out
 
 
+_AUXILIARY = re.compile(r"\b(is|are|has|have|can|was|were|does|do)\b", re.I)
+
+
+def negated(text: str) -> str:
+    """``text`` (an atom in words) said negated: "not" after its first auxiliary ("lamp 1 is
+    not on", "the robot is not holding the knife"), else "it is not the case that ..."."""
+    m = _AUXILIARY.search(text)
+    if m is None:
+        return "it is not the case that " + text
+    return text[: m.end()] + " not" + text[m.end():]
+
+
 @dataclass
 class Words:
     """How one problem's objects, atoms and steps are said; ``split`` chooses split object
@@ -67,7 +79,12 @@ class Words:
         return " ".join(split_words(self.problem.all_objects().get(obj, "object") or "object"))
 
     def atom(self, atom: tuple[str, ...], say: dict[str, str] | None = None) -> str:
-        """The atom in words; ``say`` overrides how some objects are said (descriptions)."""
+        """The atom in words; ``say`` overrides how some objects are said (descriptions). A
+        negative literal (:func:`tamp.llmplan.parsing.negative`) is said negated."""
+        from tamp.llmplan.parsing import is_negative, positive
+
+        if is_negative(atom):
+            return negated(self.atom(positive(atom), say))
         pred, args = atom[0], atom[1:]
         words = [(say or {}).get(a) or self.obj(a) for a in args]
         decl = self.problem.domain.predicates.get(pred.lower())
@@ -100,4 +117,4 @@ class Words:
         return " ".join([*split_words(skill), *words])
 
 
-__all__ = ["PREPOSITIONS", "Words", "sibling_splits", "split_words"]
+__all__ = ["PREPOSITIONS", "Words", "negated", "sibling_splits", "split_words"]

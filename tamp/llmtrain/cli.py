@@ -15,12 +15,12 @@ import argparse
 import dataclasses
 import datetime
 import json
-import subprocess
 import sys
 from pathlib import Path
 
 from tamp.cli_parser import EXIT_INPUT, EXIT_OK, Parser, input_error
 from tamp.llm.platform import cpu_name, versions
+from tamp.manifests import git_commit
 
 
 SAMPLED_MINUTES = 15.0  # the default training budget for one domain's sampled data (issue 29: at most 20 min)
@@ -77,14 +77,6 @@ def register(subparsers) -> argparse.ArgumentParser:
     add_arguments(p)
     p.set_defaults(func=command)
     return p
-
-
-def _git_commit(where: Path) -> str | None:
-    try:
-        out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=where, capture_output=True, text=True, timeout=10)
-    except (OSError, subprocess.SubprocessError):
-        return None
-    return out.stdout.strip() or None
 
 
 def _print_metrics(name: str, m) -> None:
@@ -199,7 +191,7 @@ def _run(args, dirs: list[Path]) -> int:
         **({"init": _init_record(Path(init))} if init else {}),
         "command": "tamp train-llm " + " ".join(sys.argv[2:] if sys.argv[1:2] == ["train-llm"] else sys.argv[1:]),
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-        "git_commit": _git_commit(domain_dir),
+        "git_commit": git_commit(domain_dir),
         "versions": versions(),
         "cpu": cpu_name(),
     }

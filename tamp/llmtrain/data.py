@@ -36,7 +36,7 @@ from pathlib import Path
 from tamp.errors import TampError
 from tamp.lang import check_problem, load_domain, load_problem, parse_formula
 from tamp.llmplan import prompts
-from tamp.llmplan.parsing import Vocabulary, find_word
+from tamp.llmplan.parsing import Vocabulary, find_word, negative
 from tamp.llmplan.state import Symbolic, objects_of, scene_atoms
 from tamp.model import Problem
 from tamp.plan import Plan, Step
@@ -104,6 +104,18 @@ class DataStats:
     seconds: float = 0.0
     by_family: dict[str, int] = field(default_factory=dict)
     by_kind: dict[str, int] = field(default_factory=dict)
+
+    def record(self, family: str, examples: list) -> None:
+        """One instance of ``family`` kept, with its ``examples``."""
+        self.by_family[family] = self.by_family.get(family, 0) + 1
+        for e in examples:
+            self.by_kind[e.kind] = self.by_kind.get(e.kind, 0) + 1
+
+    def made(self, heldout: bool, n: int) -> None:
+        if heldout:
+            self.heldout_instances = n
+        else:
+            self.instances = n
 
 
 @dataclass
@@ -186,7 +198,9 @@ def reached_goal(strings: Strings, steps: list[Step]) -> list[str]:
     for step in steps:
         state = strings.symbolic.apply(state, step)
     goals = [g for g in task.goals if g.holds(state)] or task.goals
-    return sorted(strings.vocab.atom_surface(task.facts[i]) for i in goals[0].pos)
+    surface = strings.vocab.atom_surface
+    return (sorted(surface(task.facts[i]) for i in goals[0].pos)
+            + sorted(surface(negative(task.facts[i])) for i in goals[0].neg))  # fmt: skip
 
 
 def mention_order(atoms: list[str], instruction: str, objects: list[str],
@@ -290,7 +304,9 @@ def _meta(instance: Instance, scene: str, seed: int) -> dict:
 
 
 def _goal_example(s: Strings, relations: list[str], instruction: str, atoms: list[str], meta: dict) -> Example:
-    candidates = sorted({s.vocab.atom_surface(f) for f in s.symbolic.task.facts})
+    from tamp.llmplan.decoding import literals
+
+    candidates = sorted({s.vocab.atom_surface(f) for f in literals(s.symbolic.task)})
     return Example("goals", prompts.build(s.fewshot, "goals", s.objects, relations, instruction), goal_target(atoms),
                    candidates, gold=atoms, **meta)  # fmt: skip
 
@@ -339,8 +355,6 @@ def generate(domain_dir: str | Path, n_train: int, n_heldout: int, seed: int = 0
     label needs only which disjunct some plan reaches, and without geometry an instance
     costs milliseconds instead of seconds, so goal-heavy data (to mix with full data in
     ``tamp train-llm --data``) and development sets are cheap."""
-    from tamp.planning import plan as run_planner
-
     domain_dir = Path(domain_dir)
     started = time.perf_counter()
     templates = load_templates(domain_dir)
@@ -376,15 +390,8 @@ def generate(domain_dir: str | Path, n_train: int, n_heldout: int, seed: int = 0
                 continue
             task_problem = with_goal(problem, instance, templates.source)
             planned = dataclasses.replace(task_problem, initial_scene=None) if goals_only else task_problem
-            result = run_planner(planned, "bfs", seed=scene_seed, time_limit=PLAN_TIME_LIMIT)
-            if not result.solved:
-                stats.dropped_unsolved += 1
-                if log is not None:
-                    print(f"data: dropped {instance.family} in {path.stem} seed {scene_seed}: {result.reason}"[:300],
-                          file=log, flush=True)  # fmt: skip
-                continue
-            if not result.steps:
-                stats.dropped_trivial += 1
+            result = labelled(planned, scene_seed, stats, log, f"{instance.family} in {path.stem} seed {scene_seed}")
+            if result is None:
                 continue
             others = [] if heldout else rephrase(family, instance, rng, phrasings, templates.lexicon)
             kept = [o for o in others if not find_leaks([o.instruction], protected, names)]
@@ -397,19 +404,31 @@ def generate(domain_dir: str | Path, n_train: int, n_heldout: int, seed: int = 0
             data[heldout].extend(exs)
             made += 1
             draw.settle()
-            stats.by_family[instance.family] = stats.by_family.get(instance.family, 0) + 1
-            for e in exs:
-                stats.by_kind[e.kind] = stats.by_kind.get(e.kind, 0) + 1
+            stats.record(instance.family, exs)
             if log is not None and (made % 10 == 0 or made == wanted):
                 which = "held-out" if heldout else "training"
                 print(f"data: {which} {made}/{wanted} instances, {len(data[heldout])} examples, "
                       f"{time.perf_counter() - started:.0f} s", file=log, flush=True)  # fmt: skip
-        if heldout:
-            stats.heldout_instances = made
-        else:
-            stats.instances = made
+        stats.made(heldout, made)
     stats.seconds = round(time.perf_counter() - started, 1)
     return Dataset(data[False], data[True], stats, templates.source)
+
+
+def labelled(problem: Problem, seed: int, stats: DataStats, log=None, what: str = "",
+             time_limit: float = PLAN_TIME_LIMIT) -> Plan | None:  # fmt: skip
+    """BFS's plan for ``problem``; None (counted in ``stats``) when it is unsolved or empty."""
+    from tamp.planning import plan as run_planner
+
+    result = run_planner(problem, "bfs", seed=seed, time_limit=time_limit)
+    if not result.solved:
+        stats.dropped_unsolved += 1
+        if log is not None:
+            print(f"data: dropped {what}: {result.reason}"[:300], file=log, flush=True)
+        return None
+    if not result.steps:
+        stats.dropped_trivial += 1
+        return None
+    return result
 
 
 def save(dataset: Dataset, path: str | Path) -> None:
@@ -469,5 +488,5 @@ def merge(datasets: list[Dataset]) -> Dataset:
                    datasets[0].templates if datasets else "")  # fmt: skip
 
 
-__all__ = ["GOAL_SHOWN", "drop_leaks", "load", "merge", "save", "Dataset", "DataStats", "Example", "FAMILY_RETRIES", "FamilyDraw", "HELDOUT_SEED", "TRAIN_SEED", "examples_of", "generate", "goal_examples_of", "goal_target", "mention_order", "order_goal_targets", "GOAL_ORDERS",
+__all__ = ["GOAL_SHOWN", "drop_leaks", "labelled", "load", "merge", "save", "Dataset", "DataStats", "Example", "FAMILY_RETRIES", "FamilyDraw", "HELDOUT_SEED", "TRAIN_SEED", "examples_of", "generate", "goal_examples_of", "goal_target", "mention_order", "order_goal_targets", "GOAL_ORDERS",
            "initial_relations", "plan_target", "step_relations", "with_goal"]  # fmt: skip

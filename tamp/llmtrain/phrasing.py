@@ -59,11 +59,19 @@ def frame(family: str, rng: random.Random, heldout: bool) -> str:
 
 
 def structured(atoms: list[tuple[str, ...]], rng: random.Random) -> str:
-    if rng.random() < 0.5:
-        texts = [f"{a[0]}({', '.join(a[1:])})" for a in atoms]
-    else:
-        texts = ["(" + " ".join(a) + ")" for a in atoms]
-    return rng.choice([" and ", ", ", "; "]).join(texts)
+    """``atoms`` written in a domain's syntax, functional or PDDL; negative literals as
+    ``not p(a)`` or ``(not (p a))``."""
+    from tamp.llmplan.parsing import is_negative, positive
+
+    functional = rng.random() < 0.5
+    texts = []
+    for literal in atoms:
+        a = positive(literal)
+        text = f"{a[0]}({', '.join(a[1:])})" if functional else "(" + " ".join(a) + ")"
+        if is_negative(literal):
+            text = f"not {text}" if functional else f"(not {text})"
+        texts.append(text)
+    return rng.choice([" and ", ", ", "; ", " "] if not functional else [" and ", ", ", "; "]).join(texts)
 
 
 def say(family: str, atoms: list[tuple[str, ...]], words: Words, rng: random.Random, heldout: bool,

@@ -3,9 +3,11 @@
 For a folder with ``domain.pddl`` and ``problems/*.pddl`` (scenes are planned symbolically):
 
 1. **Goals** are sampled from states reachable from each problem's initial state: a random
-   walk of 1-``MAX_WALK`` applicable skills, then 1-4 of the atoms it made true (never one
-   that holds initially), or one of them with an object replaced by "any object of its
-   type" (an existential goal).
+   walk of 1-``MAX_WALK`` applicable skills, then 1-4 of the literals it changed: atoms it
+   made true, or the negation of atoms it made false (``not lamp-on(lamp2)``), never one
+   that holds initially; or one made-true atom with an object replaced by "any object of
+   its type" (an existential goal). Most one-step goals are dropped (``ONE_STEP_KEPT``):
+   next-skill data where ``done()`` follows every first step teaches SayCan to stop there.
 2. **Wording** comes from :mod:`tamp.llmtrain.phrasing` (SayCan's seven families, generic
    frames) through :mod:`tamp.llmplan.verbalise` (``:text`` templates, else the names).
 3. **Labels** are the project's BFS plans (symbolic); the examples are those of
@@ -26,18 +28,21 @@ from pathlib import Path
 
 from tamp.errors import TampError
 from tamp.lang import load_domain, load_problem
+from tamp.llmplan.parsing import is_negative, negative, positive
 from tamp.llmplan.state import Symbolic
 from tamp.llmtrain.data import (HELDOUT_SEED, TRAIN_SEED, Dataset, DataStats, examples_of, goal_examples_of,
-                                scene_templates, with_goal)  # fmt: skip
+                                labelled, scene_templates, with_goal)  # fmt: skip
 from tamp.llmtrain.leakage import find_leaks, protected_instructions
 from tamp.llmtrain.phrasing import ANY_WORDS, FRAMES, join, say
 from tamp.llmtrain.templates import Instance
 from tamp.llmplan.verbalise import Words
 from tamp.model import Problem
 
-MAX_WALK = 6
+MAX_WALK = 8
 PLAN_TIME_LIMIT = 5.0  # seconds of symbolic BFS per instance; slower ones are dropped
-SIZES = (1, 1, 1, 2, 2, 2, 3, 3, 4)  # how many atoms a goal asks for
+SIZES = (1, 1, 2, 2, 2, 3, 3, 4)  # how many literals a goal asks for
+NEGATIVE_WEIGHT = 0.25  # a made-false atom's chance of being asked for, against its made-true peer
+ONE_STEP_KEPT = 0.35  # the share of goals with a one-step plan that are kept
 STEP_RATE = 0.35  # the share of one-step goals said as their skill (family "step")
 SOURCE = "sampled goals, generic phrasings (tamp.llmtrain.sampled)"
 
@@ -55,13 +60,16 @@ def walk(symbolic: Symbolic, rng: random.Random) -> int:
     return state
 
 
-def _weight(atom: Atom) -> float:
-    return (0.3, 1.0, 2.0, 2.0)[min(len(atom) - 1, 3)]  # goals are mostly about objects' relations
+def _weight(literal: Atom) -> float:
+    atom = positive(literal)
+    weight = (0.3, 1.0, 2.0, 2.0)[min(len(atom) - 1, 3)]  # goals are mostly about objects' relations
+    return weight * NEGATIVE_WEIGHT if is_negative(literal) else weight
 
 
 def changed_atoms(symbolic: Symbolic, state: int) -> list[Atom]:
-    """The atoms true in ``state`` that were false initially."""
-    return symbolic.atoms(state & ~symbolic.init)
+    """The literals ``state`` makes true that were false initially: the atoms it holds that
+    did not hold, then the negations of the atoms that held and no longer do."""
+    return symbolic.atoms(state & ~symbolic.init) + [negative(a) for a in symbolic.atoms(symbolic.init & ~state)]
 
 
 def pick_atoms(changed: list[Atom], rng: random.Random) -> list[Atom]:
@@ -73,8 +81,10 @@ def pick_atoms(changed: list[Atom], rng: random.Random) -> list[Atom]:
     return out
 
 
-def pddl_atom(atom: Atom) -> str:
-    return "(" + " ".join(atom) + ")"
+def pddl_atom(literal: Atom) -> str:
+    if is_negative(literal):
+        return "(not " + pddl_atom(positive(literal)) + ")"
+    return "(" + " ".join(literal) + ")"
 
 
 def describe(problem: Problem, words: Words, obj: str, init_atoms: list[Atom]) -> str | None:
@@ -99,7 +109,8 @@ def describe(problem: Problem, words: Words, obj: str, init_atoms: list[Atom]) -
 
 def counted(problem: Problem, words: Words, atoms: list[Atom]) -> str | None:
     """``all three balls are at room b`` when ``atoms`` differ only in their first object, of one type."""
-    if len(atoms) < 2 or len({(a[0], *a[2:]) for a in atoms}) != 1 or any(len(a) < 2 for a in atoms):
+    if (len(atoms) < 2 or len({(a[0], *a[2:]) for a in atoms}) != 1 or any(len(a) < 2 for a in atoms)
+            or any(is_negative(a) for a in atoms)):  # fmt: skip
         return None
     objects = problem.all_objects()
     subjects = [a[1] for a in atoms]
@@ -152,7 +163,7 @@ def _fitting(atoms: list[Atom]) -> list[str]:
     out = ["imperative", "polite", "make-sure", "structured"]
     if len(atoms) > 1:
         out += ["list", "ordering", "count"]
-    if len(atoms) == 1 and len(atoms[0]) > 1:
+    if len(atoms) == 1 and len(atoms[0]) > 1 and not is_negative(atoms[0]):
         out += ["described", "exists"]
     return out
 
@@ -175,8 +186,6 @@ def generate(domain_dir: str | Path, n_train: int, n_heldout: int, seed: int = 0
              phrasings: int = 2, goals_only: bool = False, name: str | None = None) -> Dataset:  # fmt: skip
     """``n_train`` training and ``n_heldout`` held-out sampled instances of the folder's problems
     (see the module doc); examples as :func:`tamp.llmtrain.data.generate` makes them."""
-    from tamp.planning import plan as run_planner
-
     domain_dir = Path(domain_dir)
     if not (domain_dir / "domain.pddl").is_file():
         raise TampError(f"{domain_dir}: no domain.pddl")
@@ -201,10 +210,11 @@ def generate(domain_dir: str | Path, n_train: int, n_heldout: int, seed: int = 0
                 stats.dropped_leak += 1
                 continue
             task = with_goal(problem, instance, SOURCE)
-            result = run_planner(task, "bfs", seed=seed, time_limit=PLAN_TIME_LIMIT)
-            if not result.solved or not result.steps:
-                stats.dropped_unsolved += not result.solved
-                stats.dropped_trivial += result.solved
+            result = labelled(task, seed, stats, time_limit=PLAN_TIME_LIMIT)
+            if result is None:
+                continue
+            if len(result.steps) == 1 and rng.random() >= ONE_STEP_KEPT:
+                stats.dropped_trivial += 1
                 continue
             if len(result.steps) == 1 and rng.random() < STEP_RATE:
                 said = step_instance(problem, instance, result.steps, rng)
@@ -221,13 +231,8 @@ def generate(domain_dir: str | Path, n_train: int, n_heldout: int, seed: int = 0
                    else examples_of(task, result, instance, stem, walk_seed, others))  # fmt: skip
             data[heldout].extend(exs)
             made += 1
-            stats.by_family[instance.family] = stats.by_family.get(instance.family, 0) + 1
-            for e in exs:
-                stats.by_kind[e.kind] = stats.by_kind.get(e.kind, 0) + 1
-        if heldout:
-            stats.heldout_instances = made
-        else:
-            stats.instances = made
+            stats.record(instance.family, exs)
+        stats.made(heldout, made)
         if log is not None:
             print(f"data: {domain_dir.name}: {'held-out' if heldout else 'training'} {made}/{wanted} instances, "
                   f"{time.perf_counter() - started:.0f} s", file=log, flush=True)  # fmt: skip
@@ -241,9 +246,7 @@ def _others(problem: Problem, instance: Instance, rng: random.Random, k: int) ->
         return []
     from tamp.lang import parse_formula
 
-    formula = parse_formula(instance.goal)
-    atoms = [(a.predicate, *a.args) for a in getattr(formula, "parts", ())]
-    atoms = [a for a in atoms if all(isinstance(x, str) for x in a)]
+    atoms = goal_literals(parse_formula(instance.goal))
     if not atoms:
         return []
     out = []
@@ -251,6 +254,20 @@ def _others(problem: Problem, instance: Instance, rng: random.Random, k: int) ->
         words = Words(problem, split=rng.random() < 0.7)
         out.append(dataclasses.replace(instance, family=family, saycan=FRAMES[family][0],
                                        instruction=say(family, atoms, words, rng, False)))  # fmt: skip
+    return out
+
+
+def goal_literals(formula) -> list[Atom]:
+    """The ground literals of a conjunctive goal (``(not (p a))`` as ``negative``), in order."""
+    from tamp.model.formulas import Atom as AtomFormula, Not
+
+    out = []
+    for part in getattr(formula, "parts", (formula,)):
+        negated = isinstance(part, Not)
+        part = part.arg if negated else part
+        if isinstance(part, AtomFormula) and all(isinstance(x, str) for x in part.args):
+            atom = (part.predicate, *part.args)
+            out.append(negative(atom) if negated else atom)
     return out
 
 

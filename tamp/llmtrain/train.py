@@ -73,9 +73,9 @@ def encode(tokenizer, example: Example, max_tokens: int) -> tuple[list[int], lis
 def base_model(folder: Path):
     """(tokenizer, model): a private float32 copy of the converted base model (peft edits the
     model it wraps, so the copy :mod:`tamp.llm.local` shares within the process is not used)."""
-    from tamp.llm.local import _import_transformers
+    from tamp.llm.local import import_transformers
 
-    torch, transformers = _import_transformers()
+    torch, transformers = import_transformers()
     tokenizer = transformers.AutoTokenizer.from_pretrained(str(folder))
     model = transformers.AutoModelForCausalLM.from_pretrained(str(folder), dtype=torch.float32)
     return tokenizer, model

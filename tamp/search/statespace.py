@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from tamp.grounding.task import GroundTask
-from tamp.search.vector import StateSet, VectorTask, _covers, _disjoint, pack, row_hash
+from tamp.search.vector import StateSet, VectorTask, covers, disjoint, pack, row_hash
 
 
 class StateSpace:
@@ -39,9 +39,9 @@ class StateSpace:
 
     def holding(self, facts, avoid=()) -> np.ndarray:
         """Per state, whether it holds every fact and none of ``avoid`` (indices into ``task.facts``)."""
-        out = _covers(self.rows, pack(sum(1 << f for f in set(facts)), self.words)[None, :])
+        out = covers(self.rows, pack(sum(1 << f for f in set(facts)), self.words)[None, :])
         if avoid:
-            out &= _disjoint(self.rows, pack(sum(1 << f for f in set(avoid)), self.words)[None, :])
+            out &= disjoint(self.rows, pack(sum(1 << f for f in set(avoid)), self.words)[None, :])
         return out
 
     def find_rows(self, rows: np.ndarray) -> np.ndarray:

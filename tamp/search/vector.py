@@ -91,7 +91,7 @@ class VectorTask:
         delete = np.zeros_like(add)
         for ce in self.task.ops[index].conditional:
             pos, neg = pack(ce.condition.pos_mask, w), pack(ce.condition.neg_mask, w)
-            fires = _covers(before, pos) & _disjoint(before, neg)
+            fires = covers(before, pos) & disjoint(before, neg)
             add[fires] |= pack(ce.add_mask, w)
             delete[fires] |= pack(ce.del_mask, w)
         return (after & ~delete) | add
@@ -100,11 +100,11 @@ class VectorTask:
         """Which rows satisfy some goal conjunction."""
         out = np.zeros(len(states), dtype=bool)
         for pos, neg in zip(self.goal_pos, self.goal_neg):
-            out |= _covers(states, pos) & _disjoint(states, neg)
+            out |= covers(states, pos) & disjoint(states, neg)
         return out
 
 
-def _covers(rows: np.ndarray, masks: np.ndarray) -> np.ndarray:
+def covers(rows: np.ndarray, masks: np.ndarray) -> np.ndarray:
     """Per row: every bit of the mask is set. Word by word: faster than a reduce over few words."""
     masks = np.broadcast_to(masks, rows.shape)
     out = (rows[:, 0] & masks[:, 0]) == masks[:, 0]
@@ -113,7 +113,7 @@ def _covers(rows: np.ndarray, masks: np.ndarray) -> np.ndarray:
     return out
 
 
-def _disjoint(rows: np.ndarray, masks: np.ndarray) -> np.ndarray:
+def disjoint(rows: np.ndarray, masks: np.ndarray) -> np.ndarray:
     """Per row: no bit of the mask is set."""
     masks = np.broadcast_to(masks, rows.shape)
     out = (rows[:, 0] & masks[:, 0]) == 0

@@ -83,7 +83,7 @@ def _font() -> ImageFont.ImageFont:
         return ImageFont.load_default()
 
 
-def _caption(frame: np.ndarray, text: str) -> Image.Image:
+def captioned(frame: np.ndarray, text: str) -> Image.Image:
     image = Image.new("RGB", (WIDTH, HEIGHT + CAPTION), "white")
     image.paste(Image.fromarray(frame), (0, CAPTION))
     ImageDraw.Draw(image).text((6, 3), text, fill=(20, 20, 20), font=_font())
@@ -115,10 +115,10 @@ def key_frames(scene: Scene, geometry: dict, every: int = 0) -> list[Image.Image
                 lo, hi = np.minimum(lo, f_lo), np.maximum(hi, f_hi)
     camera = fit_camera(lo, hi)
     with PyBulletWorld(scene) as world:  # a fresh world: fingers and bodies as at the start
-        frames = [_caption(snapshot(world, camera), caption_text(geometry, None))]
+        frames = [captioned(snapshot(world, camera), caption_text(geometry, None))]
         for frame in replay(world, geometry):
             if wanted(frame):
-                frames.append(_caption(snapshot(world, camera), f"{caption_text(geometry, frame.step)}, {frame.kind}"))
+                frames.append(captioned(snapshot(world, camera), f"{caption_text(geometry, frame.step)}, {frame.kind}"))
     return frames
 
 

@@ -10,6 +10,8 @@ import pytest
 import tamp
 from tamp.llmplan.common import Run
 from tamp.llmplan.decoding import by_expected_success, decode_goal_sets, option_values, predict_goal_sets
+from tamp.llmplan.decoding import holds as goal_holds
+from tamp.llmplan.parsing import is_negative, positive
 from tamp.lang import parse_formula
 from tamp.search.statespace import reachable_states
 
@@ -91,14 +93,15 @@ def test_decoded_goal_sets_are_well_formed_and_consistent(model, normalize):
     space = reachable_states(task)
     assert decoded.sets and decoded.calls >= 2
     now = set(run.root().relations(problem, run.symbolic))
-    holds = [g <= now for g in decoded.sets]
+    holds = [goal_holds(g, frozenset(), now) for g in decoded.sets]
     assert holds == sorted(holds)  # sets that already hold come last
     ranked = by_expected_success(decoded.sets, decoded.scores)[0]  # within each group: by expected success
     assert [i for i in ranked if not holds[i]] + [i for i in ranked if holds[i]] == list(range(len(holds)))
     for goal in decoded.sets:
         assert 1 <= len(goal) <= 3
-        assert all(atom in task.fact_index for atom in goal)  # only grounded facts
-        assert space.satisfiable([task.fact_index[a] for a in goal])
+        assert all(positive(atom) in task.fact_index for atom in goal)  # only grounded facts, or their negation
+        wanted = [task.fact_index[a] for a in goal if not is_negative(a)]
+        assert space.holding(wanted, [task.fact_index[positive(a)] for a in goal if is_negative(a)]).any()
         for atom in goal:  # what the prompt shows parses back to the same atom
             assert run.vocab.parse_atom(run.vocab.atom_surface(atom)) == atom
     assert run.llm.used.rejected == 0
@@ -264,3 +267,20 @@ def test_an_atom_written_after_not_is_kept_false_by_the_planners_goal():
     assert holds(frozenset({green}), frozenset(), {green, red})
     assert not holds(frozenset({green}), frozenset({red}), {green, red})
     assert holds(frozenset({green}), frozenset({red}), {green, ("on", "red", "table")})
+
+
+def test_negative_literals_are_decodable_held_and_planned_as_negations():
+    """Goal sets may ask for an atom to be false: the vocabulary holds the negation of every
+    fact that holds initially and a skill can delete, and holds/goal_formula read them."""
+    from tamp.llmplan.decoding import goal_formula, literals
+
+    problem = load(TABLEENV, "task5-two-to-rack.pddl")
+    task = tamp.ground(problem)
+    vocabulary = literals(task)
+    deleted = {task.facts[i] for op in task.ops for i in op.delete if task.init >> i & 1}
+    negatives = [positive(a) for a in vocabulary if is_negative(a)]
+    assert negatives and set(negatives) == deleted and len(vocabulary) == len(task.facts) + len(deleted)
+    atom = sorted(deleted)[0]
+    goal = frozenset({("not", *atom)})
+    assert goal_holds(goal, frozenset(), set()) and not goal_holds(goal, frozenset(), {atom})
+    assert str(goal_formula(goal | {("on", "red", "rack")})) == f"(and (on red rack) (not ({' '.join(atom)})))"

@@ -37,6 +37,16 @@ def test_written_atoms_are_the_ground_fluents_the_instruction_spells_out():
         assert written_atoms(text, facts) == (frozenset(), frozenset()), text
 
 
+def test_atoms_written_in_pddl_are_read_with_their_negations():
+    facts = tamp.ground(load(TABLEENV, "task1-all-on-rack.pddl")).facts
+    assert written_atoms("(on green rack) (not (on red rack))", facts) == (
+        {("on", "green", "rack")}, {("on", "red", "rack")})  # fmt: skip
+    assert written_atoms("Goal: (and (INHAND blue) (not (under green rack)))", facts) == (
+        {("inhand", "blue")}, {("under", "green", "rack")})  # fmt: skip
+    for text in ("(on purple rack)", "(on ?b rack)", "Put it there (on the left)."):
+        assert written_atoms(text, facts) == (frozenset(), frozenset()), text
+
+
 def test_a_predicate_written_between_two_object_names_is_a_written_atom():
     facts = tamp.ground(load(BLOCKS, "tower5.pddl")).facts  # red, green, blue, yellow, cyan
     # a chain writes every link; "the" may come before the second name

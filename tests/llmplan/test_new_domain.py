@@ -72,7 +72,21 @@ def test_a_failure_names_the_goal_it_decoded(tmp_path):
 def test_understood_writes_the_first_set_in_pddl():
     extra = {"predicted_goals": [["on(red, rack)", "handempty()"], ["on(red, table)"]], "forbidden": ["on(blue, rack)"]}
     assert understood(extra) == "decoded the goal as (and (on red rack) (handempty) (not (on blue rack))) (and 1 more); "
+    assert understood({"predicted_goals": [["not on(red, rack)"]]}) == "decoded the goal as (and (not (on red rack))); "
     assert understood({}) == "" and understood(None) == ""
+
+
+def test_compare_rows_carry_the_instruction_the_decoded_goal_and_the_reason(tmp_path):
+    """A failure is explained by its CSV row, without rerunning it."""
+    import csv
+
+    task = problem(tmp_path, "Walk to room b.", "(parcel-at parcel1 roomb)")
+    out = tamp_cli("compare", task, "--planners", "bfs,llmp", "--seeds", "1", "--out", tmp_path / "out")
+    assert out.returncode in (0, 1), out.stderr
+    rows = {r["planner"]: r for r in csv.DictReader(open(tmp_path / "out" / "results.csv"))}
+    assert rows["llmp"]["instruction"] == "Walk to room b." == rows["bfs"]["instruction"]
+    assert rows["llmp"]["decoded_goal"].startswith("(and (") and rows["bfs"]["decoded_goal"] == ""
+    assert rows["llmp"]["success"] == "False" and "does not reach the goal" in rows["llmp"]["reason"]
 
 
 def test_train_llm_without_templates_then_plan_with_the_adapter(tmp_path):

@@ -162,3 +162,14 @@ def test_nothing_an_llm_says_crashes(task1, vocab, text):
         assert all(atom[0] in vocab.predicates for atom in goal)
     result = vocab.parse_skill(text)
     assert isinstance(result, (Step, Rejection))
+
+
+def test_negative_literals_are_written_and_read_back(vocab):
+    from tamp.llmplan.parsing import negative
+
+    literal = negative(("on", "red", "rack"))
+    assert vocab.atom_surface(literal) == "not on(red, rack)"
+    for text in ("not on(red, rack)", "(not (on red rack))", "NOT  on(red,rack)"):
+        assert vocab.parse_atom(text) == literal, text
+    assert isinstance(vocab.parse_atom("not on(purple, rack)"), Rejection)
+    assert vocab.parse_atom("on(red, rack)") == ("on", "red", "rack")

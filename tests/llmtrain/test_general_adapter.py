@@ -11,7 +11,7 @@ from tamp.llmplan.prompts import GENERAL_ADAPTER, adapter_kind, adapter_path, ow
 from tamp.llmtrain.leakage import find_leaks, protected_instructions
 
 ROOT = Path(__file__).resolve().parents[2]
-BENCHMARK = ROOT / "benchmarks" / "new_domains"
+BENCHMARK = [ROOT / "benchmarks" / "new_domains", ROOT / "benchmarks" / "heldout_domains"]  # dev and held-out sets
 COURIER = Path(__file__).parent / "data" / "courier"
 
 
@@ -20,8 +20,8 @@ def manifest() -> dict:
 
 
 def benchmark_domains() -> list[Path]:
-    found = sorted(p.parent for p in BENCHMARK.glob("*/domain.pddl"))
-    assert len(found) >= 6
+    found = sorted(p.parent for folder in BENCHMARK for p in folder.glob("*/domain.pddl"))
+    assert len(found) >= 9
     return found
 
 
@@ -69,6 +69,6 @@ def test_no_benchmark_instruction_in_the_training_data():
         domain = tamp.load_domain(bench / "domain.pddl")
         for path in bench.glob("problems/*.pddl"):
             objects |= {o.lower() for o in tamp.load_problem(path, domain).all_objects()}
-    assert len(protected) >= 6 * 8
+    assert len(protected) >= 9 * 8
     assert not set(trained) & set(protected)
     assert find_leaks(trained, protected, objects) == []

@@ -67,9 +67,9 @@ def test_sampled_goals_are_reachable_changes_labelled_by_bfs():
     assert kinds == {"goals", "next", "plan"}
     for e in goals:
         assert e.gold and e.target.startswith("[") and e.target.endswith("]]")
-        # never a goal that already holds: some gold atom is false at the start
-        parsed = {tuple(a.replace("(", " ").replace(")", "").replace(",", " ").split()) for a in e.gold}
-        assert not parsed <= init, e.instruction
+        # never a goal that already holds: some gold literal is false at the start
+        parsed = [tuple(a.replace("(", " ").replace(")", "").replace(",", " ").split()) for a in e.gold]
+        assert not all((a[1:] not in init) if a[0] == "not" else (a in init) for a in parsed), e.instruction
     for e in data.train:
         if e.kind == "plan":  # the whole plan, ending in done(), as the planners score it
             assert e.target.endswith("'done()']")
@@ -129,3 +129,33 @@ def test_rephrasings_and_step_wordings_that_leak_a_protected_instruction_are_dro
     names = {o.lower() for o in courier().all_objects()}
     assert data.stats.dropped_leak > 0
     assert find_leaks({e.instruction for e in data.train}, protected_instructions(tmp_path / "courier"), names) == []
+
+
+def test_sampled_goals_ask_for_negations_and_say_them():
+    """Atoms a walk made false are asked for as negative literals, said negated, written
+    ``not p(a)`` in the targets and ``(not (p a))`` in the formal goal; most one-step goals
+    are dropped, so the next-skill data does not teach stopping after the first step."""
+    from tamp.llmplan.verbalise import negated
+
+    assert negated("lamp 1 is on") == "lamp 1 is not on"
+    assert negated("the robot's hands are empty") == "the robot's hands are not empty"
+    assert negated("hand free") == "it is not the case that hand free"
+    assert Words(courier()).atom(("not", "parcel-at", "parcel1", "roomb")) == "parcel 1 is not at room b"
+    data = sampled.generate(COURIER, 60, 0, seed=0, log=None)
+    goals = [e for e in data.train if e.kind == "goals"]
+    negative = [e for e in goals if any(a.startswith("not ") for a in e.gold)]
+    assert negative and len(negative) < len(goals)
+    assert any(" not " in e.instruction.lower() or "(not (" in e.instruction for e in negative)
+    assert data.stats.dropped_trivial > 0
+    firsts = [e for e in data.train if e.kind == "next" and e.prompt.endswith("sequence: [")]
+    assert firsts and not any(e.target.startswith("'done()'") for e in firsts)
+    lengths = [len(e.gold) for e in data.train if e.kind == "plan"]
+    assert sum(n > 1 for n in lengths) > sum(n == 1 for n in lengths)
+
+
+def test_goal_literals_read_a_conjunction_with_negations():
+    from tamp.lang import parse_formula
+
+    formula = parse_formula("(and (robot-at roomb) (not (hand-free)))")
+    assert sampled.goal_literals(formula) == [("robot-at", "roomb"), ("not", "hand-free")]
+    assert sampled.pddl_atom(("not", "parcel-at", "parcel1", "roomb")) == "(not (parcel-at parcel1 roomb))"
