@@ -47,7 +47,7 @@ from dataclasses import dataclass, field, replace
 from typing import Callable
 
 from tamp.llmplan.instruction import Constraints, mentions_enough, named_subjects, read_constraints
-from tamp.llmplan.parsing import GroundAtom, arguments, is_negative, negative, positive
+from tamp.llmplan.parsing import GroundAtom, arguments, is_negative, negative, positive, split_literals
 
 NORMALIZATIONS = ("mean", "sum", "pmi")
 SUPERSET_RISK = 0.5  # the chance that an atom the goal did not ask for breaks it (see the module doc)
@@ -296,8 +296,8 @@ def literals(task) -> list[GroundAtom]:
 
 def _indices(literals, index: dict) -> tuple[list[int], list[int]]:
     """(facts to hold, facts to be false) of ``literals``, as indices into the task's facts."""
-    return ([index[a] for a in literals if not is_negative(a)],
-            [index[positive(a)] for a in literals if is_negative(a)])  # fmt: skip
+    wanted, false = split_literals(literals)
+    return [index[a] for a in wanted], [index[a] for a in false]
 
 
 def changes_first(decoded: GoalDecoding, now: set) -> GoalDecoding:
@@ -324,9 +324,9 @@ def goal_formula(goal_set: frozenset, forbidden: frozenset = frozenset()):
     ``forbidden`` (sorted, so the same set is the same formula)."""
     from tamp.model.formulas import And, Atom, Not
 
-    atoms = tuple(Atom(a[0], tuple(a[1:])) for a in sorted(a for a in goal_set if not is_negative(a)))
-    false = sorted({positive(a) for a in goal_set if is_negative(a)} | set(forbidden))
-    return And(atoms + tuple(Not(Atom(a[0], tuple(a[1:]))) for a in false))
+    wanted, false = split_literals(goal_set)
+    atoms = tuple(Atom(a[0], tuple(a[1:])) for a in sorted(wanted))
+    return And(atoms + tuple(Not(Atom(a[0], tuple(a[1:]))) for a in sorted(set(false) | set(forbidden))))
 
 
 def undominated(sets: list[frozenset]) -> list[frozenset]:

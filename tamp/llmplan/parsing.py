@@ -57,6 +57,18 @@ def arguments(literal: GroundAtom) -> tuple[str, ...]:
     return positive(literal)[1:]
 
 
+def split_literals(literals) -> tuple[list[GroundAtom], list[GroundAtom]]:
+    """(the atoms ``literals`` ask to hold, the atoms they ask to be false), in their order."""
+    return [a for a in literals if not is_negative(a)], [positive(a) for a in literals if is_negative(a)]
+
+
+def pddl_literal(literal: GroundAtom) -> str:
+    """``(on red rack)``, or ``(not (on red rack))`` for a negative literal."""
+    if is_negative(literal):
+        return "(not " + pddl_literal(positive(literal)) + ")"
+    return "(" + " ".join(literal) + ")"
+
+
 @dataclass(frozen=True)
 class Rejection:
     """A proposal that could not be used and why (``kind`` is a short machine-readable tag)."""

@@ -23,7 +23,7 @@ not mention is always a step away, that let picking it up and putting it back th
 
 from __future__ import annotations
 
-from tamp.llmplan.parsing import Rejection, is_negative, positive
+from tamp.llmplan.parsing import Rejection, split_literals
 from tamp.llmplan.state import Node, Symbolic
 from tamp.plan import Step
 from tamp.search.statespace import StateSpace
@@ -51,8 +51,8 @@ class Pruner:
         self.space = space if mode != "none" else None
         self.dist = None
         index = symbolic.task.fact_index
-        wanted = [a for a in goal if not is_negative(a)]
-        false = [positive(a) for a in goal if is_negative(a)] + list(avoid)
+        wanted, false = split_literals(goal)
+        false += list(avoid)
         if self.space is not None and all(a in index for a in wanted):
             self.dist = self.space.distances([index[a] for a in wanted], [index[a] for a in false if a in index])
             if self.distance(symbolic.init) < 0:

@@ -64,9 +64,10 @@ def saycan(
             break
         executed = run.executed_text(node)
         applicable = run.symbolic.applicable(node.symbolic)
-        options = [*applicable, *([Step(DONE)] if prompts.may_stop(executed, len(applicable)) else [])]
-        texts = [run.vocab.surface(s.skill, s.args) for s in options]
-        scored = prompts.next_options(executed, texts[: len(applicable)], done=True)  # done() last, where allowed
+        texts = [run.vocab.surface(s.skill, s.args) for s in applicable]
+        scored = prompts.next_options(executed, texts, done=True)  # done() last, where it may be chosen
+        options = [*applicable, *[Step(DONE)] * (len(scored) - len(applicable))]
+        texts += [run.vocab.surface(DONE, ())] * (len(scored) - len(applicable))
         values = run.option_values("plan", node, scored, normalize, executed=executed)
         if not any(math.isfinite(v) for v in values):
             why = "the language model failed: " + (run.llm.used.errors[-1] if run.llm.used.errors else "?")

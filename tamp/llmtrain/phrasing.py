@@ -61,16 +61,14 @@ def frame(family: str, rng: random.Random, heldout: bool) -> str:
 def structured(atoms: list[tuple[str, ...]], rng: random.Random) -> str:
     """``atoms`` written in a domain's syntax, functional or PDDL; negative literals as
     ``not p(a)`` or ``(not (p a))``."""
-    from tamp.llmplan.parsing import is_negative, positive
+    from tamp.llmplan.parsing import is_negative, pddl_literal, positive
 
     functional = rng.random() < 0.5
     texts = []
     for literal in atoms:
         a = positive(literal)
-        text = f"{a[0]}({', '.join(a[1:])})" if functional else "(" + " ".join(a) + ")"
-        if is_negative(literal):
-            text = f"not {text}" if functional else f"(not {text})"
-        texts.append(text)
+        functional_text = ("not " if is_negative(literal) else "") + f"{a[0]}({', '.join(a[1:])})"
+        texts.append(functional_text if functional else pddl_literal(literal))
     return rng.choice([" and ", ", ", "; ", " "] if not functional else [" and ", ", ", "; "]).join(texts)
 
 

@@ -28,7 +28,7 @@ from pathlib import Path
 
 from tamp.errors import TampError
 from tamp.lang import load_domain, load_problem
-from tamp.llmplan.parsing import is_negative, negative, positive
+from tamp.llmplan.parsing import is_negative, negative, pddl_literal, positive
 from tamp.llmplan.state import Symbolic
 from tamp.llmtrain.data import (HELDOUT_SEED, TRAIN_SEED, Dataset, DataStats, examples_of, goal_examples_of,
                                 labelled, scene_templates, with_goal)  # fmt: skip
@@ -81,10 +81,7 @@ def pick_atoms(changed: list[Atom], rng: random.Random) -> list[Atom]:
     return out
 
 
-def pddl_atom(literal: Atom) -> str:
-    if is_negative(literal):
-        return "(not " + pddl_atom(positive(literal)) + ")"
-    return "(" + " ".join(literal) + ")"
+pddl_atom = pddl_literal
 
 
 def describe(problem: Problem, words: Words, obj: str, init_atoms: list[Atom]) -> str | None:
