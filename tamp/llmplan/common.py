@@ -225,7 +225,8 @@ class Run:
         for none, or ``None`` (the default) for the domain's own (``<domain>/llm/adapter``)
         unless ``TAMP_LLM_ADAPTER=none``. A model with an adapter was trained on prompts
         without few-shot examples, so it gets none unless ``examples`` are given."""
-        from tamp.llmplan.prompts import FewShot, adapter_folder, adapter_kind, adapter_shows_goals, load_fewshot
+        from tamp.llmplan.prompts import (FewShot, adapter_folder, adapter_kind, adapter_shows_goals, load_fewshot,
+                                          trained_here)
 
         if not (problem.instruction or "").strip():
             where = problem.file or f"problem {problem.name}"
@@ -248,6 +249,7 @@ class Run:
         self.llm.prompt = (f"few-shot: {len(self.fewshot.examples)} examples ({self.fewshot.source or 'given'})"
                            if self.fewshot.examples else "zero-shot")  # fmt: skip
         self.llm.adapter_kind = adapter_kind(problem, getattr(self.llm.model, "adapter", None))
+        self.own_adapter = trained_here(problem, getattr(self.llm.model, "adapter", None))
         self.objects = objects_of(problem)
         self.scene = getattr(problem, "initial_scene", None)
         self.ctx = None

@@ -47,6 +47,7 @@ from dataclasses import dataclass, field, replace
 from typing import Callable
 
 from tamp.llmplan.instruction import Constraints, mentions_enough, named_subjects, read_constraints
+from tamp.llmplan.grounding import LEXICAL_WEIGHT, Grounding
 from tamp.llmplan.parsing import GroundAtom, arguments, is_negative, negative, positive, split_literals
 
 NORMALIZATIONS = ("mean", "sum", "pmi")
@@ -54,13 +55,22 @@ SUPERSET_RISK = 0.5  # the chance that an atom the goal did not ask for breaks i
 # nats per object the instruction names that a finished set leaves out (named_subjects); 2.0 was
 # best on held-out template data but lost text2motion 3 suite rows (README, 2026-12-23): off
 MISS_COST = 0.0
+# Goal sets: ``auto`` decodes under PMI unless the model's adapter was trained on this domain
+# (``sum``). A model on a domain it never saw copies the listed relations ("Launder the black
+# dress." decoded as in-hamper(black-dress), which the prompt lists, 8 nats above
+# laundered(black-dress)); the content-free prompt lists them too, so PMI keeps what the
+# instruction adds. Dev set of benchmarks/llm_new_domains.py, llmp, general adapter: sum
+# 44/107, pmi 69/107. With TableEnv's own adapter PMI decodes sets that cannot be planned
+# (task 2 seed 8: 120 s, unsolved; sum: 7.5 s, solved), and ``sum`` may stop decoding early.
+GOAL_NORMALIZE = "auto"
+GOAL_NORMALIZATIONS = (*NORMALIZATIONS, "auto")
 
 
-def check_normalize(normalize: str) -> str:
+def check_normalize(normalize: str, allowed: tuple[str, ...] = NORMALIZATIONS) -> str:
     from tamp.errors import TampError
 
-    if normalize not in NORMALIZATIONS:
-        raise TampError(f"normalize must be one of {', '.join(NORMALIZATIONS)}, not {normalize!r}")
+    if normalize not in allowed:
+        raise TampError(f"normalize must be one of {', '.join(allowed)}, not {normalize!r}")
     return normalize
 
 
@@ -131,6 +141,7 @@ class GoalDecoding:
     calls: int
     values: list[float] = field(default_factory=list)  # expected success of each set (see the module doc)
     forbidden: frozenset = frozenset()  # atoms no set may hold, in the goal too: those written after "not"
+    normalize: str = "sum"  # how the options were scored
 
 
 def by_expected_success(sets: list[frozenset], scores: list[float],
@@ -154,7 +165,7 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
                      consistent: Callable[[tuple], bool] | None = None,
                      named: frozenset = frozenset(), miss_cost: float = 0.0,
                      required: frozenset = frozenset(), forbidden: frozenset = frozenset(),
-                     at_least: tuple = ()) -> GoalDecoding:  # fmt: skip
+                     at_least: tuple = (), prior: dict | None = None) -> GoalDecoding:  # fmt: skip
     """Goal sets over ``vocabulary`` (ground atoms; ``surface(atom)`` is how the prompt writes
     one), decoded after ``prompt``, which ends where the goal list opens (``...: [``).
     ``consistent(atoms)``: whether a set of atoms can hold together (options that would make
@@ -168,17 +179,17 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
 
     ``named``, ``miss_cost``: closing a set costs ``miss_cost`` per object of ``named`` that
     none of its atoms mentions (see :func:`~tamp.llmplan.instruction.named_subjects`).
-
     ``required``, ``forbidden``: lexical constraints (Hokamp & Liu 2017), the atoms the
     instruction writes out (:func:`~tamp.llmplan.instruction.written_atoms`): a set closes
-    only once it holds every required atom, and never holds a forbidden one; the forbidden atoms are part of the goal
-    (``GoalDecoding.forbidden``: the planners keep them false). Required atoms outside the
+    only once it holds every required atom, and never holds a forbidden one; the forbidden
+    atoms are part of the goal (``GoalDecoding.forbidden``: the planners keep them false). Required atoms outside the
     vocabulary, or that no reachable state holds together, are dropped, so they never leave
     the decoder without a set.
 
     ``at_least``: (objects, n) pairs (:func:`~tamp.llmplan.instruction.counted_objects`,
     one per listed object): a set closes only once its atoms mention at least n of the
-    objects; when no set can, the counts are dropped."""
+    objects; when no set can, the counts are dropped. ``prior``: literal -> what choosing it
+    adds to a set's score (:mod:`tamp.llmplan.grounding`)."""
     vocabulary = [a for a in vocabulary if a not in forbidden]
     required = required & frozenset(vocabulary)
     if consistent is not None and required and not consistent(tuple(required)):
@@ -201,7 +212,7 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
                 asked.append((hyp, rest, (prompt + written, options, None if null_prompt is None else null_prompt + written)))
         answers = option_values_many(account, [request for _, _, request in asked], normalize) if asked else []
         for (hyp, rest, (_, options, _)), values in zip(asked, answers):
-            _close_only_when_said(values, hyp.atoms, rest, named, miss_cost, required, at_least)
+            _close_only_when_said(values, hyp.atoms, rest, named, miss_cost, required, at_least, prior)
             calls += 1
             for i in sorted(range(len(options)), key=lambda j: -values[j])[: max(1, beam)]:
                 if not math.isfinite(values[i]):
@@ -220,7 +231,7 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
             break  # summed log-probabilities only fall: no open set can enter the best `top`
     if at_least and not finished:  # no set mentions that many: the count was misread
         again = decode_goal_sets(account, prompt, null_prompt, vocabulary, surface, normalize, beam, max_atoms, top,
-                                 consistent, named, miss_cost, required, forbidden)  # fmt: skip
+                                 consistent, named, miss_cost, required, forbidden, prior=prior)  # fmt: skip
         return replace(again, calls=again.calls + calls)
     out: dict[frozenset, float] = {}
     for h in sorted(finished, reverse=True):
@@ -243,11 +254,14 @@ def _extensions(atoms: tuple, vocabulary: list, consistent, required: frozenset)
 
 
 def _close_only_when_said(values: list[float], atoms: tuple, rest: list, named: frozenset, miss_cost: float,
-                          required: frozenset, at_least: tuple) -> None:  # fmt: skip
+                          required: frozenset, at_least: tuple, prior: dict | None = None) -> None:  # fmt: skip
     """Adjust, in place, the values of closing the set ``atoms`` with each of ``rest`` (the
     first ``len(rest)`` options): ``miss_cost`` per named object left out; never before the
-    set holds every ``required`` atom and mentions as many objects as ``at_least`` counts."""
+    set holds every ``required`` atom and mentions as many objects as ``at_least`` counts.
+    Every option (closing or not) gains its atom's ``prior``."""
     n = len(rest)
+    if prior:
+        values[:] = [v + prior.get(rest[i % n], 0.0) for i, v in enumerate(values)]
     if miss_cost and named:
         covered = {o for a in atoms for o in arguments(a)}
         values[:n] = [v - miss_cost * len(named - covered - set(arguments(a))) for v, a in zip(values, rest)]
@@ -259,16 +273,20 @@ def _close_only_when_said(values: list[float], atoms: tuple, rest: list, named: 
 
 
 def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, max_atoms: int = 6,
-                      miss_cost: float = MISS_COST, copy_atoms: bool = True) -> GoalDecoding:  # fmt: skip
+                      miss_cost: float = MISS_COST, copy_atoms: bool = True,
+                      lexical: float = LEXICAL_WEIGHT) -> GoalDecoding:  # fmt: skip
     """Goal sets for ``run``'s instruction, structured-decoded over its ground task's facts.
 
     Only sets that some reachable state satisfies are decoded (when the state space is
     small enough to enumerate, see :mod:`tamp.search.statespace`). ``copy_atoms``: what the
     instruction says outright (atoms written out, counts, listed objects:
     :func:`tamp.llmplan.instruction.read_constraints`) constrains the sets. The formal goal is
-    never read."""
+    never read. ``lexical``: the weight of the lexical grounding prior
+    (:class:`tamp.llmplan.grounding.Grounding`; 0 turns it off)."""
     task = run.symbolic.task
     root = run.root()
+    if normalize == "auto":
+        normalize = "sum" if run.own_adapter else "pmi"
     prompt, null = run.prompt_pair("goals", root, normalize)
     space = run.state_space
     consistent = None
@@ -277,11 +295,13 @@ def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, 
         consistent = lambda atoms: bool(space.holding(*_indices(atoms, index)).any())  # noqa: E731
     named = named_subjects(run.problem.instruction or "", task.facts) if miss_cost else frozenset()
     said = read_constraints(run.problem.instruction or "", run.problem, task.facts) if copy_atoms else Constraints()
-    decoded = decode_goal_sets(run.llm, prompt, null, literals(task), run.vocab.atom_surface, normalize=normalize,
+    vocabulary = literals(task)
+    prior = Grounding(run.problem, task, run.problem.instruction or "", lexical).priors(vocabulary) if lexical else None
+    decoded = decode_goal_sets(run.llm, prompt, null, vocabulary, run.vocab.atom_surface, normalize=normalize,
                                beam=beam, max_atoms=max_atoms, top=top, consistent=consistent, named=named,
                                miss_cost=miss_cost, required=said.required, forbidden=said.forbidden,
-                               at_least=said.at_least)  # fmt: skip
-    return changes_first(decoded, set(root.relations(run.problem, run.symbolic)))
+                               at_least=said.at_least, prior=prior)  # fmt: skip
+    return replace(changes_first(decoded, set(root.relations(run.problem, run.symbolic))), normalize=normalize)
 
 
 def literals(task) -> list[GroundAtom]:

@@ -80,6 +80,12 @@ def adapter_kind(problem: Problem, adapter: str | None) -> str:
     return "given"
 
 
+def trained_here(problem: Problem, adapter: str | None) -> bool:
+    """Whether ``adapter`` (a model's attribute, live or replayed) is the domain's own."""
+    own, folder = own_adapter(problem), adapter_folder(problem, adapter) if adapter else None
+    return own is not None and folder is not None and Path(folder).resolve() == own.resolve()
+
+
 def adapter_folder(problem: Problem, adapter: str | None) -> Path | None:
     """The folder of a model's ``adapter``: the attribute itself when it is one, else (a
     replayed model names its adapter ``<folder>:<sha256 prefix>``) the domain's own adapter

@@ -69,7 +69,8 @@ from tamp.plan import Plan
 from tamp.planning import register_planner
 from tamp.llmplan import prompts
 from tamp.llmplan.common import Run, learned_score, softmax
-from tamp.llmplan.decoding import MISS_COST, check_copy_atoms, check_normalize, holds, predict_goal_sets, undominated
+from tamp.llmplan.grounding import LEXICAL_WEIGHT
+from tamp.llmplan.decoding import GOAL_NORMALIZATIONS, GOAL_NORMALIZE, MISS_COST, check_copy_atoms, check_normalize, holds, predict_goal_sets, undominated
 from tamp.llmplan.parsing import DONE, Rejection
 from tamp.llmplan.pruning import PRUNE, Pruner
 from tamp.llmplan.state import Node
@@ -247,6 +248,18 @@ def _shoot(run: Run, goal: frozenset, avoid: frozenset, width: int, max_steps: i
 SHOOTING = ("none", "first", "fallback")
 
 
+def _goal_sets(run: Run, given, options: dict) -> tuple[list[frozenset], frozenset, str, list[float]]:
+    """(goal sets, atoms to keep false, how they were found, the posterior mass of each):
+    ``given`` by the caller, else predicted (:func:`predict_goal_sets` with ``options``)."""
+    if given is not None:
+        goals = _given_goals(run, given)
+        return goals, frozenset(), "given", [1.0 / max(1, len(goals))] * len(goals)
+    decoded = predict_goal_sets(run, **options)
+    mass = dict(zip(decoded.sets, softmax(decoded.scores)))
+    goals = undominated(decoded.sets)
+    return goals, decoded.forbidden, "structured", [mass[g] for g in goals]
+
+
 def _check_options(shooting: str, proposal: str, copy_atoms, prune: str, normalize: str) -> None:
     if shooting not in SHOOTING:
         raise TampError(f"text2motion shooting must be one of {', '.join(SHOOTING)}, not {shooting!r}")
@@ -288,6 +301,8 @@ def text2motion(
     copy_atoms: bool = True,
     retry_beam: int | None = None,
     prune: str = "budget",
+    lexical: float = LEXICAL_WEIGHT,
+    goal_normalize: str = GOAL_NORMALIZE,
 ) -> Plan:
     """Text2Motion's hybrid planner: shooting, then the integrated search (module docstring).
 
@@ -311,20 +326,17 @@ def text2motion(
     verified exactly in that order until the node has ``beam`` feasible children (for the
     successor scenes and the returned plan), instead of running the motion planners for
     every proposal.
+    ``lexical``, ``goal_normalize``: the lexical prior's weight and the option scores of goal
+    decoding (:func:`tamp.llmplan.decoding.predict_goal_sets`; ``normalize`` is the proposals').
     """
     _check_options(shooting, proposal, copy_atoms, prune, normalize)
+    check_normalize(goal_normalize, GOAL_NORMALIZATIONS)
     run = Run(problem, "text2motion", backend, seed, time_limit, examples, adapter=adapter)
     top_k, beam = max(1, int(top_k)), max(1, int(beam))
-    if goals is not None:
-        goals, avoid, decoding = _given_goals(run, goals), frozenset(), "given"
-        posterior = [1.0 / max(1, len(goals))] * len(goals)
-    else:
-        decoded = predict_goal_sets(run, normalize=normalize, beam=goal_beam, top=top_k, miss_cost=miss_cost,
-                                    copy_atoms=copy_atoms)  # fmt: skip
-        mass = dict(zip(decoded.sets, softmax(decoded.scores)))
-        goals, decoding, avoid = undominated(decoded.sets), "structured", decoded.forbidden
-        posterior = [mass[g] for g in goals]
-    extra = {"goal_decoding": decoding, "normalize": normalize,
+    goals, avoid, decoding, posterior = _goal_sets(run, goals, dict(
+        normalize=goal_normalize, beam=goal_beam, top=top_k, miss_cost=miss_cost, copy_atoms=copy_atoms, lexical=lexical))
+    extra = {"goal_decoding": decoding, "normalize": normalize, "goal_normalize": goal_normalize,
+             "lexical": lexical,
              "predicted_goals": [sorted(run.vocab.atom_surface(a) for a in g) for g in goals],
              "proposal": proposal, "top_k": top_k, "beam": beam,
              "s_geo": "verified" if feasibility is None else "learned"}  # fmt: skip

@@ -39,6 +39,8 @@ def check_solved(problem, plan) -> None:
     assert verify(GeometryContext(problem.initial_scene, seed=1), problem.initial_scene, plan.steps).ok
     llm = plan.stats["llm"]
     assert llm["adapter"] and llm["errors"] == []
+    if "lexical" in llm and "goal_normalize" not in llm:  # llmp, with the domain's own adapter: sum
+        assert llm["normalize"] == "sum" and llm["lexical"] > 0
     for kind in ("malformed", "unknown-skill", "unknown-predicate", "unknown-object", "wrong-arity", "wrong-type"):
         assert llm["rejected_by_kind"].get(kind, 0) == 0
 

@@ -207,6 +207,28 @@ def test_a_set_that_leaves_a_named_object_out_pays_the_miss_cost(model):
     assert forced.sets and all(named <= {o for a in s for o in a[1:]} for s in forced.sets)
 
 
+def test_each_atom_of_a_set_adds_its_prior_to_the_score(model):
+    """``prior``: every atom a set holds adds its prior to the set's score, so a set's score
+    moves by exactly the sum of its atoms' priors, and a large cost keeps an atom out."""
+    from tamp.llmplan.common import LLMAccount
+
+    atoms = [("on", "red", "rack"), ("on", "blue", "rack"), ("on", "green", "rack")]
+    surface = lambda a: f"{a[0]}({', '.join(a[1:])})"  # noqa: E731
+    prompt = "Put the red box on the rack. Goal predicate set: ["
+    prior = {atoms[0]: -0.5, atoms[1]: -2.0, atoms[2]: 0.0}
+    base = decode_goal_sets(LLMAccount(model), prompt, None, atoms, surface, beam=3, top=3)
+    plain = dict(zip(base.sets, base.scores))
+    moved = decode_goal_sets(LLMAccount(model), prompt, None, atoms, surface, beam=3, top=3, prior=prior)
+    shared = [s for s in moved.sets if s in plain]
+    assert shared
+    for s, score in zip(moved.sets, moved.scores):
+        if s in plain:
+            assert score == pytest.approx(plain[s] + sum(prior[a] for a in s), abs=1e-4)
+    barred = decode_goal_sets(LLMAccount(model), prompt, None, atoms, surface, beam=3, top=3,
+                              prior={**prior, atoms[0]: -100.0})  # fmt: skip
+    assert barred.sets and all(atoms[0] not in s for s in barred.sets[:1])
+
+
 def test_written_out_atoms_are_in_every_decoded_set_and_negated_ones_in_none(model):
     """Lexically constrained decoding: the model alone decodes sets without on(blue, rack) or
     with on(green, rack); with the one required and the other forbidden, every set has the

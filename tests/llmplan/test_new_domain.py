@@ -40,6 +40,7 @@ def test_zero_shot_llmp_uses_the_general_adapter_and_says_so(tmp_path):
     llm = json.loads((tmp_path / "p.json").read_text())["stats"]["llm"]
     assert llm["adapter_kind"] == "general" and llm["adapter"] == str(GENERAL_ADAPTER)
     assert llm["prompt"] == "zero-shot" and "general adapter" in out.stderr
+    assert llm["normalize"] == "pmi"  # auto: no adapter of the domain's own
     assert llm["predicted_goals"] and all(isinstance(a, str) for s in llm["predicted_goals"] for a in s)
 
 

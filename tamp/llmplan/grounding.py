@@ -1,0 +1,228 @@
+"""Lexical grounding: how strongly an instruction's own words point at each goal literal.
+
+The goal decoder (:mod:`tamp.llmplan.decoding`) scores literals with the language model; a
+135M model on a domain it never saw often misses what the instruction plainly says ("Pick
+up can1" decoded as ``bot-at(bed1)``). For every literal, this module reads the words the
+domain itself uses for it and checks which of them the instruction says:
+
+- the predicate's name and ``:text`` ("can-full", "{?c} is full");
+- the skills that make it true, by name and ``:text`` ("fill-can", "switch on {?p}"); for
+  ``not p``, the skills that make ``p`` false ("turn-off") and the predicate's words turned
+  into their opposites ("open" -> "close", "on" -> "off": :data:`ANTONYMS`).
+
+Words are compared by stem ("chopped" ~ "chop", "dried" ~ "dry"), a few English verbs of
+one act share one stem (:data:`SYNONYMS`: "pick up" ~ "take", "shut" ~ "close"), and a
+clause's words count fully for the literals about the objects that clause names, half for
+the others. Words that name an argument's type, and the instruction's words that are part
+of an object's name, do not count: they say which object, not which relation.
+
+Objects are named by name, or described by an unchanging initial fact whose predicate the
+instruction says ("the room with the window": ``has-window(roomb)``); one unchanging fact
+away from those is *related* ("light up roomb": ``lamp-in(lamp2, roomb)``).
+
+:meth:`Grounding.prior` turns this into a cost in nats, ``weight`` times: the unsaid share
+of the literal's best word set, 1 when it is about no named object (0.5 when about a related
+one), 1 per argument that is a sibling of a named object (``can2`` when ``can1`` is named),
+and 1 when it holds already (an instruction asks for a change).
+
+Every word list comes from the domain (names, types, ``:text``) or is general English
+(function words, :data:`SYNONYMS`, :data:`ANTONYMS`); nothing here names a domain. The lists
+were written while the dev set's failures were read, so they are measured on the held-out
+set apart (``benchmarks/llm_new_domains.py --sets heldout``, ``docs/llm-new-domains.md``).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable
+
+from tamp.llmplan.parsing import positive
+from tamp.llmplan.verbalise import split_words
+
+LEXICAL_WEIGHT = 3.0  # nats a literal pays when the instruction says none of its words
+# particles tell "turn on" from "turn off" but say little alone: half a word
+PARTICLES = frozenset("on off up down out away back over".split())
+STOPWORDS = frozenset(
+    "a an the to of at in into is are be been being was were it its it's and or then also too please could would will "
+    "can may might must should shall you your me my i we us our they them their this that these those there here "
+    "with for from by as so if when once after before while until done finished like want need mind love thanks "
+    "thank some any all every each both either other another one ones what which whatever whichever who whom "
+    "still already yet now right just only very much trouble sure make get let do does did has have had not no "
+    "never without don't isn't than where how".split()
+)
+_WORD = re.compile(r"[a-z0-9][a-z0-9'-]*")
+_NEGATION = frozenset("not no never without off".split())
+
+
+def stem(word: str) -> str:
+    """A crude English stem: ``chopped`` -> ``chop``, ``dried`` -> ``dry``, ``served`` ->
+    ``serv``, ``serve`` -> ``serv``, ``boxes`` -> ``box``."""
+    w = word.lower()
+    for suffix, keep in (("ies", "y"), ("ied", "y"), ("ing", ""), ("ed", ""), ("es", ""), ("s", "")):
+        if w.endswith(suffix) and len(w) - len(suffix) >= (2 if keep else 3) and not (suffix == "s" and w.endswith("ss")):
+            w = w[: -len(suffix)] + keep
+            break
+    if len(w) >= 4 and w[-1] == w[-2] and w[-1] not in "lsz":
+        w = w[:-1]  # "chopp" -> "chop"
+    return w[:-1] if len(w) >= 4 and w.endswith("e") else w
+
+
+def _content(words: Iterable[str], drop: frozenset = frozenset()) -> dict[str, float]:
+    """Stem -> weight of the content words among ``words`` (function words and ``drop`` out)."""
+    out: dict[str, float] = {}
+    for w in words:
+        s = stem(w)
+        if w in STOPWORDS or s in drop or not s.isalpha() or len(s) < 2:
+            continue
+        out[s] = max(out.get(s, 0.0), 0.5 if w in PARTICLES else 1.0)
+    return out
+
+
+def _template_words(text: str | None) -> list[str]:
+    return [w for part in re.sub(r"\{[^{}]*\}", " ", text or "").lower().split() for w in split_words(part)]
+
+
+# English verbs that robot instructions use for the same act: one stem stands for each group
+# (general language, not any domain's: a domain's own words come from its names and :text)
+SYNONYMS = (
+    "go move walk head drive travel navigate",
+    "take pick grab fetch collect lift",
+    "put place set drop leave lay",
+    "turn switch",
+    "close shut",
+    "bring carry deliver give hand",
+)
+_CANONICAL = {stem(w): group.split()[0] for group in SYNONYMS for w in group.split()}
+# how English says a predicate false: "off" for lamp-on, "close" for door-open
+ANTONYMS = (("on", "off"), ("open", "close"), ("full", "empty"), ("in", "out"), ("up", "down"), ("clean", "dirty"))
+_OPPOSITE = {_CANONICAL.get(stem(a), stem(a)): _CANONICAL.get(stem(b), stem(b)) for pair in ANTONYMS
+             for a, b in (pair, pair[::-1])}  # fmt: skip
+_CLAUSE = re.compile(r"[,.;:!?]|\bthen\b")
+
+
+def _canonical(words: dict[str, float]) -> dict[str, float]:
+    return {_CANONICAL.get(w, w): v for w, v in words.items()}
+
+
+class Grounding:
+    """For one problem: each literal's words and the instruction's; :meth:`prior` scores."""
+
+    def __init__(self, problem, task, instruction: str, weight: float = LEXICAL_WEIGHT) -> None:
+        from tamp.llmplan.instruction import written_names
+
+        self.weight = weight
+        self.objects = {o.lower(): t for o, t in problem.all_objects().items()}
+        text = written_names(instruction or "", problem.all_objects()).lower()
+        self.clauses = [self._read(part) for part in _CLAUSE.split(text)]
+        self.mentioned = set().union(*(m for m, _ in self.clauses)) if self.clauses else set()
+        self.said = {w: v for _, words in self.clauses for w, v in words.items()}
+        self.negated = bool(_NEGATION & set(_WORD.findall(text)))
+        self._sources = self._by_fact(problem.domain, task)
+        changing = {i for op in task.ops for i in (*op.add, *op.delete)}
+        facts = [(a.predicate.lower(), *(x.lower() for x in a.args)) for a in problem.init]
+        self.static = [f for f in facts if task.fact_index.get(f) not in changing]
+        self.named, self.related = self._described(self.mentioned, self.said)
+        self.initial = {f for i, f in enumerate(task.facts) if task.init >> i & 1}
+        self.clauses = [(set().union(*self._described(named, words)), words) for named, words in self.clauses]
+
+    def _read(self, text: str) -> tuple[set[str], dict[str, float]]:
+        """(objects named, content words) of a piece of the instruction."""
+        tokens = _WORD.findall(text)
+        words = [w for t in tokens if t not in self.objects for w in split_words(t)]
+        return {t for t in tokens if t in self.objects}, _canonical(_content(words))
+
+    def _skill_words(self, skill) -> list[dict[str, float]]:
+        drop = frozenset(stem(w) for p in skill.parameters for w in split_words(str(p.type or "")))
+        return [_canonical(_content(split_words(skill.name), drop)),
+                _canonical(_content(_template_words(skill.text), drop))]  # fmt: skip
+
+    def _own_words(self, domain, predicate: str) -> list[dict[str, float]]:
+        decl = domain.predicates.get(predicate.lower())
+        drop = frozenset(stem(w) for p in (decl.parameters if decl else ()) for w in split_words(str(p.type or "")))
+        own = [_canonical(_content(split_words(predicate), drop))]
+        if decl is not None and decl.text:
+            own.append(_canonical(_content(_template_words(decl.text), drop)))
+        return own
+
+    def _by_fact(self, domain, task) -> dict[tuple, list[dict[str, float]]]:
+        """Literal -> the word sets that name it (its predicate's, and its achievers')."""
+        skills = {name.lower(): self._skill_words(s) for name, s in domain.skills.items()}
+        makes: dict[int, set[str]] = {}
+        breaks: dict[int, set[str]] = {}
+        for op in task.ops:
+            for i in op.add:
+                makes.setdefault(i, set()).add(op.name.lower())
+            for i in op.delete:
+                breaks.setdefault(i, set()).add(op.name.lower())
+        self._own = {p: self._own_words(domain, p) for p in {f[0] for f in task.facts} | set(domain.predicates)}
+        out: dict[tuple, list[dict[str, float]]] = {}
+        for i, fact in enumerate(task.facts):
+            own = self._own[fact[0]]
+            out[fact] = own + [w for name in sorted(makes.get(i, ())) for w in skills.get(name, [])]
+            negated = [w for name in sorted(breaks.get(i, ())) for w in skills.get(name, [])]
+            opposite = [{_OPPOSITE[w]: v for w, v in words.items() if w in _OPPOSITE} for words in own]
+            out[("not", *fact)] = negated + opposite + (own if self.negated else [])
+        return out
+
+    def _described(self, mentioned: set[str], said: dict[str, float]) -> tuple[set[str], set[str]]:
+        """(objects named or described, objects related to those): an object is described
+        by an unchanging initial fact whose predicate ``said`` says ("the room with the
+        window": ``has-window(roomb)``), and related to a named one by an unchanging fact
+        they share ("light up roomb": ``lamp-in(lamp2, roomb)``)."""
+        named = set(mentioned)
+        for fact in self.static:
+            if any(_fraction(w, said) >= 1.0 for w in self._own.get(fact[0], ())):
+                named |= set(fact[1:])
+        related: set[str] = set()
+        for fact in self.static:
+            if set(fact[1:]) & named:
+                related |= set(fact[1:]) - named
+        return named, related
+
+    def said_fraction(self, literal: tuple) -> float:
+        """How much of the best word set naming ``literal`` the instruction says (0..1): in
+        the clauses naming its objects, or half as much anywhere in the instruction."""
+        args = {a.lower() for a in positive(literal)[1:]}
+        local = [words for named, words in self.clauses if named & args]
+        best = 0.0
+        for words in self._sources.get(literal, ()):
+            best = max(best, 0.5 * _fraction(words, self.said), *(_fraction(words, said) for said in local))
+        return best
+
+    def siblings_missed(self, literal: tuple) -> int:
+        """Arguments of ``literal`` not named although an object of their type is."""
+        mentioned_types = {self.objects[o] for o in self.mentioned}
+        return sum(1 for a in positive(literal)[1:] if a.lower() not in self.named | self.related
+                   and self.objects.get(a.lower()) in mentioned_types)  # fmt: skip
+
+    def unnamed(self, literal: tuple) -> float:
+        """0 when ``literal`` is about a named or described object, 0.5 about a related one,
+        1 about neither (and 0 when the instruction names none)."""
+        if not self.named:
+            return 0.0
+        args = {a.lower() for a in positive(literal)[1:]}
+        return 0.0 if args & self.named else 0.5 if args & self.related else 1.0
+
+    def prior(self, literal: tuple) -> float:
+        """What decoding ``literal`` costs (<= 0): :attr:`weight` times the unsaid fraction of
+        its words, plus its :meth:`unnamed` share, plus one per :meth:`siblings_missed`, plus
+        one when it holds already (an instruction asks for a change; the model copies the
+        listed relations: "Launder the black dress" decoded as ``in-hamper(black-dress)``,
+        8 nats above ``laundered(black-dress)``)."""
+        unsaid = 1.0 - self.said_fraction(literal) if self.said else 0.0
+        held = 1.0 if literal in self.initial else 0.0
+        return -self.weight * (unsaid + self.unnamed(literal) + self.siblings_missed(literal) + held)
+
+    def priors(self, literals: Iterable[tuple]) -> dict[tuple, float]:
+        return {a: self.prior(a) for a in literals}
+
+
+def _fraction(words: dict[str, float], said: dict[str, float]) -> float:
+    """The weight of ``words`` that ``said`` holds, over the lesser of their weight and two words."""
+    total = sum(words.values())
+    if not total:
+        return 0.0
+    return min(1.0, sum(v for w, v in words.items() if w in said) / min(total, 2.0))
+
+
+__all__ = ["Grounding", "LEXICAL_WEIGHT", "stem"]

@@ -1,0 +1,91 @@
+"""Lexical grounding (tamp.llmplan.grounding): which goal literals an instruction's own words
+point at, read from the domain's names and templates. No model needed."""
+
+from __future__ import annotations
+
+import tamp
+from tamp.llmplan.decoding import literals
+from tamp.llmplan.grounding import Grounding, stem
+
+# a small domain written for this test: no :text on the predicates, templates on two skills
+DOMAIN = """
+(define (domain workshop)
+  (:requirements :strips :typing)
+  (:types bench tool heater)
+  (:predicates (robot-at ?b - bench) (tool-on ?t - tool ?b - bench) (holding ?t - tool)
+               (sharpened ?t - tool) (heater-running ?h - heater) (heater-near ?h - heater ?b - bench)
+               (has-vice ?b - bench))
+  (:action walk :parameters (?from - bench ?to - bench)
+    :precondition (robot-at ?from) :effect (and (robot-at ?to) (not (robot-at ?from))))
+  (:skill grab :parameters (?t - tool ?b - bench) :text "pick up {?t} from {?b}"
+    :precondition (and (robot-at ?b) (tool-on ?t ?b)) :effect (and (holding ?t) (not (tool-on ?t ?b))))
+  (:skill lay-down :parameters (?t - tool ?b - bench) :text "put {?t} down on {?b}"
+    :precondition (and (robot-at ?b) (holding ?t)) :effect (and (tool-on ?t ?b) (not (holding ?t))))
+  (:action sharpen :parameters (?t - tool ?b - bench)
+    :precondition (and (robot-at ?b) (has-vice ?b) (holding ?t)) :effect (sharpened ?t))
+  (:action start-heater :parameters (?h - heater ?b - bench)
+    :precondition (and (robot-at ?b) (heater-near ?h ?b)) :effect (heater-running ?h))
+  (:action stop-heater :parameters (?h - heater ?b - bench)
+    :precondition (and (robot-at ?b) (heater-near ?h ?b) (heater-running ?h)) :effect (not (heater-running ?h))))
+"""
+PROBLEM = """
+(define (problem shop) (:domain workshop)
+  (:instruction "-")
+  (:objects north south - bench chisel1 chisel2 saw - tool h1 h2 - heater)
+  (:init (robot-at north) (tool-on chisel1 north) (tool-on chisel2 south) (tool-on saw north)
+         (heater-near h1 north) (heater-near h2 south) (heater-running h2) (has-vice south))
+  (:goal (holding saw)))
+"""
+
+
+def grounding(instruction: str) -> tuple[Grounding, list]:
+    problem = tamp.load_problem(PROBLEM, tamp.load_domain(DOMAIN))
+    task = tamp.ground(problem)
+    return Grounding(problem, task, instruction), literals(task)
+
+
+def best(instruction: str) -> tuple:
+    g, vocabulary = grounding(instruction)
+    return max(vocabulary, key=g.prior)
+
+
+def test_stems_join_inflections():
+    assert stem("chopped") == stem("chop") == "chop"
+    assert stem("dried") == stem("dry") == "dry"
+    assert stem("served") == stem("serve")
+    assert stem("sharpened") == stem("sharpen")
+    assert stem("glass") == "glass" and stem("boxes") == "box"
+
+
+def test_a_skill_verb_points_at_its_effect_on_the_named_object():
+    # "pick up" is grab's template; chisel1 is named, so chisel2 and the saw pay as its siblings
+    assert best("Pick up chisel1.") == ("holding", "chisel1")
+    g, _ = grounding("Pick up chisel1.")
+    assert g.prior(("holding", "chisel1")) == 0.0
+    assert g.prior(("holding", "chisel2")) < g.prior(("holding", "chisel1"))
+    # the predicate's own name, inflected
+    assert best("Sharpen chisel2.") == ("sharpened", "chisel2")
+
+
+def test_a_negation_is_said_by_the_skill_that_makes_a_fact_false():
+    g, vocabulary = grounding("Stop h2.")
+    assert ("not", "heater-running", "h2") in vocabulary
+    assert best("Stop h2.") == ("not", "heater-running", "h2")
+    assert g.prior(("not", "heater-running", "h2")) > g.prior(("heater-running", "h1"))
+
+
+def test_unchanging_facts_describe_and_relate_objects():
+    # "the bench with the vice" is south (has-vice); "the heater by north" is h1 (heater-near)
+    assert best("Walk to the bench with the vice.") == ("robot-at", "south")
+    assert best("Start the heater near north.") == ("heater-running", "h1")
+
+
+def test_what_already_holds_pays():
+    g, _ = grounding("Put the saw down.")
+    # tool-on(saw, north) holds initially: the instruction asks for a change
+    assert g.prior(("tool-on", "saw", "north")) == g.prior(("tool-on", "saw", "south")) - g.weight
+
+
+def test_type_words_and_object_names_are_not_relation_words():
+    g, _ = grounding("Hand me the saw.")
+    assert "saw" not in g.said and "tool" not in {w for ws in g._sources[("holding", "saw")] for w in ws}
