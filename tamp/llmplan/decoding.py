@@ -46,8 +46,8 @@ import math
 from dataclasses import dataclass, field, replace
 from typing import Callable
 
-from tamp.llmplan.instruction import Constraints, mentions_enough, named_subjects, read_constraints
 from tamp.llmplan.grounding import LEXICAL_WEIGHT, Grounding
+from tamp.llmplan.instruction import Constraints, mentions_enough, named_subjects, read_constraints
 from tamp.llmplan.parsing import GroundAtom, arguments, is_negative, negative, positive, split_literals
 
 NORMALIZATIONS = ("mean", "sum", "pmi")

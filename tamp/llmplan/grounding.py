@@ -78,6 +78,11 @@ def _content(words: Iterable[str], drop: frozenset = frozenset()) -> dict[str, f
     return out
 
 
+def _type_stems(parameters) -> frozenset[str]:
+    """The stems of the parameters' type names: they say which object, not which relation."""
+    return frozenset(stem(w) for p in parameters for w in split_words(str(p.type or "")))
+
+
 def _template_words(text: str | None) -> list[str]:
     return [w for part in re.sub(r"\{[^{}]*\}", " ", text or "").lower().split() for w in split_words(part)]
 
@@ -117,11 +122,14 @@ class Grounding:
         self.mentioned = set().union(*(m for m, _ in self.clauses)) if self.clauses else set()
         self.said = {w: v for _, words in self.clauses for w, v in words.items()}
         self.negated = bool(_NEGATION & set(_WORD.findall(text)))
-        self._sources = self._by_fact(problem.domain, task)
+        domain = problem.domain
+        self._own = {p: self._own_words(domain, p) for p in {f[0] for f in task.facts} | set(domain.predicates)}
+        self._sources = self._by_fact(domain, task)
         changing = {i for op in task.ops for i in (*op.add, *op.delete)}
         facts = [(a.predicate.lower(), *(x.lower() for x in a.args)) for a in problem.init]
         self.static = [f for f in facts if task.fact_index.get(f) not in changing]
         self.named, self.related = self._described(self.mentioned, self.said)
+        self._mentioned_types = {self.objects[o] for o in self.mentioned}
         self.initial = {f for i, f in enumerate(task.facts) if task.init >> i & 1}
         self.clauses = [(set().union(*self._described(named, words)), words) for named, words in self.clauses]
 
@@ -132,13 +140,13 @@ class Grounding:
         return {t for t in tokens if t in self.objects}, _canonical(_content(words))
 
     def _skill_words(self, skill) -> list[dict[str, float]]:
-        drop = frozenset(stem(w) for p in skill.parameters for w in split_words(str(p.type or "")))
+        drop = _type_stems(skill.parameters)
         return [_canonical(_content(split_words(skill.name), drop)),
                 _canonical(_content(_template_words(skill.text), drop))]  # fmt: skip
 
     def _own_words(self, domain, predicate: str) -> list[dict[str, float]]:
         decl = domain.predicates.get(predicate.lower())
-        drop = frozenset(stem(w) for p in (decl.parameters if decl else ()) for w in split_words(str(p.type or "")))
+        drop = _type_stems(decl.parameters if decl else ())
         own = [_canonical(_content(split_words(predicate), drop))]
         if decl is not None and decl.text:
             own.append(_canonical(_content(_template_words(decl.text), drop)))
@@ -154,7 +162,6 @@ class Grounding:
                 makes.setdefault(i, set()).add(op.name.lower())
             for i in op.delete:
                 breaks.setdefault(i, set()).add(op.name.lower())
-        self._own = {p: self._own_words(domain, p) for p in {f[0] for f in task.facts} | set(domain.predicates)}
         out: dict[tuple, list[dict[str, float]]] = {}
         for i, fact in enumerate(task.facts):
             own = self._own[fact[0]]
@@ -191,9 +198,8 @@ class Grounding:
 
     def siblings_missed(self, literal: tuple) -> int:
         """Arguments of ``literal`` not named although an object of their type is."""
-        mentioned_types = {self.objects[o] for o in self.mentioned}
-        return sum(1 for a in positive(literal)[1:] if a.lower() not in self.named | self.related
-                   and self.objects.get(a.lower()) in mentioned_types)  # fmt: skip
+        return sum(1 for a in positive(literal)[1:] if a.lower() not in self.named and a.lower() not in self.related
+                   and self.objects.get(a.lower()) in self._mentioned_types)  # fmt: skip
 
     def unnamed(self, literal: tuple) -> float:
         """0 when ``literal`` is about a named or described object, 0.5 about a related one,
