@@ -9,7 +9,9 @@ families, all kept out of the general adapter's training data
   three with templates). Their failures have been read while the planners and the data
   generator were changed, so their figures flatter;
 - ``heldout``: the three under ``benchmarks/heldout_domains/``, written later and not read
-  (not their instructions, nor their failures) while anything was changed: report them apart.
+  (not their instructions, nor their failures) while anything was changed: report them apart;
+- ``heldout2``: three more under ``benchmarks/heldout2_domains/``, written the same way after
+  ``heldout`` had been run, for the changes made after that run.
 
 Every run goes through ``tamp compare``'s runner, which judges success against the row's
 formal goal; bfs runs beside the LLM planners. Conditions:
@@ -40,7 +42,8 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))  # llm_planning's report helpers
 
-SETS = {"dev": ROOT / "benchmarks" / "new_domains", "heldout": ROOT / "benchmarks" / "heldout_domains"}
+SETS = {"dev": ROOT / "benchmarks" / "new_domains", "heldout": ROOT / "benchmarks" / "heldout_domains",
+        "heldout2": ROOT / "benchmarks" / "heldout2_domains"}
 DOMAINS = {name: sorted(p.parent.parent for p in folder.glob("*/eval/instructions.tsv")) for name, folder in SETS.items()}
 LLM_PLANNERS = "saycan,text2motion,hierarchical,llmp"
 CONDITIONS = ("general", "trained", "base")
@@ -134,7 +137,7 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--planners", default=LLM_PLANNERS, help=f"LLM planners (default {LLM_PLANNERS}); bfs is added")
     ap.add_argument("--conditions", default="general,base", help="of general, trained, base (default general,base)")
-    ap.add_argument("--sets", default="dev,heldout", help=f"of {', '.join(SETS)} (default both, reported apart)")
+    ap.add_argument("--sets", default="dev,heldout", help=f"of {', '.join(SETS)} (default dev,heldout; each reported apart)")
     ap.add_argument("--domains", default="", help="comma-separated domain names (default every one of the sets)")
     ap.add_argument("--train", action="store_true", help="first run tamp train-llm on each domain (for 'trained')")
     ap.add_argument("--train-minutes", type=float, default=4.0, help="--max-minutes per train-llm run (default 4)")

@@ -74,6 +74,12 @@ def check_normalize(normalize: str, allowed: tuple[str, ...] = NORMALIZATIONS) -
     return normalize
 
 
+def resolve_normalize(normalize: str, own_adapter: bool) -> str:
+    """``normalize`` with ``auto`` resolved: ``sum`` under the domain's own adapter, else ``pmi``
+    (see :data:`GOAL_NORMALIZE`)."""
+    return ("sum" if own_adapter else "pmi") if normalize == "auto" else normalize
+
+
 def check_copy_atoms(copy_atoms) -> bool:
     from tamp.errors import TampError
 
@@ -285,8 +291,7 @@ def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, 
     (:class:`tamp.llmplan.grounding.Grounding`; 0 turns it off)."""
     task = run.symbolic.task
     root = run.root()
-    if normalize == "auto":
-        normalize = "sum" if run.own_adapter else "pmi"
+    normalize = resolve_normalize(normalize, run.own_adapter)
     prompt, null = run.prompt_pair("goals", root, normalize)
     space = run.state_space
     consistent = None
@@ -302,6 +307,40 @@ def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, 
                                miss_cost=miss_cost, required=said.required, forbidden=said.forbidden,
                                at_least=said.at_least, prior=prior)  # fmt: skip
     return replace(changes_first(decoded, set(root.relations(run.problem, run.symbolic))), normalize=normalize)
+
+
+@dataclass(frozen=True)
+class GoalBelief:
+    """What a planner believes the instruction asks for: the predicted goal sets (best first,
+    none contained in a better one), the atoms no set may hold, and each set's posterior mass."""
+
+    sets: list[frozenset]
+    forbidden: frozenset
+    posterior: list[float]
+    normalize: str = "sum"
+
+    def mass(self, atoms) -> float:
+        """The posterior mass of the sets that hold in ``atoms`` (0 when none does)."""
+        return held_mass(atoms, self.sets, self.posterior, self.forbidden)
+
+
+def goal_belief(run, **options) -> GoalBelief:
+    """:func:`predict_goal_sets` (with ``options``) as a :class:`GoalBelief`: the posterior is
+    ``softmax(scores)`` over the decoded sets, and a set contained in a better-ranked one is
+    dropped (reaching it would end a search before the better prediction holds)."""
+    decoded = predict_goal_sets(run, **options)
+    scores = [v if math.isfinite(v) else -1e30 for v in decoded.scores]
+    weights = [math.exp(v - max(scores)) for v in scores]
+    mass = {g: w / (sum(weights) or 1.0) for g, w in zip(decoded.sets, weights)}
+    sets = undominated(decoded.sets)
+    return GoalBelief(sets, decoded.forbidden, [mass[g] for g in sets], decoded.normalize)
+
+
+def held_mass(atoms, goals: list[frozenset], posterior: list[float], avoid: frozenset = frozenset()) -> float:
+    """The posterior mass of the ``goals`` that hold in ``atoms`` (0 when none does; none holds
+    where an ``avoid`` atom does)."""
+    atoms = atoms if isinstance(atoms, (set, frozenset)) else set(atoms)
+    return sum(p for g, p in zip(goals, posterior) if holds(g, avoid, atoms))
 
 
 def literals(task) -> list[GroundAtom]:

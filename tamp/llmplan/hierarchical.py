@@ -10,6 +10,13 @@ inapplicable. The proposals are verified geometrically from the initial scene, b
 the first that verifies is returned (the formal goal then decides ``solved``, and never
 which proposal is chosen), otherwise the one with the longest geometrically verified
 prefix, unsolved, with the reason.
+
+``done_value="model"`` (the default) leaves the end of a plan to the model; with
+``"goals"``, as in :mod:`tamp.llmplan.saycan`, a proposal ends only where a goal set decoded
+from the instruction holds, its ``done()`` scored by the log of the posterior mass held
+there. Measured on the dev set of ``benchmarks/llm_new_domains.py`` (normalize=pmi, 30 s a
+run): ``"goals"`` 18 of 107 (median 30.6 s: the beam rarely reaches a decoded set in time),
+``"model"`` 28 of 107 (17.4 s).
 """
 
 from __future__ import annotations
@@ -23,11 +30,17 @@ from tamp.plan import Plan, Step
 from tamp.planning import register_planner
 from tamp.llmplan import prompts
 from tamp.llmplan.common import Run, log_softmax
-from tamp.llmplan.decoding import check_normalize, option_values_many
+from tamp.llmplan.decoding import (GOAL_NORMALIZATIONS, GOAL_NORMALIZE, GoalBelief, check_normalize, goal_belief,
+                                   option_values_many, resolve_normalize)
+from tamp.llmplan.grounding import LEXICAL_WEIGHT
+from tamp.llmplan.saycan import check_done_value, done_belief, step_limit
 
 
-def decode_plans(run: Run, width: int, max_steps: int, normalize: str) -> list[tuple[float, list[Step]]]:
-    """Up to ``width`` whole plans (score, steps), best first, by beam search over skills."""
+def decode_plans(run: Run, width: int, max_steps: int, normalize: str,
+                 belief: GoalBelief | None = None) -> list[tuple[float, list[Step]]]:  # fmt: skip
+    """Up to ``width`` whole plans (score, steps), best first, by beam search over skills.
+    With a ``belief``, ``done()`` also scores the log of its mass held where the plan ends
+    (a plan ends only where a predicted goal set holds)."""
     prompt, null = run.prompt_pair("plan", run.root(), normalize)
     live: list[tuple[float, int, list[Step]]] = [(0.0, run.symbolic.init, [])]
     finished: list[tuple[float, list[Step]]] = []
@@ -50,7 +63,9 @@ def decode_plans(run: Run, width: int, max_steps: int, normalize: str) -> list[t
                 if not math.isfinite(values[i]):
                     continue
                 if i == len(applicable):  # done()
-                    finished.append((score + values[i], steps))
+                    held = 1.0 if belief is None else belief.mass(run.symbolic.atoms(state))
+                    if held > 0.0:
+                        finished.append((score + values[i] + math.log(held), steps))
                 else:
                     grown.append((score + values[i], run.symbolic.apply(state, applicable[i]), [*steps, applicable[i]]))
         live = sorted(grown, key=lambda h: -h[0])[:width]
@@ -72,19 +87,27 @@ def hierarchical(
     backend: str | LanguageModel = "local",
     seed: int | None = None,
     time_limit: Deadline | float | None = 120.0,
-    max_steps: int = 12,
+    max_steps: int | None = None,
     top_k: int = 3,
-    normalize: str = "sum",
+    normalize: str = GOAL_NORMALIZE,
     examples=None,
     adapter: str | bool | None = None,
+    done_value: str = "model",
+    lexical: float = LEXICAL_WEIGHT,
 ) -> Plan:
-    """``top_k`` (k) whole plans proposed by the LLM; the first feasible one (see the module docstring)."""
-    check_normalize(normalize)
+    """``top_k`` (k) whole plans proposed by the LLM; the first feasible one (see the module
+    docstring). ``normalize``, ``done_value``, ``lexical`` and ``max_steps`` as in
+    :func:`tamp.llmplan.saycan.saycan`."""
+    check_normalize(normalize, GOAL_NORMALIZATIONS)
+    check_done_value(done_value)
     run = Run(problem, "hierarchical", backend, seed, time_limit, examples, adapter=adapter)
+    normalize = resolve_normalize(normalize, run.own_adapter)
     candidates: list[dict] = []
-    extra = {"candidates": candidates, "normalize": normalize, "decoding": "structured"}
+    extra = {"candidates": candidates, "normalize": normalize, "decoding": "structured", "done_value": done_value}
+    belief = done_belief(run, done_value, lexical, extra)
+    extra["max_steps"] = max_steps = step_limit(run, max_steps, belief)
     best: tuple[int, list[Step], str] | None = None  # (verified prefix length, steps, reason)
-    for score, steps in decode_plans(run, max(1, int(top_k)), max_steps, normalize):
+    for score, steps in decode_plans(run, max(1, int(top_k)), max_steps, normalize, belief):
         info = {"steps": [str(s) for s in steps], "score": round(score, 3)}
         candidates.append(info)
         if run.out_of_time():

@@ -31,6 +31,13 @@ from tamp.search.statespace import StateSpace
 PRUNE = ("none", "dead-ends", "budget")
 
 
+def steps_to(symbolic: Symbolic, space: StateSpace | None, goal: frozenset, avoid: frozenset = frozenset()) -> int | None:
+    """Symbolic steps from the initial state to a state where ``goal`` holds (None when the
+    state space is not enumerable or ``goal`` is unreachable)."""
+    d = Pruner(symbolic, space, goal, "none", 0, avoid).distance(symbolic.init)
+    return d if d is not None and d >= 0 else None
+
+
 class Pruner:
     """Prunes or defers a node's proposals against ``goal`` (the first predicted set; with
     ``avoid`` atoms, a state holds it only where none of them does).
@@ -48,7 +55,7 @@ class Pruner:
         self.mode = mode
         self.max_steps = max_steps
         self.counts = {"undo": 0, "dead-end": 0, "budget": 0}
-        self.space = space if mode != "none" else None
+        self.space = space  # kept under "none" too: the distance sets the search's depth
         self.dist = None
         index = symbolic.task.fact_index
         wanted, false = split_literals(goal)
@@ -69,7 +76,7 @@ class Pruner:
         """Why ``step`` at ``node`` (the ``depth``-th step, from 0) is pruned (``"dead-end"``,
         ``"budget"``) or deferred (``"undo"``), or None. ``left``: :meth:`_left` of ``node``,
         when the caller has it."""
-        if self.mode == "none":
+        if self.mode == "none" or self.dist is None:
             return None
         nxt = self.symbolic.apply(node.symbolic, step)
         if isinstance(nxt, Rejection):
@@ -89,7 +96,7 @@ class Pruner:
         """``ranked`` ((step, score) pairs, best first) as (kept, deferred), each in order,
         without the pruned; counted by reason."""
         kept, deferred = [], []
-        left = self._left(node) if self.dist is not None else None  # the path replayed once per node
+        left = self._left(node) if self.dist is not None and self.mode != "none" else None  # the path, replayed once
         for pair in ranked:
             why = self.why(node, pair[0], depth, left)
             if why:

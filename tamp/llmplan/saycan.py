@@ -12,6 +12,14 @@ best is chosen. Affordances are evaluated lazily, best p_LLM first, and
 the search stops as soon as no later option can beat the best product (exact, since
 p_affordance <= 1).
 
+``done()`` has a value function too (``done_value="goals"``, the default): the posterior
+mass of the goal sets decoded from the instruction (:func:`tamp.llmplan.decoding.goal_belief`,
+once per run) that hold in the current scene, so the task ends where the instruction is
+believed met. SayCan's value functions say whether a skill can succeed from the scene; the
+success of ``done()`` is the task's. ``done_value="model"`` leaves ``done()`` to p_LLM alone,
+as in the paper: on domains the adapter never saw, the model picks it mid-task (the dev set
+of ``benchmarks/llm_new_domains.py``, normalize=pmi: 67 of the 75 failures).
+
 The chosen skill is executed in the effect model: the next scene is the verified scene
 after the step. The loop ends when ``done()`` wins, at ``max_steps``, or at the time limit;
 the plan is returned as solved only if it passes full geometric verification and reaches
@@ -24,15 +32,48 @@ import math
 from typing import Callable
 
 from tamp.deadline import Deadline
+from tamp.errors import TampError
 from tamp.llm.base import LanguageModel
 from tamp.model import Problem
 from tamp.plan import Plan, Step
 from tamp.planning import register_planner
 from tamp.llmplan import prompts
 from tamp.llmplan.common import Run, learned_score, softmax
-from tamp.llmplan.decoding import check_normalize
+from tamp.llmplan.decoding import GOAL_NORMALIZATIONS, GOAL_NORMALIZE, GoalBelief, check_normalize, goal_belief, resolve_normalize
+from tamp.llmplan.grounding import LEXICAL_WEIGHT
 from tamp.llmplan.parsing import DONE, Rejection
+from tamp.llmplan.pruning import steps_to
 from tamp.llmplan.state import Node
+
+
+DONE_VALUES = ("goals", "model")
+
+
+def check_done_value(done_value: str) -> str:
+    if done_value not in DONE_VALUES:
+        raise TampError(f"done_value must be one of {', '.join(DONE_VALUES)}, not {done_value!r}")
+    return done_value
+
+
+def done_belief(run: Run, done_value: str, lexical: float, extra: dict) -> GoalBelief | None:
+    """The goal belief that values ``done()`` (``done_value="goals"``), its sets recorded in
+    ``extra``; None when ``done()`` is the model's alone (``"model"``, or nothing decoded)."""
+    if done_value != "goals":
+        return None
+    belief = goal_belief(run, normalize=GOAL_NORMALIZE, lexical=lexical)
+    extra["predicted_goals"] = [sorted(run.vocab.atom_surface(a) for a in g) for g in belief.sets]
+    if belief.forbidden:
+        extra["forbidden"] = sorted(run.vocab.atom_surface(a) for a in belief.forbidden)
+    return belief if belief.sets else None
+
+
+def step_limit(run: Run, max_steps: int | None, belief: GoalBelief | None) -> int:
+    """``max_steps``, or by default 12, or the symbolic distance to the first decoded set plus
+    4 when that is more (dev set of ``benchmarks/llm_new_domains.py``: 3 rows need 13-15 steps)."""
+    if max_steps is not None:
+        return max_steps
+    distance = steps_to(run.symbolic, run.state_space, belief.sets[0], belief.forbidden) if belief else None
+    return max(12, (distance or 0) + 4)
 
 
 @register_planner("saycan")
@@ -41,20 +82,31 @@ def saycan(
     backend: str | LanguageModel = "local",
     seed: int | None = None,
     time_limit: Deadline | float | None = 120.0,
-    max_steps: int = 12,
+    max_steps: int | None = None,
     affordance: Callable | None = None,
-    normalize: str = "sum",
+    normalize: str = GOAL_NORMALIZE,
     examples=None,
     adapter: str | bool | None = None,
+    done_value: str = "goals",
+    lexical: float = LEXICAL_WEIGHT,
 ) -> Plan:
     """SayCan: greedy skill selection by p_LLM x p_affordance (see the module docstring).
 
-    ``normalize``: ``"sum"`` (summed log-probability, the default: best measured with the
-    trained adapter, ``benchmarks/llm_planning.py --normalize mean,sum,pmi``), ``"mean"``
-    (per-token mean) or ``"pmi"`` (see :mod:`tamp.llmplan.decoding`).
+    ``normalize``: ``"auto"`` (the default: ``"sum"``, the summed log-probability, under the
+    domain's own adapter, where it measured best, ``benchmarks/llm_planning.py --normalize
+    mean,sum,pmi``; ``"pmi"`` elsewhere: 32 of the 107 dev rows of
+    ``benchmarks/llm_new_domains.py`` against 15), ``"sum"``, ``"mean"`` (per-token mean) or
+    ``"pmi"`` (see :mod:`tamp.llmplan.decoding`). ``done_value``: ``"goals"`` or ``"model"``
+    (the module docstring); ``lexical``: the goal decoder's lexical prior
+    (:mod:`tamp.llmplan.grounding`); ``max_steps``: by default :func:`step_limit`.
     """
-    check_normalize(normalize)
+    check_normalize(normalize, GOAL_NORMALIZATIONS)
+    check_done_value(done_value)
     run = Run(problem, "saycan", backend, seed, time_limit, examples, adapter=adapter)
+    normalize = resolve_normalize(normalize, run.own_adapter)
+    extra = {"normalize": normalize, "done_value": done_value}
+    belief = done_belief(run, done_value, lexical, extra)
+    extra["max_steps"] = max_steps = step_limit(run, max_steps, belief)
     node = run.root()
     trace: list[dict] = []
     why = ""
@@ -74,7 +126,7 @@ def saycan(
             break
         p_llm = softmax(values)
         order = sorted(range(len(options)), key=lambda i: -p_llm[i])
-        best, best_score, best_node, evaluated = _choose(run, node, options, texts, p_llm, order, affordance)
+        best, best_score, best_node, evaluated = _choose(run, node, options, texts, p_llm, order, affordance, belief)
         trace.append({
             "step": len(node.steps) + 1,
             "options": len(options),
@@ -91,14 +143,15 @@ def saycan(
         node = best_node
     else:
         why = f"step limit of {max_steps} reached without done()"
-    return run.finish(node.steps, why, {"trace": trace, "normalize": normalize})
+    return run.finish(node.steps, why, {"trace": trace, **extra})
 
 
 def _choose(run: Run, node: Node, options: list[Step], texts: list[str], p_llm: list[float], order: list[int],
-            affordance: Callable | None) -> tuple[int | None, float, Node | None, dict[str, float]]:  # fmt: skip
+            affordance: Callable | None, belief: GoalBelief | None) -> tuple[int | None, float, Node | None, dict[str, float]]:  # fmt: skip
     """The option maximising p_LLM x p_affordance, affordances evaluated lazily, best p_LLM
     first (see the module doc): (its index, its product, its verified successor, the
-    affordances evaluated by option text)."""
+    affordances evaluated by option text). ``done()``'s is ``belief``'s mass held at ``node``
+    (1 without a belief)."""
     evaluated: dict[str, float] = {}
     known: dict[int, tuple[float, Node | None]] = {}  # option -> (affordance, verified successor)
 
@@ -106,7 +159,7 @@ def _choose(run: Run, node: Node, options: list[Step], texts: list[str], p_llm: 
         if i not in known:
             step = options[i]
             if step.skill == DONE:
-                known[i] = (1.0, node)
+                known[i] = (1.0 if belief is None else belief.mass(node.relations(run.problem, run.symbolic)), node)
             elif affordance is not None:
                 known[i] = (learned_score(run, affordance, node, step), None)
             else:

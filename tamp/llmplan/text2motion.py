@@ -70,16 +70,10 @@ from tamp.planning import register_planner
 from tamp.llmplan import prompts
 from tamp.llmplan.common import Run, learned_score, softmax
 from tamp.llmplan.grounding import LEXICAL_WEIGHT
-from tamp.llmplan.decoding import GOAL_NORMALIZATIONS, GOAL_NORMALIZE, MISS_COST, check_copy_atoms, check_normalize, holds, predict_goal_sets, undominated
+from tamp.llmplan.decoding import GOAL_NORMALIZATIONS, GOAL_NORMALIZE, MISS_COST, check_copy_atoms, check_normalize, GoalBelief, goal_belief, held_mass, holds
 from tamp.llmplan.parsing import DONE, Rejection
 from tamp.llmplan.pruning import PRUNE, Pruner
 from tamp.llmplan.state import Node
-
-
-def held_mass(atoms: set, goals: list[frozenset], posterior: list[float], avoid: frozenset = frozenset()) -> float:
-    """The posterior mass of the predicted goal sets that hold in ``atoms`` (0 when none does;
-    none holds where an ``avoid`` atom does)."""
-    return sum(p for g, p in zip(goals, posterior) if holds(g, avoid, atoms))
 
 
 def _propose(run: Run, node: Node, top_k: int, proposal: str, normalize: str, temperature: float, goals_text):
@@ -248,16 +242,21 @@ def _shoot(run: Run, goal: frozenset, avoid: frozenset, width: int, max_steps: i
 SHOOTING = ("none", "first", "fallback")
 
 
-def _goal_sets(run: Run, given, options: dict) -> tuple[list[frozenset], frozenset, str, list[float]]:
-    """(goal sets, atoms to keep false, how they were found, the posterior mass of each):
-    ``given`` by the caller, else predicted (:func:`predict_goal_sets` with ``options``)."""
+def search_depth(goal: frozenset, distance: int | None) -> int:
+    """The search's default depth: 10, two steps per atom of ``goal`` plus 4 (a pick and a
+    place per atom, slack for the hook), or the symbolic distance to ``goal`` plus 4, whichever
+    is most: a depth below the distance would prune every proposal at the first step (dev set
+    of benchmarks/llm_new_domains.py: 5 long-horizon rows of 11-15 steps ended so)."""
+    return max(10, 2 * len(goal) + 4, (distance or 0) + 4)
+
+
+def _goal_sets(run: Run, given, options: dict) -> tuple[GoalBelief, str]:
+    """(the goal belief, how it was found): the sets ``given`` by the caller, each with equal
+    mass, else predicted (:func:`tamp.llmplan.decoding.goal_belief` with ``options``)."""
     if given is not None:
         goals = _given_goals(run, given)
-        return goals, frozenset(), "given", [1.0 / max(1, len(goals))] * len(goals)
-    decoded = predict_goal_sets(run, **options)
-    mass = dict(zip(decoded.sets, softmax(decoded.scores)))
-    goals = undominated(decoded.sets)
-    return goals, decoded.forbidden, "structured", [mass[g] for g in goals]
+        return GoalBelief(goals, frozenset(), [1.0 / max(1, len(goals))] * len(goals), "given"), "given"
+    return goal_belief(run, **options), "structured"
 
 
 def _check_options(shooting: str, proposal: str, copy_atoms, prune: str, normalize: str) -> None:
@@ -309,8 +308,7 @@ def text2motion(
     ``goals``: goal predicate sets given by the caller instead of predicted (text in the
     LLM's format, ``"[['on(red, rack)']]"``, or lists of such atom strings); parsed and
     checked the same way. ``proposal``: ``"score"`` or ``"generate"`` (module docstring).
-    ``max_steps``: the search depth; by default 10, or two steps per atom of the first
-    predicted set plus 4 when that is more (a pick and a place per atom, slack for the hook).
+    ``max_steps``: the search depth; by default :func:`search_depth` of the first predicted set.
     ``shooting``: ``"first"``, ``"fallback"`` or ``"none"`` (module docstring, item 3).
     ``miss_cost``: what a predicted set pays per named object it leaves out
     (:func:`tamp.llmplan.decoding.decode_goal_sets`). ``copy_atoms``: the atoms the
@@ -333,9 +331,10 @@ def text2motion(
     check_normalize(goal_normalize, GOAL_NORMALIZATIONS)
     run = Run(problem, "text2motion", backend, seed, time_limit, examples, adapter=adapter)
     top_k, beam = max(1, int(top_k)), max(1, int(beam))
-    goals, avoid, decoding, posterior = _goal_sets(run, goals, dict(
+    belief, decoding = _goal_sets(run, goals, dict(
         normalize=goal_normalize, beam=goal_beam, top=top_k, miss_cost=miss_cost, copy_atoms=copy_atoms, lexical=lexical))
-    extra = {"goal_decoding": decoding, "normalize": normalize, "goal_normalize": goal_normalize,
+    goals, avoid, posterior = belief.sets, belief.forbidden, belief.posterior
+    extra = {"goal_decoding": decoding, "normalize": normalize, "goal_normalize": belief.normalize,
              "lexical": lexical,
              "predicted_goals": [sorted(run.vocab.atom_surface(a) for a in g) for g in goals],
              "proposal": proposal, "top_k": top_k, "beam": beam,
@@ -348,14 +347,16 @@ def text2motion(
     atoms = set(root.relations(run.problem, run.symbolic))
     if holds(goals[0], avoid, atoms):
         return run.finish([], "", extra)
-    max_steps = max(10, 2 * len(goals[0]) + 4) if max_steps is None else max_steps
-    extra.update(shooting=shooting, prune=prune)
+    pruner = Pruner(run.symbolic, run.state_space, goals[0], prune, 0, avoid)
+    if max_steps is None:
+        max_steps = search_depth(goals[0], pruner.distance(run.symbolic.init))
+    pruner.max_steps = max_steps
+    extra.update(shooting=shooting, prune=prune, max_steps=max_steps)
     if shooting == "first" and (shot := _shoot(run, goals[0], avoid, top_k, max_steps, normalize, extra)) is not None:
         return shot
     shown_goals = extra["predicted_goals"]
     if run.adapted:  # an adapter learned next skills given one goal set, or from the instruction alone
         shown_goals = shown_goals[:1] if run.shows_goals else None
-    pruner = Pruner(run.symbolic, run.state_space, goals[0], prune, max_steps, avoid)
     setup = Setup(goals, posterior, avoid, held_mass(atoms, goals, posterior, avoid), max_steps, top_k, proposal,
                   normalize, temperature, feasibility, shown_goals, pruner)  # fmt: skip
     return _search_and_finish(run, root, setup, beam, retry_beam, shooting, extra)

@@ -104,3 +104,49 @@ def test_train_llm_without_templates_then_plan_with_the_adapter(tmp_path):
                    "--json", tmp_path / "p.json")
     llm = json.loads((tmp_path / "p.json").read_text())["stats"]["llm"]
     assert llm["adapter_kind"] == "domain" and llm["adapter"] == str(adapter.resolve())
+
+
+def _plan_json(tmp_path: Path, task: Path, planner: str, *options: str) -> tuple[subprocess.CompletedProcess, dict]:
+    out = tamp_cli("plan", tmp_path / "domain.pddl", task, "--planner", planner, *options, "--json", tmp_path / "p.json")
+    assert out.returncode in (0, 1), out.stderr
+    return out, json.loads((tmp_path / "p.json").read_text())
+
+
+def test_saycan_ends_only_where_a_decoded_goal_holds(tmp_path):
+    """done()'s value is the decoded goal sets' mass held in the scene: never 0 when chosen,
+    and 0 wherever no set holds (the model alone picked done() mid-task on new domains)."""
+    task = problem(tmp_path, "parcel-at(parcel1, roomb)", "(parcel-at parcel1 roomb)")
+    out, record = _plan_json(tmp_path, task, "saycan")
+    llm = record["stats"]["llm"]
+    assert llm["done_value"] == "goals" and llm["normalize"] == "pmi" and llm["predicted_goals"]
+    assert llm["predicted_goals"][0] and llm["max_steps"] >= 12
+    for step in llm["trace"]:
+        value = (step["affordance"] or {}).get("done()")
+        assert value is None or 0.0 <= value <= 1.0
+        if step["chosen"] == "done()":
+            assert value > 0.0, step
+    ended = out.stderr.splitlines()[0] if out.returncode else ""
+    assert out.returncode == 0 or "step limit" in ended or "time limit" in ended or "chose done()" in ended, ended
+    off = _plan_json(tmp_path, task, "saycan:done_value=model")[1]["stats"]["llm"]
+    assert off["done_value"] == "model" and "predicted_goals" not in off
+
+
+def test_hierarchical_proposals_end_where_a_decoded_goal_holds(tmp_path):
+    import tamp
+    from tamp.llmplan.decoding import holds
+    from tamp.llmplan.state import Symbolic
+
+    task = problem(tmp_path, "parcel-at(parcel1, roomb)", "(parcel-at parcel1 roomb)")
+    out, record = _plan_json(tmp_path, task, "hierarchical:done_value=goals")
+    llm = record["stats"]["llm"]
+    assert llm["done_value"] == "goals" and llm["candidates"], out.stderr
+    domain = tamp.load_domain(tmp_path / "domain.pddl")
+    symbolic = Symbolic(tamp.load_problem(task, domain))
+    wanted = {("parcel-at", "parcel1", "roomb")}
+    for candidate in llm["candidates"]:  # each proposal ends where the (written-out) decoded set holds
+        state = symbolic.init
+        for text in candidate["steps"]:
+            name, *args = text.strip("()").split()
+            state = symbolic.apply(state, tamp.Step(name, tuple(args)))
+        assert holds(frozenset(wanted), frozenset(), set(symbolic.atoms(state))), candidate
+    assert out.returncode == 0, out.stderr
