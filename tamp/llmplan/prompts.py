@@ -81,9 +81,27 @@ def adapter_kind(problem: Problem, adapter: str | None) -> str:
 
 
 def trained_here(problem: Problem, adapter: str | None) -> bool:
-    """Whether ``adapter`` (a model's attribute, live or replayed) is the domain's own."""
+    """Whether ``adapter`` (a model's attribute, live or replayed) is the domain's own: its
+    ``llm/adapter``, or one whose ``training.json`` names this domain's folder as its only
+    domain (``tamp train-llm DOMAIN --out ELSEWHERE``)."""
     own, folder = own_adapter(problem), adapter_folder(problem, adapter) if adapter else None
-    return own is not None and folder is not None and Path(folder).resolve() == own.resolve()
+    if folder is None:
+        return False
+    if own is not None and Path(folder).resolve() == own.resolve():
+        return True
+    file = getattr(problem.domain, "file", None)
+    return bool(file) and trained_on(Path(folder)) == [Path(file).resolve().parent.name]
+
+
+def trained_on(folder: Path) -> list[str]:
+    """The names of the domain folders an adapter was trained on (its ``training.json``), or []."""
+    import json
+
+    try:
+        domains = json.loads((folder / "training.json").read_text())["data"]["domains"]
+    except (OSError, ValueError, KeyError, TypeError):
+        return []
+    return [Path(d).name for d in domains] if isinstance(domains, list) else []
 
 
 def adapter_folder(problem: Problem, adapter: str | None) -> Path | None:

@@ -150,3 +150,20 @@ def test_hierarchical_proposals_end_where_a_decoded_goal_holds(tmp_path):
             state = symbolic.apply(state, tamp.Step(name, tuple(args)))
         assert holds(frozenset(wanted), frozenset(), set(symbolic.atoms(state))), candidate
     assert out.returncode == 0, out.stderr
+
+
+def test_an_adapter_trained_on_this_domain_alone_counts_as_its_own(tmp_path):
+    """``auto`` scoring (sum under the domain's own adapter) must not depend on where
+    ``tamp train-llm --out`` put the adapter; the general adapter is never a domain's own."""
+    import tamp
+    from tamp.llmplan.prompts import trained_here
+
+    task = problem(tmp_path, "Walk to room b.", "(robot-at roomb)")
+    loaded = tamp.load_problem(task, tamp.load_domain(tmp_path / "domain.pddl"))
+    for name, domains, expected in (("one", [str(tmp_path)], True), ("two", [str(tmp_path), "domains/blocks"], False),
+                                    ("other", ["domains/blocks"], False)):  # fmt: skip
+        folder = tmp_path / name
+        folder.mkdir()
+        (folder / "training.json").write_text(json.dumps({"data": {"domains": domains}}))
+        assert trained_here(loaded, str(folder)) is expected, name
+    assert not trained_here(loaded, str(GENERAL_ADAPTER)) and not trained_here(loaded, None)
