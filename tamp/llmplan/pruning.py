@@ -31,7 +31,8 @@ from tamp.search.statespace import StateSpace
 PRUNE = ("none", "dead-ends", "budget")
 
 
-def steps_to(symbolic: Symbolic, space: StateSpace | None, goal: frozenset, avoid: frozenset = frozenset()) -> int | None:
+def steps_to(symbolic: Symbolic, space: StateSpace | None, goal: frozenset,
+             avoid: frozenset = frozenset()) -> int | None:  # fmt: skip
     """Symbolic steps from the initial state to a state where ``goal`` holds (None when the
     state space is not enumerable or ``goal`` is unreachable)."""
     d = Pruner(symbolic, space, goal, "none", 0, avoid).distance(symbolic.init)

@@ -39,7 +39,8 @@ from tamp.plan import Plan, Step
 from tamp.planning import register_planner
 from tamp.llmplan import prompts
 from tamp.llmplan.common import Run, learned_score, softmax
-from tamp.llmplan.decoding import GOAL_NORMALIZATIONS, GOAL_NORMALIZE, GoalBelief, check_normalize, goal_belief, resolve_normalize
+from tamp.llmplan.decoding import (GOAL_NORMALIZATIONS, GOAL_NORMALIZE, GoalBelief, check_normalize, goal_belief,
+                                   resolve_normalize)
 from tamp.llmplan.grounding import LEXICAL_WEIGHT
 from tamp.llmplan.parsing import DONE, Rejection
 from tamp.llmplan.pruning import steps_to
@@ -147,7 +148,8 @@ def saycan(
 
 
 def _choose(run: Run, node: Node, options: list[Step], texts: list[str], p_llm: list[float], order: list[int],
-            affordance: Callable | None, belief: GoalBelief | None) -> tuple[int | None, float, Node | None, dict[str, float]]:  # fmt: skip
+            affordance: Callable | None,
+            belief: GoalBelief | None) -> tuple[int | None, float, Node | None, dict[str, float]]:  # fmt: skip
     """The option maximising p_LLM x p_affordance, affordances evaluated lazily, best p_LLM
     first (see the module doc): (its index, its product, its verified successor, the
     affordances evaluated by option text). ``done()``'s is ``belief``'s mass held at ``node``

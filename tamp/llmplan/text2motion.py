@@ -70,7 +70,8 @@ from tamp.planning import register_planner
 from tamp.llmplan import prompts
 from tamp.llmplan.common import Run, learned_score, softmax
 from tamp.llmplan.grounding import LEXICAL_WEIGHT
-from tamp.llmplan.decoding import GOAL_NORMALIZATIONS, GOAL_NORMALIZE, MISS_COST, check_copy_atoms, check_normalize, GoalBelief, goal_belief, held_mass, holds
+from tamp.llmplan.decoding import (GOAL_NORMALIZATIONS, GOAL_NORMALIZE, MISS_COST, GoalBelief, check_copy_atoms,
+                                   check_normalize, goal_belief, held_mass, holds)
 from tamp.llmplan.parsing import DONE, Rejection
 from tamp.llmplan.pruning import PRUNE, Pruner
 from tamp.llmplan.state import Node
@@ -242,12 +243,12 @@ def _shoot(run: Run, goal: frozenset, avoid: frozenset, width: int, max_steps: i
 SHOOTING = ("none", "first", "fallback")
 
 
-def search_depth(goal: frozenset, distance: int | None) -> int:
-    """The search's default depth: 10, two steps per atom of ``goal`` plus 4 (a pick and a
-    place per atom, slack for the hook), or the symbolic distance to ``goal`` plus 4, whichever
+def search_depth(goal: frozenset, distance: int | None, given: int | None = None) -> int:
+    """The search's depth: ``given``, else 10, two steps per atom of ``goal`` plus 4 (a pick and
+    a place per atom, slack for the hook), or the symbolic distance to ``goal`` plus 4, whichever
     is most: a depth below the distance would prune every proposal at the first step (dev set
     of benchmarks/llm_new_domains.py: 5 long-horizon rows of 11-15 steps ended so)."""
-    return max(10, 2 * len(goal) + 4, (distance or 0) + 4)
+    return given if given is not None else max(10, 2 * len(goal) + 4, (distance or 0) + 4)
 
 
 def _goal_sets(run: Run, given, options: dict) -> tuple[GoalBelief, str]:
@@ -334,8 +335,7 @@ def text2motion(
     belief, decoding = _goal_sets(run, goals, dict(
         normalize=goal_normalize, beam=goal_beam, top=top_k, miss_cost=miss_cost, copy_atoms=copy_atoms, lexical=lexical))
     goals, avoid, posterior = belief.sets, belief.forbidden, belief.posterior
-    extra = {"goal_decoding": decoding, "normalize": normalize, "goal_normalize": belief.normalize,
-             "lexical": lexical,
+    extra = {"goal_decoding": decoding, "normalize": normalize, "goal_normalize": belief.normalize, "lexical": lexical,
              "predicted_goals": [sorted(run.vocab.atom_surface(a) for a in g) for g in goals],
              "proposal": proposal, "top_k": top_k, "beam": beam,
              "s_geo": "verified" if feasibility is None else "learned"}  # fmt: skip
@@ -348,9 +348,7 @@ def text2motion(
     if holds(goals[0], avoid, atoms):
         return run.finish([], "", extra)
     pruner = Pruner(run.symbolic, run.state_space, goals[0], prune, 0, avoid)
-    if max_steps is None:
-        max_steps = search_depth(goals[0], pruner.distance(run.symbolic.init))
-    pruner.max_steps = max_steps
+    max_steps = pruner.max_steps = search_depth(goals[0], pruner.distance(pruner.symbolic.init), max_steps)
     extra.update(shooting=shooting, prune=prune, max_steps=max_steps)
     if shooting == "first" and (shot := _shoot(run, goals[0], avoid, top_k, max_steps, normalize, extra)) is not None:
         return shot
