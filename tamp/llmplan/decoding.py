@@ -328,10 +328,10 @@ def goal_belief(run, **options) -> GoalBelief:
     """:func:`predict_goal_sets` (with ``options``) as a :class:`GoalBelief`: the posterior is
     ``softmax(scores)`` over the decoded sets, and a set contained in a better-ranked one is
     dropped (reaching it would end a search before the better prediction holds)."""
+    from tamp.llmplan.common import softmax  # common imports this module
+
     decoded = predict_goal_sets(run, **options)
-    scores = [v if math.isfinite(v) else -1e30 for v in decoded.scores]
-    weights = [math.exp(v - max(scores)) for v in scores]
-    mass = {g: w / (sum(weights) or 1.0) for g, w in zip(decoded.sets, weights)}
+    mass = dict(zip(decoded.sets, softmax(decoded.scores)))
     sets = undominated(decoded.sets)
     return GoalBelief(sets, decoded.forbidden, [mass[g] for g in sets], decoded.normalize)
 

@@ -77,7 +77,7 @@ class Pruner:
         """Why ``step`` at ``node`` (the ``depth``-th step, from 0) is pruned (``"dead-end"``,
         ``"budget"``) or deferred (``"undo"``), or None. ``left``: :meth:`_left` of ``node``,
         when the caller has it."""
-        if self.mode == "none" or self.dist is None:
+        if self.mode == "none":
             return None
         nxt = self.symbolic.apply(node.symbolic, step)
         if isinstance(nxt, Rejection):
