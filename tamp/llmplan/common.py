@@ -156,26 +156,6 @@ class LLMAccount:
         return self.usage().to_dict()
 
 
-def softmax(values: list[float]) -> list[float]:
-    if not values:
-        return []
-    finite = [v if math.isfinite(v) else -1e30 for v in values]
-    top = max(finite)
-    exps = [math.exp(v - top) for v in finite]
-    total = sum(exps) or 1.0
-    return [e / total for e in exps]
-
-
-def log_softmax(values: list[float]) -> list[float]:
-    """log of :func:`softmax` (``-inf`` stays ``-inf``)."""
-    finite = [v for v in values if math.isfinite(v)]
-    if not finite:
-        return [-math.inf] * len(values)
-    top = max(finite)
-    log_total = top + math.log(sum(math.exp(v - top) for v in finite))
-    return [v - log_total if math.isfinite(v) else -math.inf for v in values]
-
-
 def learned_score(run: "Run", fn, node: Node, step: Step) -> float:
     """A learned feasibility ``fn(problem, scene, step)`` clipped to [0, 1]; a model that
     raises or returns a non-number scores 0 and the error is recorded, so it cannot end a run."""

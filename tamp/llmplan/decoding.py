@@ -49,6 +49,7 @@ from typing import Callable
 from tamp.llmplan.grounding import LEXICAL_WEIGHT, Grounding
 from tamp.llmplan.instruction import Constraints, mentions_enough, named_subjects, read_constraints
 from tamp.llmplan.parsing import GroundAtom, arguments, is_negative, negative, positive, split_literals
+from tamp.llmplan.probability import softmax
 
 NORMALIZATIONS = ("mean", "sum", "pmi")
 SUPERSET_RISK = 0.5  # the chance that an atom the goal did not ask for breaks it (see the module doc)
@@ -328,7 +329,6 @@ def goal_belief(run, **options) -> GoalBelief:
     """:func:`predict_goal_sets` (with ``options``) as a :class:`GoalBelief`: the posterior is
     ``softmax(scores)`` over the decoded sets, and a set contained in a better-ranked one is
     dropped (reaching it would end a search before the better prediction holds)."""
-    from tamp.llmplan.common import softmax  # common imports this module
 
     decoded = predict_goal_sets(run, **options)
     mass = dict(zip(decoded.sets, softmax(decoded.scores)))

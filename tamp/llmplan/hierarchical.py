@@ -29,7 +29,8 @@ from tamp.model import Problem
 from tamp.plan import Plan, Step
 from tamp.planning import register_planner
 from tamp.llmplan import prompts
-from tamp.llmplan.common import Run, log_softmax
+from tamp.llmplan.common import Run
+from tamp.llmplan.probability import log_softmax
 from tamp.llmplan.decoding import (GOAL_NORMALIZATIONS, GOAL_NORMALIZE, GoalBelief, check_normalize, goal_belief,
                                    option_values_many, resolve_normalize)
 from tamp.llmplan.grounding import LEXICAL_WEIGHT

@@ -38,7 +38,8 @@ from tamp.model import Problem
 from tamp.plan import Plan, Step
 from tamp.planning import register_planner
 from tamp.llmplan import prompts
-from tamp.llmplan.common import Run, learned_score, softmax
+from tamp.llmplan.common import Run, learned_score
+from tamp.llmplan.probability import softmax
 from tamp.llmplan.decoding import (GOAL_NORMALIZATIONS, GOAL_NORMALIZE, GoalBelief, check_normalize, goal_belief,
                                    resolve_normalize)
 from tamp.llmplan.grounding import LEXICAL_WEIGHT

@@ -68,7 +68,8 @@ from tamp.model import Problem
 from tamp.plan import Plan
 from tamp.planning import register_planner
 from tamp.llmplan import prompts
-from tamp.llmplan.common import Run, learned_score, softmax
+from tamp.llmplan.common import Run, learned_score
+from tamp.llmplan.probability import softmax
 from tamp.llmplan.grounding import LEXICAL_WEIGHT
 from tamp.llmplan.decoding import (GOAL_NORMALIZATIONS, GOAL_NORMALIZE, MISS_COST, GoalBelief, check_copy_atoms,
                                    check_normalize, goal_belief, held_mass, holds)
