@@ -1,6 +1,6 @@
 """LLM planning on domains the general adapter never saw: zero-shot, after train-llm, and the base model.
 
-Two sets of domains, written for this benchmark only by a helper that saw only the file
+Sets of domains, written for this benchmark only by a helper that saw only the file
 formats, each with an instruction suite (``eval/instructions.tsv``) over SayCan's seven
 families, all kept out of the general adapter's training data
 (``tests/llmtrain/test_general_adapter.py`` checks it):
@@ -11,7 +11,9 @@ families, all kept out of the general adapter's training data
 - ``heldout``: the three under ``benchmarks/heldout_domains/``, written later and not read
   (not their instructions, nor their failures) while anything was changed: report them apart;
 - ``heldout2``: three more under ``benchmarks/heldout2_domains/``, written the same way after
-  ``heldout`` had been run, for the changes made after that run.
+  ``heldout`` had been run, for the changes made after that run;
+- ``heldout3``: three more under ``benchmarks/heldout3_domains/`` (workshop, museum,
+  trainyard), written the same way after ``heldout2`` had been run.
 
 Every run goes through ``tamp compare``'s runner, which judges success against the row's
 formal goal; bfs runs beside the LLM planners. Conditions:
@@ -43,7 +45,7 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))  # llm_planning's report helpers
 
 SETS = {"dev": ROOT / "benchmarks" / "new_domains", "heldout": ROOT / "benchmarks" / "heldout_domains",
-        "heldout2": ROOT / "benchmarks" / "heldout2_domains"}
+        "heldout2": ROOT / "benchmarks" / "heldout2_domains", "heldout3": ROOT / "benchmarks" / "heldout3_domains"}
 DOMAINS = {name: sorted(p.parent.parent for p in folder.glob("*/eval/instructions.tsv")) for name, folder in SETS.items()}
 LLM_PLANNERS = "saycan,text2motion,hierarchical,llmp"
 CONDITIONS = ("general", "trained", "base")
