@@ -222,6 +222,10 @@ def _validate(args) -> int:
 
 
 def entry_point() -> None:
+    import os
+
+    # before torch starts OpenMP: idle threads must not spin while another process computes
+    os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
     sys.exit(main())
 
 

@@ -22,7 +22,7 @@ ROOT = Path(__file__).resolve().parents[1] / "tamp"
 # Lowest first. A module belongs to the first layer with a prefix it equals or starts
 # with plus "."; "tamp" alone is the package's public facade (tamp/__init__.py).
 LAYERS: list[tuple[str, tuple[str, ...]]] = [
-    ("base", ("tamp.errors", "tamp.manifests", "tamp.registry", "tamp.progress", "tamp.deadline", "tamp.jsonable", "tamp.version",
+    ("base", ("tamp.errors", "tamp.cores", "tamp.manifests", "tamp.registry", "tamp.progress", "tamp.deadline", "tamp.jsonable", "tamp.version",
               "tamp.cli_parser")),  # fmt: skip
     ("model", ("tamp.model", "tamp.plan", "tamp.stats")),
     ("geometry", ("tamp.geometry",)),  # scenes and kinematics: the language reads scene specs

@@ -16,6 +16,8 @@ from collections import deque
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Callable, ClassVar
 
+from tamp.cores import usable_cores
+
 if TYPE_CHECKING:
     from multiprocessing.connection import Connection
     from multiprocessing.process import BaseProcess
@@ -85,9 +87,15 @@ class InlineBackend(Backend):
         return index, self.work(job)
 
 
-def _serve(conn: Connection, work: Callable[[Job], dict]) -> None:
-    """A worker process: run each job it receives, send its row back; ``None`` or EOF ends it."""
+def _serve(conn: Connection, work: Callable[[Job], dict], threads: int = 1) -> None:
+    """A worker process: run each job it receives, send its row back; ``None`` or EOF ends it.
+    ``threads``: its share of the cores, for the language model (unless ``TAMP_LLM_THREADS``
+    says otherwise)."""
+    import os
     import signal
+
+    os.environ.setdefault("TAMP_LLM_THREADS", str(threads))
+    os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 
     # Ctrl-C reaches the whole process group: the parent stops the sweep and ends its workers.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
@@ -131,10 +139,11 @@ class ProcessBackend(Backend):
         self._context = multiprocessing.get_context("spawn")  # fresh interpreters: no forked OMPL/FCL state
         self._workers: list[_Worker] = []
         self._queue: deque[tuple[int, Job]] = deque()
+        self._threads = max(1, usable_cores() // self.workers)  # each worker's share of the cores
 
     def _spawn(self) -> _Worker:
         parent, child = self._context.Pipe()
-        process = self._context.Process(target=_serve, args=(child, self.work), name="tamp-compare-worker")
+        process = self._context.Process(target=_serve, args=(child, self.work, self._threads), name="tamp-compare-worker")
         process.start()
         child.close()  # only the worker holds its end: its death reads as EOF here
         worker = _Worker(process, parent)

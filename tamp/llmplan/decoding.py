@@ -49,13 +49,13 @@ from typing import Callable
 from tamp.llmplan.grounding import LEXICAL_WEIGHT, Grounding
 from tamp.llmplan.instruction import Constraints, mentions_enough, named_subjects, read_constraints
 from tamp.llmplan.parsing import GroundAtom, arguments, is_negative, negative, positive, split_literals
-from tamp.llmplan.probability import softmax
 
 NORMALIZATIONS = ("mean", "sum", "pmi")
 SUPERSET_RISK = 0.5  # the chance that an atom the goal did not ask for breaks it (see the module doc)
 # nats per object the instruction names that a finished set leaves out (named_subjects); 2.0 was
 # best on held-out template data but lost text2motion 3 suite rows (README, 2026-12-23): off
 MISS_COST = 0.0
+COVER_COST = 3.0  # nats a goal set pays per request of the instruction it leaves unmet
 # Goal sets: ``auto`` decodes under PMI unless the model's adapter was trained on this domain
 # (``sum``). A model on a domain it never saw copies the listed relations ("Launder the black
 # dress." decoded as in-hamper(black-dress), which the prompt lists, 8 nats above
@@ -172,7 +172,8 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
                      consistent: Callable[[tuple], bool] | None = None,
                      named: frozenset = frozenset(), miss_cost: float = 0.0,
                      required: frozenset = frozenset(), forbidden: frozenset = frozenset(),
-                     at_least: tuple = (), prior: dict | None = None) -> GoalDecoding:  # fmt: skip
+                     at_least: tuple = (), prior: dict | None = None,
+                     demands: list[frozenset] = (), cover_cost: float = 0.0) -> GoalDecoding:  # fmt: skip
     """Goal sets over ``vocabulary`` (ground atoms; ``surface(atom)`` is how the prompt writes
     one), decoded after ``prompt``, which ends where the goal list opens (``...: [``).
     ``consistent(atoms)``: whether a set of atoms can hold together (options that would make
@@ -196,7 +197,9 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
     ``at_least``: (objects, n) pairs (:func:`~tamp.llmplan.instruction.counted_objects`,
     one per listed object): a set closes only once its atoms mention at least n of the
     objects; when no set can, the counts are dropped. ``prior``: literal -> what choosing it
-    adds to a set's score (:mod:`tamp.llmplan.grounding`)."""
+    adds to a set's score (:mod:`tamp.llmplan.grounding`). ``demands``: per request of the
+    instruction, the literals that meet it (:meth:`~tamp.llmplan.grounding.Grounding.demands`);
+    closing a set costs ``cover_cost`` per request none of its atoms meets."""
     vocabulary = [a for a in vocabulary if a not in forbidden]
     required = required & frozenset(vocabulary)
     if consistent is not None and required and not consistent(tuple(required)):
@@ -220,6 +223,7 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
         answers = option_values_many(account, [request for _, _, request in asked], normalize) if asked else []
         for (hyp, rest, (_, options, _)), values in zip(asked, answers):
             _close_only_when_said(values, hyp.atoms, rest, named, miss_cost, required, at_least, prior)
+            _cost_unmet(values, hyp.atoms, rest, demands, cover_cost)
             calls += 1
             for i in sorted(range(len(options)), key=lambda j: -values[j])[: max(1, beam)]:
                 if not math.isfinite(values[i]):
@@ -238,7 +242,8 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
             break  # summed log-probabilities only fall: no open set can enter the best `top`
     if at_least and not finished:  # no set mentions that many: the count was misread
         again = decode_goal_sets(account, prompt, null_prompt, vocabulary, surface, normalize, beam, max_atoms, top,
-                                 consistent, named, miss_cost, required, forbidden, prior=prior)  # fmt: skip
+                                 consistent, named, miss_cost, required, forbidden, prior=prior,
+                                 demands=demands, cover_cost=cover_cost)  # fmt: skip
         return replace(again, calls=again.calls + calls)
     out: dict[frozenset, float] = {}
     for h in sorted(finished, reverse=True):
@@ -279,9 +284,19 @@ def _close_only_when_said(values: list[float], atoms: tuple, rest: list, named: 
         values[:n] = [v if mentions_enough((*atoms, a), at_least) else -math.inf for v, a in zip(values, rest)]
 
 
+def _cost_unmet(values: list[float], atoms: tuple, rest: list, demands, cover_cost: float) -> None:
+    """Lower, in place, the value of closing ``atoms`` with each of ``rest`` (the first
+    ``len(rest)`` options) by ``cover_cost`` per demand that the closed set does not meet."""
+    if not cover_cost or not demands:
+        return
+    open_ = [d for d in demands if not d.intersection(atoms)]
+    for i, a in enumerate(rest):
+        values[i] -= cover_cost * sum(1 for d in open_ if a not in d)
+
+
 def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, max_atoms: int = 6,
                       miss_cost: float = MISS_COST, copy_atoms: bool = True,
-                      lexical: float = LEXICAL_WEIGHT) -> GoalDecoding:  # fmt: skip
+                      lexical: float = LEXICAL_WEIGHT, cover: float = COVER_COST) -> GoalDecoding:  # fmt: skip
     """Goal sets for ``run``'s instruction, structured-decoded over its ground task's facts.
 
     Only sets that some reachable state satisfies are decoded (when the state space is
@@ -289,7 +304,8 @@ def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, 
     instruction says outright (atoms written out, counts, listed objects:
     :func:`tamp.llmplan.instruction.read_constraints`) constrains the sets. The formal goal is
     never read. ``lexical``: the weight of the lexical grounding prior
-    (:class:`tamp.llmplan.grounding.Grounding`; 0 turns it off)."""
+    (:class:`tamp.llmplan.grounding.Grounding`; 0 turns it off). ``cover``: what closing a
+    set costs per request of the instruction it leaves unmet (nats; 0 turns it off)."""
     task = run.symbolic.task
     root = run.root()
     normalize = resolve_normalize(normalize, run.own_adapter)
@@ -302,45 +318,14 @@ def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, 
     named = named_subjects(run.problem.instruction or "", task.facts) if miss_cost else frozenset()
     said = read_constraints(run.problem.instruction or "", run.problem, task.facts) if copy_atoms else Constraints()
     vocabulary = literals(task)
-    prior = Grounding(run.problem, task, run.problem.instruction or "", lexical).priors(vocabulary) if lexical else None
+    grounding = Grounding(run.problem, task, run.problem.instruction or "", lexical) if lexical or cover else None
+    prior = grounding.priors(vocabulary) if lexical else None
+    demands = grounding.demands(vocabulary) if cover else []
     decoded = decode_goal_sets(run.llm, prompt, null, vocabulary, run.vocab.atom_surface, normalize=normalize,
                                beam=beam, max_atoms=max_atoms, top=top, consistent=consistent, named=named,
                                miss_cost=miss_cost, required=said.required, forbidden=said.forbidden,
-                               at_least=said.at_least, prior=prior)  # fmt: skip
+                               at_least=said.at_least, prior=prior, demands=demands, cover_cost=cover)  # fmt: skip
     return replace(changes_first(decoded, set(root.relations(run.problem, run.symbolic))), normalize=normalize)
-
-
-@dataclass(frozen=True)
-class GoalBelief:
-    """What a planner believes the instruction asks for: the predicted goal sets (best first,
-    none contained in a better one), the atoms no set may hold, and each set's posterior mass."""
-
-    sets: list[frozenset]
-    forbidden: frozenset
-    posterior: list[float]
-    normalize: str = "sum"
-
-    def mass(self, atoms) -> float:
-        """The posterior mass of the sets that hold in ``atoms`` (0 when none does)."""
-        return held_mass(atoms, self.sets, self.posterior, self.forbidden)
-
-
-def goal_belief(run, **options) -> GoalBelief:
-    """:func:`predict_goal_sets` (with ``options``) as a :class:`GoalBelief`: the posterior is
-    ``softmax(scores)`` over the decoded sets, and a set contained in a better-ranked one is
-    dropped (reaching it would end a search before the better prediction holds)."""
-
-    decoded = predict_goal_sets(run, **options)
-    mass = dict(zip(decoded.sets, softmax(decoded.scores)))
-    sets = undominated(decoded.sets)
-    return GoalBelief(sets, decoded.forbidden, [mass[g] for g in sets], decoded.normalize)
-
-
-def held_mass(atoms, goals: list[frozenset], posterior: list[float], avoid: frozenset = frozenset()) -> float:
-    """The posterior mass of the ``goals`` that hold in ``atoms`` (0 when none does; none holds
-    where an ``avoid`` atom does)."""
-    atoms = atoms if isinstance(atoms, (set, frozenset)) else set(atoms)
-    return sum(p for g, p in zip(goals, posterior) if holds(g, avoid, atoms))
 
 
 def literals(task) -> list[GroundAtom]:

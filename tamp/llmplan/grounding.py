@@ -36,7 +36,7 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable
 
-from tamp.llmplan.parsing import positive
+from tamp.llmplan.parsing import is_negative, positive
 from tamp.llmplan.verbalise import split_words
 
 LEXICAL_WEIGHT = 3.0  # nats a literal pays when the instruction says none of its words
@@ -52,6 +52,9 @@ STOPWORDS = frozenset(
 )
 _WORD = re.compile(r"[a-z0-9][a-z0-9'-]*")
 _NEGATION = frozenset("not no never without off".split())
+_DENIAL = frozenset("not no never".split())  # a request asking for a false fact
+# a request with these may deny only a part ("at the dock with nothing in its gripper"): it demands nothing
+_PARTIAL_DENIAL = frozenset("nothing none without".split())
 
 
 def stem(word: str) -> str:
@@ -103,6 +106,9 @@ ANTONYMS = (("on", "off"), ("open", "close"), ("full", "empty"), ("in", "out"), 
 _OPPOSITE = {_CANONICAL.get(stem(a), stem(a)): _CANONICAL.get(stem(b), stem(b)) for pair in ANTONYMS
              for a, b in (pair, pair[::-1])}  # fmt: skip
 _CLAUSE = re.compile(r"[,.;:!?]|\bthen\b")
+# the parts of an instruction that each ask for something ("stamp book2 and book3, then shelve them")
+_REQUEST = re.compile(r"[,.;:!?]|\b(?:then|and|afterwards)\b")
+MEETS = 0.5  # the share of a literal's words a request must say for the literal to meet it
 
 
 def _canonical(words: dict[str, float]) -> dict[str, float]:
@@ -117,13 +123,14 @@ class Grounding:
 
         self.weight = weight
         self.objects = {o.lower(): t for o, t in problem.all_objects().items()}
-        text = written_names(instruction or "", problem.all_objects()).lower()
+        text = self._text = written_names(instruction or "", problem.all_objects()).lower()
+        domain = problem.domain
+        self._own = {p: self._own_words(domain, p) for p in {f[0] for f in task.facts} | set(domain.predicates)}
+        self._parts = self._name_parts(domain)
         self.clauses = [self._read(part) for part in _CLAUSE.split(text)]
         self.mentioned = set().union(*(m for m, _ in self.clauses)) if self.clauses else set()
         self.said = {w: v for _, words in self.clauses for w, v in words.items()}
-        self.negated = bool(_NEGATION & set(_WORD.findall(text)))
-        domain = problem.domain
-        self._own = {p: self._own_words(domain, p) for p in {f[0] for f in task.facts} | set(domain.predicates)}
+        self.negated = bool(_NEGATION & set(_negations(text)))
         self._sources = self._by_fact(domain, task)
         changing = {i for op in task.ops for i in (*op.add, *op.delete)}
         facts = [(a.predicate.lower(), *(x.lower() for x in a.args)) for a in problem.init]
@@ -133,11 +140,29 @@ class Grounding:
         self.initial = {f for i, f in enumerate(task.facts) if task.init >> i & 1}
         self.clauses = [(set().union(*self._described(named, words)), words) for named, words in self.clauses]
 
+    def _name_parts(self, domain) -> dict[str, str]:
+        """Word -> the one object whose name has it ("fridge" -> ``sample-fridge``), for the
+        words of object names that no other object's name has and that are none of the
+        domain's own words for relations and skills ("stamp" stays a verb beside ``stamp-desk``)."""
+        own = {w for sets in self._own.values() for words in sets for w in words}
+        own |= {w for s in domain.skills.values() for words in self._skill_words(s) for w in words}
+        owners: dict[str, set[str]] = {}
+        for name in self.objects:
+            for w in split_words(name):
+                if len(w) >= 3 and w.isalpha() and w not in STOPWORDS and _CANONICAL.get(stem(w), stem(w)) not in own:
+                    owners.setdefault(w, set()).add(name)
+        return {w: next(iter(names)) for w, names in owners.items() if len(names) == 1 and w not in self.objects}
+
     def _read(self, text: str) -> tuple[set[str], dict[str, float]]:
-        """(objects named, content words) of a piece of the instruction."""
+        """(objects named, content words) of a piece of the instruction: an object is named
+        by its name or by a word only its name has (:meth:`_name_parts`)."""
         tokens = _WORD.findall(text)
-        words = [w for t in tokens if t not in self.objects for w in split_words(t)]
-        return {t for t in tokens if t in self.objects}, _canonical(_content(words))
+        words = [w for t in tokens if t not in self.objects and t not in self._parts for w in split_words(t)]
+        named = {t for t in tokens if t in self.objects}
+        for i, t in enumerate(tokens):  # in a run of such words the first says which ("the soil sample")
+            if t in self._parts and (i == 0 or tokens[i - 1] not in self._parts):
+                named.add(self._parts[t])
+        return named, _canonical(_content(words))
 
     def _skill_words(self, skill) -> list[dict[str, float]]:
         drop = _type_stems(skill.parameters)
@@ -221,6 +246,48 @@ class Grounding:
 
     def priors(self, literals: Iterable[tuple]) -> dict[tuple, float]:
         return {a: self.prior(a) for a in literals}
+
+    def demands(self, literals: Iterable[tuple]) -> list[frozenset]:
+        """Per request of the instruction (its parts split at punctuation, "and", "then"),
+        the ``literals`` that would meet it: they say at least :data:`MEETS` of its words and
+        are about an object it names or describes, when it names any (about it in any way,
+        when none says its words: "put it away in the fridge"). A part that names
+        objects but says no word takes the words of the part before ("stamp book2 and book3":
+        book3 is stamped too). Requests no literal meets are left out, and those with a word
+        that may deny only a part of them ("nothing", "without")."""
+        literals = list(literals)
+        out, before = [], {}
+        for part in _REQUEST.split(self._text):
+            named, words = self._read(part)
+            words = words or (before if named else {})
+            before = words
+            if not words or _PARTIAL_DENIAL & set(_WORD.findall(part)):
+                continue
+            about = self._described(named, words)[0] if named else set()
+            meets = self._meeting(literals, words, about, bool(_DENIAL & set(_negations(part))))
+            if meets and meets not in out:
+                out.append(meets)
+        return out
+
+    def _meeting(self, literals: list, words: dict[str, float], about: set[str], negated: bool) -> frozenset:
+        """The literals that meet a request: those saying its words, of them the ones about
+        the most of its objects (when it names any); when none says its words, those about
+        the most of its objects ("put it away in the fridge"). Only negative ones when the
+        request is negated ("isn't holding anything") and any is left."""
+        said = [a for a in literals if any(_fraction(w, words) >= MEETS for w in self._sources.get(a, ()))]
+        if about:
+            cover = {a: len({x.lower() for x in positive(a)[1:]} & about) for a in literals}
+            pool = [a for a in said if cover[a]] or literals
+            most = max((cover[a] for a in pool), default=0)
+            said = [a for a in pool if most and cover[a] == most]
+        if negated:
+            said = [a for a in said if is_negative(a)] or said
+        return frozenset(said)
+
+
+def _negations(text: str) -> list[str]:
+    """The words of ``text``, with "isn't"-style contractions read as "not"."""
+    return ["not" if w.endswith("n't") else w for w in _WORD.findall(text)]
 
 
 def _fraction(words: dict[str, float], said: dict[str, float]) -> float:

@@ -31,10 +31,10 @@ from tamp.planning import register_planner
 from tamp.llmplan import prompts
 from tamp.llmplan.common import Run
 from tamp.llmplan.probability import log_softmax
-from tamp.llmplan.decoding import (GOAL_NORMALIZATIONS, GOAL_NORMALIZE, GoalBelief, check_normalize, goal_belief,
-                                   option_values_many, resolve_normalize)
+from tamp.llmplan.belief import GoalBelief, check_done_value, done_belief, step_limit
+from tamp.llmplan.decoding import (GOAL_NORMALIZATIONS, GOAL_NORMALIZE, check_normalize, option_values_many,
+                                   resolve_normalize)
 from tamp.llmplan.grounding import LEXICAL_WEIGHT
-from tamp.llmplan.saycan import check_done_value, done_belief, step_limit
 
 
 def decode_plans(run: Run, width: int, max_steps: int, normalize: str,

@@ -24,7 +24,8 @@ from tamp.plan import Plan
 from tamp.planning import PLANNERS, register_planner
 from tamp.llmplan.common import Run
 from tamp.llmplan.grounding import LEXICAL_WEIGHT
-from tamp.llmplan.decoding import GOAL_NORMALIZATIONS, GOAL_NORMALIZE, MISS_COST, check_copy_atoms, check_normalize, goal_formula, predict_goal_sets
+from tamp.llmplan.decoding import (COVER_COST, GOAL_NORMALIZATIONS, GOAL_NORMALIZE, MISS_COST, check_copy_atoms, check_normalize,
+                                   goal_formula, predict_goal_sets)
 
 
 @register_planner("llmp")
@@ -41,6 +42,7 @@ def llmp(
     miss_cost: float = MISS_COST,
     copy_atoms: bool = True,
     lexical: float = LEXICAL_WEIGHT,
+    cover: float = COVER_COST,
 ) -> Plan:
     """LLM+P: predicted goal sets (``top_k`` of them, ``beam`` wide), planned by BFS with
     geometric verification (see the module docstring). ``miss_cost``: what a set pays per
@@ -48,17 +50,19 @@ def llmp(
     ``copy_atoms``: what the instruction says outright constrains the sets: the atoms it
     writes out (those after ``not`` are kept false), the counts it puts on a type and the
     objects it lists (:func:`tamp.llmplan.instruction.read_constraints`); ``lexical``: the
-    lexical prior's weight (:mod:`tamp.llmplan.grounding`, 0 turns it off); ``normalize``:
+    lexical prior's weight (:mod:`tamp.llmplan.grounding`, 0 turns it off); ``cover``: what a
+    set pays per request of the instruction it leaves unmet; ``normalize``:
     ``auto`` (:data:`tamp.llmplan.decoding.GOAL_NORMALIZE`), ``sum``, ``mean`` or ``pmi``."""
     check_normalize(normalize, GOAL_NORMALIZATIONS)
     check_copy_atoms(copy_atoms)
     run = Run(problem, "llmp", backend, seed, time_limit, examples, adapter=adapter)
     decoded = predict_goal_sets(run, normalize=normalize, beam=beam, top=top_k, miss_cost=miss_cost,
-                                copy_atoms=copy_atoms, lexical=lexical)  # fmt: skip
+                                copy_atoms=copy_atoms, lexical=lexical, cover=cover)  # fmt: skip
     predicted = [sorted(run.vocab.atom_surface(a) for a in g) for g in decoded.sets]
     extra = {"predicted_goals": predicted, "goal_scores": [round(s, 3) for s in decoded.scores],
              "goal_expected_success": [round(v, 3) for v in decoded.values],
-             "normalize": decoded.normalize, "lexical": lexical, "decoding": "structured"}  # fmt: skip
+             "normalize": decoded.normalize, "lexical": lexical, "cover": cover,
+             "decoding": "structured"}  # fmt: skip
     if decoded.forbidden:
         extra["forbidden"] = sorted(run.vocab.atom_surface(a) for a in decoded.forbidden)
     why = "no goal set was decoded" + (f" ({run.llm.used.errors[-1]})" if run.llm.used.errors else "")

@@ -35,8 +35,22 @@ def steps_to(symbolic: Symbolic, space: StateSpace | None, goal: frozenset,
              avoid: frozenset = frozenset()) -> int | None:  # fmt: skip
     """Symbolic steps from the initial state to a state where ``goal`` holds (None when the
     state space is not enumerable or ``goal`` is unreachable)."""
-    d = Pruner(symbolic, space, goal, "none", 0, avoid).distance(symbolic.init)
-    return d if d is not None and d >= 0 else None
+    dist = goal_distances(symbolic, space, goal, avoid)
+    return None if dist is None else int(dist[space.find(symbolic.init)])
+
+
+def goal_distances(symbolic: Symbolic, space: StateSpace | None, goal: frozenset, avoid: frozenset = frozenset()):
+    """Each enumerated state's steps to a state where ``goal`` holds and no ``avoid`` atom
+    does; None without a state space, with atoms outside the task, or when the initial state
+    cannot reach ``goal`` at all."""
+    index = symbolic.task.fact_index
+    wanted, false = split_literals(goal)
+    false += list(avoid)
+    if space is None or not all(a in index for a in wanted):
+        return None
+    dist = space.distances([index[a] for a in wanted], [index[a] for a in false if a in index])
+    start = space.find(symbolic.init)
+    return dist if start >= 0 and dist[start] >= 0 else None
 
 
 class Pruner:
@@ -57,14 +71,7 @@ class Pruner:
         self.max_steps = max_steps
         self.counts = {"undo": 0, "dead-end": 0, "budget": 0}
         self.space = space  # kept under "none" too: the distance sets the search's depth
-        self.dist = None
-        index = symbolic.task.fact_index
-        wanted, false = split_literals(goal)
-        false += list(avoid)
-        if self.space is not None and all(a in index for a in wanted):
-            self.dist = self.space.distances([index[a] for a in wanted], [index[a] for a in false if a in index])
-            if self.distance(symbolic.init) < 0:
-                self.dist = None  # the set cannot be reached at all: nothing to steer towards
+        self.dist = goal_distances(symbolic, space, goal, avoid)  # None: nothing to steer towards
 
     def distance(self, state: int) -> int | None:
         """Steps from ``state`` to the goal set; -1 when unreachable, None when unknown."""

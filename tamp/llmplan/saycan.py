@@ -13,7 +13,7 @@ the search stops as soon as no later option can beat the best product (exact, si
 p_affordance <= 1).
 
 ``done()`` has a value function too (``done_value="goals"``, the default): the posterior
-mass of the goal sets decoded from the instruction (:func:`tamp.llmplan.decoding.goal_belief`,
+mass of the goal sets decoded from the instruction (:func:`tamp.llmplan.belief.goal_belief`,
 once per run) that hold in the current scene, so the task ends where the instruction is
 believed met. SayCan's value functions say whether a skill can succeed from the scene; the
 success of ``done()`` is the task's. ``done_value="model"`` leaves ``done()`` to p_LLM alone,
@@ -32,7 +32,6 @@ import math
 from typing import Callable
 
 from tamp.deadline import Deadline
-from tamp.errors import TampError
 from tamp.llm.base import LanguageModel
 from tamp.model import Problem
 from tamp.plan import Plan, Step
@@ -40,42 +39,11 @@ from tamp.planning import register_planner
 from tamp.llmplan import prompts
 from tamp.llmplan.common import Run, learned_score
 from tamp.llmplan.probability import softmax
-from tamp.llmplan.decoding import (GOAL_NORMALIZATIONS, GOAL_NORMALIZE, GoalBelief, check_normalize, goal_belief,
-                                   resolve_normalize)
+from tamp.llmplan.belief import GoalBelief, check_done_value, done_belief, step_limit
+from tamp.llmplan.decoding import GOAL_NORMALIZATIONS, GOAL_NORMALIZE, check_normalize, resolve_normalize
 from tamp.llmplan.grounding import LEXICAL_WEIGHT
 from tamp.llmplan.parsing import DONE, Rejection
-from tamp.llmplan.pruning import steps_to
 from tamp.llmplan.state import Node
-
-
-DONE_VALUES = ("goals", "model")
-
-
-def check_done_value(done_value: str) -> str:
-    if done_value not in DONE_VALUES:
-        raise TampError(f"done_value must be one of {', '.join(DONE_VALUES)}, not {done_value!r}")
-    return done_value
-
-
-def done_belief(run: Run, done_value: str, lexical: float, extra: dict) -> GoalBelief | None:
-    """The goal belief that values ``done()`` (``done_value="goals"``), its sets recorded in
-    ``extra``; None when ``done()`` is the model's alone (``"model"``, or nothing decoded)."""
-    if done_value != "goals":
-        return None
-    belief = goal_belief(run, normalize=GOAL_NORMALIZE, lexical=lexical)
-    extra["predicted_goals"] = [sorted(run.vocab.atom_surface(a) for a in g) for g in belief.sets]
-    if belief.forbidden:
-        extra["forbidden"] = sorted(run.vocab.atom_surface(a) for a in belief.forbidden)
-    return belief if belief.sets else None
-
-
-def step_limit(run: Run, max_steps: int | None, belief: GoalBelief | None) -> int:
-    """``max_steps``, or by default 12, or the symbolic distance to the first decoded set plus
-    4 when that is more (dev set of ``benchmarks/llm_new_domains.py``: 3 rows need 13-15 steps)."""
-    if max_steps is not None:
-        return max_steps
-    distance = steps_to(run.symbolic, run.state_space, belief.sets[0], belief.forbidden) if belief else None
-    return max(12, (distance or 0) + 4)
 
 
 @register_planner("saycan")

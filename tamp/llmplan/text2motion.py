@@ -71,8 +71,8 @@ from tamp.llmplan import prompts
 from tamp.llmplan.common import Run, learned_score
 from tamp.llmplan.probability import softmax
 from tamp.llmplan.grounding import LEXICAL_WEIGHT
-from tamp.llmplan.decoding import (GOAL_NORMALIZATIONS, GOAL_NORMALIZE, MISS_COST, GoalBelief, check_copy_atoms,
-                                   check_normalize, goal_belief, held_mass, holds)
+from tamp.llmplan.belief import GoalBelief, goal_belief, held_mass, step_budget
+from tamp.llmplan.decoding import GOAL_NORMALIZATIONS, GOAL_NORMALIZE, MISS_COST, check_copy_atoms, check_normalize, holds
 from tamp.llmplan.parsing import DONE, Rejection
 from tamp.llmplan.pruning import PRUNE, Pruner
 from tamp.llmplan.state import Node
@@ -245,16 +245,14 @@ SHOOTING = ("none", "first", "fallback")
 
 
 def search_depth(goal: frozenset, distance: int | None, given: int | None = None) -> int:
-    """The search's depth: ``given``, else 10, two steps per atom of ``goal`` plus 4 (a pick and
-    a place per atom, slack for the hook), or the symbolic distance to ``goal`` plus 4, whichever
-    is most: a depth below the distance would prune every proposal at the first step (dev set
-    of benchmarks/llm_new_domains.py: 5 long-horizon rows of 11-15 steps ended so)."""
-    return given if given is not None else max(10, 2 * len(goal) + 4, (distance or 0) + 4)
+    """The search's depth: :func:`~tamp.llmplan.belief.step_budget` with a floor of 10 or two
+    steps per atom of ``goal`` plus 4 (a pick and a place per atom, slack for the hook)."""
+    return step_budget(distance, given, max(10, 2 * len(goal) + 4))
 
 
 def _goal_sets(run: Run, given, options: dict) -> tuple[GoalBelief, str]:
     """(the goal belief, how it was found): the sets ``given`` by the caller, each with equal
-    mass, else predicted (:func:`tamp.llmplan.decoding.goal_belief` with ``options``)."""
+    mass, else predicted (:func:`tamp.llmplan.belief.goal_belief` with ``options``)."""
     if given is not None:
         goals = _given_goals(run, given)
         return GoalBelief(goals, frozenset(), [1.0 / max(1, len(goals))] * len(goals), "given"), "given"

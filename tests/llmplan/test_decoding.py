@@ -207,6 +207,29 @@ def test_a_set_that_leaves_a_named_object_out_pays_the_miss_cost(model):
     assert forced.sets and all(named <= {o for a in s for o in a[1:]} for s in forced.sets)
 
 
+def test_a_set_that_leaves_a_request_unmet_pays_the_cover_cost(model):
+    """Closing a set costs ``cover_cost`` per demand (a request's literals) none of its atoms
+    is: the finished sets' scores differ by exactly that, and a high cost leaves only sets
+    that meet every demand."""
+    from tamp.llmplan.common import LLMAccount
+
+    atoms = [("on", "red", "rack"), ("on", "blue", "rack"), ("on", "green", "rack")]
+    surface = lambda a: f"{a[0]}({', '.join(a[1:])})"  # noqa: E731
+    prompt = "Put the red box on the rack, and the blue one too. Goal predicate set: ["
+    demands = [frozenset({atoms[0]}), frozenset({atoms[1], atoms[2]})]
+    plain = decode_goal_sets(LLMAccount(model), prompt, None, atoms, surface, beam=2, top=3)
+    costly = decode_goal_sets(LLMAccount(model), prompt, None, atoms, surface, beam=2, top=3, demands=demands,
+                              cover_cost=1.5)  # fmt: skip
+    both = dict(zip(plain.sets, plain.scores))
+    assert [s for s in costly.sets if s in both]
+    for s, score in zip(costly.sets, costly.scores):
+        if s in both:
+            assert score == pytest.approx(both[s] - 1.5 * sum(1 for d in demands if not d & s), abs=1e-4)
+    forced = decode_goal_sets(LLMAccount(model), prompt, None, atoms, surface, beam=2, top=3, demands=demands,
+                              cover_cost=50.0)  # fmt: skip
+    assert forced.sets and all(d & forced.sets[0] for d in demands)
+
+
 def test_each_atom_of_a_set_adds_its_prior_to_the_score(model):
     """``prior``: every atom a set holds adds its prior to the set's score, so a set's score
     moves by exactly the sum of its atoms' priors, and a large cost keeps an atom out."""

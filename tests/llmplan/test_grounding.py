@@ -89,3 +89,30 @@ def test_what_already_holds_pays():
 def test_type_words_and_object_names_are_not_relation_words():
     g, _ = grounding("Hand me the saw.")
     assert "saw" not in g.said and "tool" not in {w for ws in g._sources[("holding", "saw")] for w in ws}
+
+
+def test_each_request_demands_the_literals_that_meet_it():
+    """A request (a part at punctuation, "and", "then") demands the literals that say its
+    words about the objects it names; a part naming only objects takes the verb before it."""
+    g, vocabulary = grounding("Sharpen chisel1 and chisel2, then put the saw down on south.")
+    demands = g.demands(vocabulary)
+    assert frozenset({("sharpened", "chisel1")}) in demands
+    assert frozenset({("sharpened", "chisel2")}) in demands
+    assert any(("tool-on", "saw", "south") in d for d in demands)
+    assert all(("heater-running", "h1") not in d for d in demands)
+
+
+def test_a_word_only_one_object_name_has_names_that_object():
+    """"the shed" names ``south-shed`` when no other object's name says "shed"; a word that
+    is also a relation or skill word of the domain ("grab") names nothing, and the word is no
+    relation word itself."""
+    problem_text = PROBLEM.replace("north south - bench", "north-bay south-shed grab-rack - bench").replace(
+        "north)", "north-bay)").replace("south)", "south-shed)").replace("north ", "north-bay ").replace("south ", "south-shed ")
+    problem = tamp.load_problem(problem_text, tamp.load_domain(DOMAIN))
+    task = tamp.ground(problem)
+    g = Grounding(problem, task, "Put the saw down in the shed.")
+    assert g._parts["shed"] == "south-shed" and "grab" not in g._parts and "bay" in g._parts
+    named, words = g._read("put the saw down in the shed")
+    assert named == {"saw", "south-shed"} and "shed" not in words
+    demands = g.demands(literals(task))
+    assert any(("tool-on", "saw", "south-shed") in d for d in demands)
