@@ -20,6 +20,14 @@ Objects are named by name, or described by an unchanging initial fact whose pred
 instruction says ("the room with the window": ``has-window(roomb)``); one unchanging fact
 away from those is *related* ("light up roomb": ``lamp-in(lamp2, roomb)``).
 
+An object is also named by a word that only its name has and that is none of the domain's
+own relation or skill words ("the fridge": ``sample-fridge``).
+
+:meth:`Grounding.demands` reads the instruction as requests (parts at punctuation, "and",
+"then"), each met by the literals that say its words about the objects it names; the
+decoder charges a goal set for every request none of its atoms meets
+(:func:`tamp.llmplan.decoding.decode_goal_sets`, ``cover_cost``).
+
 :meth:`Grounding.prior` turns this into a cost in nats, ``weight`` times: the unsaid share
 of the literal's best word set, 1 when it is about no named object (0.5 when about a related
 one), 1 per argument that is a sibling of a named object (``can2`` when ``can1`` is named),
