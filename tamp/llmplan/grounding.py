@@ -134,7 +134,8 @@ class Grounding:
         text = self._text = written_names(instruction or "", problem.all_objects()).lower()
         domain = problem.domain
         self._own = {p: self._own_words(domain, p) for p in {f[0] for f in task.facts} | set(domain.predicates)}
-        self._parts = self._name_parts(domain)
+        self._skills = {name.lower(): self._skill_words(sk) for name, sk in domain.skills.items()}
+        self._parts = self._name_parts()
         self.clauses = [self._read(part) for part in _CLAUSE.split(text)]
         self.mentioned = set().union(*(m for m, _ in self.clauses)) if self.clauses else set()
         self.said = {w: v for _, words in self.clauses for w, v in words.items()}
@@ -148,12 +149,12 @@ class Grounding:
         self.initial = {f for i, f in enumerate(task.facts) if task.init >> i & 1}
         self.clauses = [(set().union(*self._described(named, words)), words) for named, words in self.clauses]
 
-    def _name_parts(self, domain) -> dict[str, str]:
+    def _name_parts(self) -> dict[str, str]:
         """Word -> the one object whose name has it ("fridge" -> ``sample-fridge``), for the
         words of object names that no other object's name has and that are none of the
         domain's own words for relations and skills ("stamp" stays a verb beside ``stamp-desk``)."""
         own = {w for sets in self._own.values() for words in sets for w in words}
-        own |= {w for s in domain.skills.values() for words in self._skill_words(s) for w in words}
+        own |= {w for sets in self._skills.values() for words in sets for w in words}
         owners: dict[str, set[str]] = {}
         for name in self.objects:
             for w in split_words(name):
@@ -187,7 +188,7 @@ class Grounding:
 
     def _by_fact(self, domain, task) -> dict[tuple, list[dict[str, float]]]:
         """Literal -> the word sets that name it (its predicate's, and its achievers')."""
-        skills = {name.lower(): self._skill_words(s) for name, s in domain.skills.items()}
+        skills = self._skills
         makes: dict[int, set[str]] = {}
         breaks: dict[int, set[str]] = {}
         for op in task.ops:
