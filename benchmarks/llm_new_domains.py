@@ -13,7 +13,9 @@ families, all kept out of the general adapter's training data
 - ``heldout2``: three more under ``benchmarks/heldout2_domains/``, written the same way after
   ``heldout`` had been run, for the changes made after that run;
 - ``heldout3``: three more under ``benchmarks/heldout3_domains/`` (workshop, museum,
-  trainyard), written the same way after ``heldout2`` had been run.
+  trainyard), written the same way after ``heldout2`` had been run;
+- ``heldout4``: three more under ``benchmarks/heldout4_domains/`` (carwash, printshop,
+  housekeeping), written the same way after ``heldout3`` had been run.
 
 Every run goes through ``tamp compare``'s runner, which judges success against the row's
 formal goal; bfs runs beside the LLM planners. Conditions:
@@ -45,7 +47,8 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "benchmarks"))  # llm_planning's report helpers
 
 SETS = {"dev": ROOT / "benchmarks" / "new_domains", "heldout": ROOT / "benchmarks" / "heldout_domains",
-        "heldout2": ROOT / "benchmarks" / "heldout2_domains", "heldout3": ROOT / "benchmarks" / "heldout3_domains"}
+        "heldout2": ROOT / "benchmarks" / "heldout2_domains", "heldout3": ROOT / "benchmarks" / "heldout3_domains",
+        "heldout4": ROOT / "benchmarks" / "heldout4_domains"}
 DOMAINS = {name: sorted(p.parent.parent for p in folder.glob("*/eval/instructions.tsv")) for name, folder in SETS.items()}
 LLM_PLANNERS = "saycan,text2motion,hierarchical,llmp"
 CONDITIONS = ("general", "trained", "base")
@@ -68,7 +71,7 @@ def train(domains: list[Path], out: Path, minutes: float) -> dict[str, float]:
         start = time.perf_counter()
         command = [sys.executable, "-m", "tamp.cli", "train-llm", str(domain), "--init", str(GENERAL_ADAPTER),
                    "--out", str(trained_adapter(out, domain)), "--max-minutes", str(minutes), "--steps", "200",
-                   "--goal-order", "mention", "--phrasings", "1", "--examples", "60", "--heldout", "10"]  # fmt: skip
+                   "--goal-order", "mention", "--phrasings", "1", "--examples", "60", "--held-out", "10"]  # fmt: skip
         print("$ " + " ".join(command[1:]), flush=True)
         subprocess.run(command, check=True)
         taken[domain.name] = (time.perf_counter() - start) / 60

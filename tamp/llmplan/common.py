@@ -27,6 +27,12 @@ from tamp.llmplan.parsing import Rejection, Vocabulary
 from tamp.llmplan.state import Node, Symbolic, objects_of
 
 MAX_REJECTIONS = 200  # kept in stats (the count is exact)
+# The share of a run's time the state space may take. Its filter and distances (which sets
+# can hold, how far a set is) drive decoding, pruning and step budgets; without it, on the
+# third held-out set's four scenes of 0.5-1.3 million states (200,000 was the cap),
+# text2motion solved 3 of 27 rows and llmp 10 of 27, against 15 and 17 of 33 on the others.
+# 1.3 million states took 3.3 s to enumerate and 4.7 s for the first distances, on 2 busy cores.
+SPACE_SHARE = 0.15
 
 
 def resolve_backend(backend: str | LanguageModel = "local", **options) -> LanguageModel:
@@ -256,10 +262,11 @@ class Run:
     @cached_property
     def state_space(self):
         """The symbolic task's reachable states (:mod:`tamp.search.statespace`), computed on
-        first use; None when there are too many to enumerate."""
+        first use within :data:`SPACE_SHARE` of the time left; None when there are too many
+        to enumerate in it."""
         from tamp.search.statespace import reachable_states
 
-        return reachable_states(self.symbolic.task)
+        return reachable_states(self.symbolic.task, deadline=self.deadline.child(fraction=SPACE_SHARE))
 
     def relations_text(self, node: Node) -> list[str]:
         return [self.vocab.atom_surface(a) for a in node.relations(self.problem, self.symbolic)]

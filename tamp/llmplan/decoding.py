@@ -22,7 +22,7 @@ readings; when it cannot be planned, the planners move on to the next), and stay
 when the larger set is a long shot. Sets that already hold in the initial state come
 last (:func:`changes_first`).
 
-Why the risk (measured 2026-12-21, TableEnv suite, README *Distilled model*): with none
+Why the risk (measured 2026-12-21, TableEnv suite, docs/llm.md *Distilled model*): with none
 (``SUPERSET_RISK = 0``), any decoded superset outranks the set it contains, however
 unlikely. An adapter trained on the "put X on the rack, then pick up Y" families decodes
 "Pick up the red box." as {inhand(red)} with 99% of the mass and {inhand(red), on(blue,
@@ -53,7 +53,7 @@ from tamp.llmplan.parsing import GroundAtom, arguments, is_negative, negative, p
 NORMALIZATIONS = ("mean", "sum", "pmi")
 SUPERSET_RISK = 0.5  # the chance that an atom the goal did not ask for breaks it (see the module doc)
 # nats per object the instruction names that a finished set leaves out (named_subjects); 2.0 was
-# best on held-out template data but lost text2motion 3 suite rows (README, 2026-12-23): off
+# best on held-out template data but lost text2motion 3 suite rows (docs/experiments.md, 2026-12-23): off
 MISS_COST = 0.0
 COVER_COST = 3.0  # nats a goal set pays per request of the instruction it leaves unmet
 # Goal sets: ``auto`` decodes under PMI unless the model's adapter was trained on this domain
@@ -173,7 +173,8 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
                      named: frozenset = frozenset(), miss_cost: float = 0.0,
                      required: frozenset = frozenset(), forbidden: frozenset = frozenset(),
                      at_least: tuple = (), prior: dict | None = None,
-                     demands: list[frozenset] = (), cover_cost: float = 0.0) -> GoalDecoding:  # fmt: skip
+                     demands: list[frozenset] = (), cover_cost: float = 0.0,
+                     joinable: Callable[[tuple], Callable] | None = None) -> GoalDecoding:  # fmt: skip
     """Goal sets over ``vocabulary`` (ground atoms; ``surface(atom)`` is how the prompt writes
     one), decoded after ``prompt``, which ends where the goal list opens (``...: [``).
     ``consistent(atoms)``: whether a set of atoms can hold together (options that would make
@@ -199,7 +200,9 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
     objects; when no set can, the counts are dropped. ``prior``: literal -> what choosing it
     adds to a set's score (:mod:`tamp.llmplan.grounding`). ``demands``: per request of the
     instruction, the literals that meet it (:meth:`~tamp.llmplan.grounding.Grounding.demands`);
-    closing a set costs ``cover_cost`` per request none of its atoms meets."""
+    closing a set costs ``cover_cost`` per request none of its atoms meets. ``joinable(atoms)``:
+    which literals can join ``atoms`` (a predicate), the same as ``consistent`` per literal
+    but in one pass."""
     vocabulary = [a for a in vocabulary if a not in forbidden]
     required = required & frozenset(vocabulary)
     if consistent is not None and required and not consistent(tuple(required)):
@@ -213,7 +216,7 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
         grown: list[_Hypothesis] = []
         asked = []  # (hypothesis, its remaining atoms, its scoring request): one pass for the whole beam
         for hyp in live:
-            rest = _extensions(hyp.atoms, vocabulary, consistent, required)
+            rest = _extensions(hyp.atoms, vocabulary, consistent, required, joinable)
             if rest:
                 written = "[" + " ".join(texts[a] + "," for a in hyp.atoms)
                 sep = " " if hyp.atoms else ""
@@ -243,7 +246,7 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
     if at_least and not finished:  # no set mentions that many: the count was misread
         again = decode_goal_sets(account, prompt, null_prompt, vocabulary, surface, normalize, beam, max_atoms, top,
                                  consistent, named, miss_cost, required, forbidden, prior=prior,
-                                 demands=demands, cover_cost=cover_cost)  # fmt: skip
+                                 demands=demands, cover_cost=cover_cost, joinable=joinable)  # fmt: skip
         return replace(again, calls=again.calls + calls)
     out: dict[frozenset, float] = {}
     for h in sorted(finished, reverse=True):
@@ -254,13 +257,17 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
                         forbidden)  # fmt: skip
 
 
-def _extensions(atoms: tuple, vocabulary: list, consistent, required: frozenset) -> list:
+def _extensions(atoms: tuple, vocabulary: list, consistent, required: frozenset, joinable=None) -> list:
     """The literals of ``vocabulary`` that may join the set ``atoms``: not in it, not its
-    complement's negation, and (``consistent``) leaving room for the ``required`` ones."""
+    complement's negation, and (``consistent``, or ``joinable`` in one pass) leaving room for
+    the ``required`` ones."""
     chosen = set(atoms)
     rest = [a for a in vocabulary if a not in chosen and _complement(a) not in chosen]
-    if consistent is not None:  # with the written-out atoms still to come: the set must be able to take them
-        needed = tuple(required - chosen)
+    needed = tuple(required - chosen)  # with the written-out atoms still to come: the set must be able to take them
+    if joinable is not None:
+        fits = joinable((*atoms, *needed))
+        return [a for a in rest if fits(a)]
+    if consistent is not None:
         rest = [a for a in rest if consistent((*atoms, a, *needed))]
     return rest
 
@@ -311,12 +318,16 @@ def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, 
     normalize = resolve_normalize(normalize, run.own_adapter)
     prompt, null = run.prompt_pair("goals", root, normalize)
     space = run.state_space
-    consistent = None
+    consistent = joinable = None
     if space is not None:
         index = task.fact_index
         consistent = lambda atoms: bool(space.holding(*_indices(atoms, index)).any())  # noqa: E731
+        joinable = lambda atoms: _joinable(space, index, atoms)  # noqa: E731
     named = named_subjects(run.problem.instruction or "", task.facts) if miss_cost else frozenset()
     said = read_constraints(run.problem.instruction or "", run.problem, task.facts) if copy_atoms else Constraints()
+    if said.exact and (written := _written_set(said, consistent)) is not None:
+        decoded = GoalDecoding([written], [0.0], 0, [1.0])
+        return replace(changes_first(decoded, set(root.relations(run.problem, run.symbolic))), normalize=normalize)
     vocabulary = literals(task)
     grounding = Grounding(run.problem, task, run.problem.instruction or "", lexical) if lexical or cover else None
     prior = grounding.priors(vocabulary) if lexical else None
@@ -324,8 +335,23 @@ def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, 
     decoded = decode_goal_sets(run.llm, prompt, null, vocabulary, run.vocab.atom_surface, normalize=normalize,
                                beam=beam, max_atoms=max_atoms, top=top, consistent=consistent, named=named,
                                miss_cost=miss_cost, required=said.required, forbidden=said.forbidden,
-                               at_least=said.at_least, prior=prior, demands=demands, cover_cost=cover)  # fmt: skip
+                               at_least=said.at_least, prior=prior, demands=demands, cover_cost=cover,
+                               joinable=joinable)  # fmt: skip
     return replace(changes_first(decoded, set(root.relations(run.problem, run.symbolic))), normalize=normalize)
+
+
+def _joinable(space, index: dict, atoms: tuple) -> Callable[[GroundAtom], bool]:
+    """Whether a literal can join ``atoms`` in some reachable state (:meth:`StateSpace.open_facts`)."""
+    some, lacks = space.open_facts(*_indices(atoms, index))
+    return lambda a: bool((lacks if is_negative(a) else some) >> index[positive(a)] & 1)
+
+
+def _written_set(said: Constraints, consistent) -> frozenset | None:
+    """The goal set of an instruction that is written-out atoms only (``said.exact``): the
+    atoms asked for and the negations of those asked against; None when no reachable state
+    holds them together (then the model decodes, under the constraints)."""
+    written = said.required | frozenset(negative(a) for a in said.forbidden)
+    return written if consistent is None or consistent(tuple(written)) else None
 
 
 def literals(task) -> list[GroundAtom]:

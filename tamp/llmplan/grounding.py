@@ -26,7 +26,10 @@ own relation or skill words ("the fridge": ``sample-fridge``).
 :meth:`Grounding.demands` reads the instruction as requests (parts at punctuation, "and",
 "then"), each met by the literals that say its words about the objects it names; the
 decoder charges a goal set for every request none of its atoms meets
-(:func:`tamp.llmplan.decoding.decode_goal_sets`, ``cover_cost``).
+(:func:`tamp.llmplan.decoding.decode_goal_sets`, ``cover_cost``). A request of a quantified
+type ("drill both parts") is one request per object of the type; one denied of everything
+("nothing on bench2", "no wagon on siding_a") is one per fact it asks to undo. An object is
+also named by where it is, when it alone of its type is there ("the wagon in the coal_yard").
 
 :meth:`Grounding.prior` turns this into a cost in nats, ``weight`` times: the unsaid share
 of the literal's best word set, 1 when it is about no named object (0.5 when about a related
@@ -44,7 +47,7 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable
 
-from tamp.llmplan.parsing import is_negative, positive
+from tamp.llmplan.parsing import is_negative, negative, positive
 from tamp.llmplan.verbalise import split_words
 
 LEXICAL_WEIGHT = 3.0  # nats a literal pays when the instruction says none of its words
@@ -58,11 +61,14 @@ STOPWORDS = frozenset(
     "still already yet now right just only very much trouble sure make get let do does did has have had not no "
     "never without don't isn't than where how".split()
 )
-_WORD = re.compile(r"[a-z0-9][a-z0-9'-]*")
+_WORD = re.compile(r"[a-z0-9][a-z0-9'_-]*")  # names may join words with _ or -
 _NEGATION = frozenset("not no never without off".split())
-_DENIAL = frozenset("not no never".split())  # a request asking for a false fact
-# a request with these may deny only a part ("at the dock with nothing in its gripper"): it demands nothing
-_PARTIAL_DENIAL = frozenset("nothing none without".split())
+_DENIAL = frozenset("not no never nothing none".split())  # a request asking for a false fact
+# these deny it of every object ("nothing on bench2", "no wagon on the siding"): one demand per fact to undo
+_NONE = frozenset("no nothing none".split())
+# a request with these may deny only a part ("at the dock without the box") or keep the rest
+# ("nothing else needs moving"): it demands nothing
+_PARTIAL_DENIAL = frozenset(["without", "else"])
 
 
 def stem(word: str) -> str:
@@ -116,6 +122,9 @@ _OPPOSITE = {_CANONICAL.get(stem(a), stem(a)): _CANONICAL.get(stem(b), stem(b)) 
 _CLAUSE = re.compile(r"[,.;:!?]|\bthen\b")
 # the parts of an instruction that each ask for something ("stamp book2 and book3, then shelve them")
 _REQUEST = re.compile(r"[,.;:!?]|\b(?:then|and|afterwards)\b")
+_PLACE = frozenset("in at on from inside near beside by".split())  # "the wagon in the coal_yard"
+_QUANTIFIERS = frozenset("both all every each".split())  # "both parts": the request asks it of each part
+_RESTRICTED = frozenset("of that which with whose not but except are is were was stand sit lie".split())
 MEETS = 0.5  # the share of a literal's words a request must say for the literal to meet it
 
 
@@ -131,11 +140,14 @@ class Grounding:
 
         self.weight = weight
         self.objects = {o.lower(): t for o, t in problem.all_objects().items()}
+        self._typed = {stem(w): {o.lower() for o in problem.objects_of_type(t)} for t in problem.domain.types
+                       for w in [t.lower()] if t != "object" and w.isalpha()}  # fmt: skip
         text = self._text = written_names(instruction or "", problem.all_objects()).lower()
         domain = problem.domain
         self._own = {p: self._own_words(domain, p) for p in {f[0] for f in task.facts} | set(domain.predicates)}
         self._skills = {name.lower(): self._skill_words(sk) for name, sk in domain.skills.items()}
         self._parts = self._name_parts()
+        self._facts_now = [tuple(x.lower() for x in (a.predicate, *a.args)) for a in problem.init]
         self.clauses = [self._read(part) for part in _CLAUSE.split(text)]
         self.mentioned = set().union(*(m for m, _ in self.clauses)) if self.clauses else set()
         self.said = {w: v for _, words in self.clauses for w, v in words.items()}
@@ -152,9 +164,11 @@ class Grounding:
     def _name_parts(self) -> dict[str, str]:
         """Word -> the one object whose name has it ("fridge" -> ``sample-fridge``), for the
         words of object names that no other object's name has and that are none of the
-        domain's own words for relations and skills ("stamp" stays a verb beside ``stamp-desk``)."""
+        domain's own words for relations and skills ("stamp" stays a verb beside ``stamp-desk``)
+        nor the name of a type of several objects ("wagon" beside ``box_wagon``)."""
         own = {w for sets in self._own.values() for words in sets for w in words}
         own |= {w for sets in self._skills.values() for words in sets for w in words}
+        own |= {w for w, objects in self._typed.items() if len(objects) > 1}  # "the wagon": any of the wagons
         owners: dict[str, set[str]] = {}
         for name in self.objects:
             for w in split_words(name):
@@ -171,7 +185,25 @@ class Grounding:
         for i, t in enumerate(tokens):  # in a run of such words the first says which ("the soil sample")
             if t in self._parts and (i == 0 or tokens[i - 1] not in self._parts):
                 named.add(self._parts[t])
-        return named, _canonical(_content(words))
+        return named | self._placed(tokens), _canonical(_content(words))
+
+    def _placed(self, tokens: list[str]) -> set[str]:
+        """Objects described by where they are: "the wagon waiting in the coal_yard" names the
+        one wagon an initial fact puts with ``coal_yard`` (a type word, then within four words a
+        place word and a named object); none when several are."""
+        out = set()
+        for i, t in enumerate(tokens):
+            kind = self._typed.get(stem(t))
+            if not kind:
+                continue
+            for j in range(i + 1, min(i + 6, len(tokens) - 1)):
+                if tokens[j] in _PLACE:
+                    where = tokens[j + 2] if tokens[j + 1] == "the" and j + 2 < len(tokens) else tokens[j + 1]
+                    there = {o for f in self._facts_now if where in f[1:] for o in f[1:] if o in kind and o != where}
+                    if where in self.objects and len(there) == 1:
+                        out |= there
+                    break
+        return out
 
     def _skill_words(self, skill) -> list[dict[str, float]]:
         drop = _type_stems(skill.parameters)
@@ -262,9 +294,12 @@ class Grounding:
         are about an object it names or describes, when it names any (about it in any way,
         when none says its words: "put it away in the fridge"). A part that names
         objects but says no word takes the words of the part before ("stamp book2 and book3":
-        book3 is stamped too). Requests no literal meets are left out, and those with a word
-        that may deny only a part of them ("nothing", "without")."""
+        book3 is stamped too). A request of a quantified type demands it of each object, one
+        denied of everything demands each fact undone (:meth:`_each`). Requests no literal
+        meets are left out, and those with a word that may deny only a part of them or keep the
+        rest ("without", "else")."""
         literals = list(literals)
+        vocabulary = set(literals)
         out, before = [], {}
         for part in _REQUEST.split(self._text):
             named, words = self._read(part)
@@ -274,16 +309,57 @@ class Grounding:
                 continue
             about = self._described(named, words)[0] if named else set()
             meets = self._meeting(literals, words, about, bool(_DENIAL & set(_negations(part))))
-            if meets and meets not in out:
-                out.append(meets)
+            for each in self._each(part, meets, words, vocabulary) if meets else ():
+                if each not in out:
+                    out.append(each)
         return out
+
+    def _each(self, part: str, meets: frozenset, words: dict[str, float], vocabulary: set) -> list[frozenset]:
+        """A request's demands: one per fact it denies of everything ("nothing on bench2":
+        each ``not on(x, bench2)``); one per object of a type it quantifies ("drill both
+        parts", "every lamp"), the literals of ``meets`` about that object, for the objects of
+        which none holds yet (a can already at the shed asks for nothing); else ``meets``."""
+        tokens = _WORD.findall(part)
+        if _NONE & set(tokens):
+            return [frozenset([a]) for a in self._denied(tokens, meets, words, vocabulary)]
+        typed = self._quantified(tokens, _QUANTIFIERS)
+        if not typed:
+            return [meets]
+        each = [frozenset(a for a in meets if o in {x.lower() for x in positive(a)[1:]})
+                for o in sorted(set().union(*typed))]  # fmt: skip
+        return [d for d in each if d and not any(self._holds(a) for a in d)] or [meets]
+
+    def _quantified(self, tokens: list[str], quantifiers: frozenset) -> list[set[str]]:
+        """The objects of each type a word of ``quantifiers`` comes before ("both parts"), unless
+        a restriction or a description follows ("every box of a primary colour", "both boxes
+        are too far")."""
+        after = [*tokens[2:], ""]
+        return [self._typed[stem(t)] for q, t, nxt in zip(tokens, tokens[1:], after)
+                if q in quantifiers and stem(t) in self._typed and nxt not in _RESTRICTED]  # fmt: skip
+
+    def _denied(self, tokens: list[str], meets: frozenset, words: dict[str, float], vocabulary: set) -> list[tuple]:
+        """The negations (in ``vocabulary``) of the facts holding now that a request denies of
+        everything: those among ``meets`` about the type it names ("no wagon"), else those
+        that say its words ("nothing on bench2")."""
+        typed = self._quantified(tokens, _NONE)
+        facts = sorted({positive(a) for a in meets if positive(a) in self.initial})
+        return [negative(f) for f in facts if negative(f) in vocabulary
+                and (len(f) > 1 and f[1].lower() in typed[0] if typed else self._says(f, words))]  # fmt: skip
+
+    def _says(self, literal: tuple, words: dict[str, float]) -> bool:
+        """Whether ``words`` say at least :data:`MEETS` of one of ``literal``'s word sets."""
+        return any(_fraction(w, words) >= MEETS for w in self._sources.get(literal, ()))
+
+    def _holds(self, literal: tuple) -> bool:
+        """Whether ``literal`` holds in the initial state."""
+        return (positive(literal) not in self.initial) if is_negative(literal) else literal in self.initial
 
     def _meeting(self, literals: list, words: dict[str, float], about: set[str], negated: bool) -> frozenset:
         """The literals that meet a request: those saying its words, of them the ones about
         the most of its objects (when it names any); when none says its words, those about
         the most of its objects ("put it away in the fridge"). Only negative ones when the
         request is negated ("isn't holding anything") and any is left."""
-        said = [a for a in literals if any(_fraction(w, words) >= MEETS for w in self._sources.get(a, ()))]
+        said = [a for a in literals if self._says(a, words)]
         if about:
             cover = {a: len({x.lower() for x in positive(a)[1:]} & about) for a in literals}
             pool = [a for a in said if cover[a]] or literals

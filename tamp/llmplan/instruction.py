@@ -5,14 +5,15 @@ can be read off the instruction's words without it, and then binds the decoder (
 constrained decoding, Hokamp & Liu 2017):
 
 - atoms written out, in the domain's syntax (``on(red, rack)``, ``(on red rack)``, ``(not
-  (on red rack))``) or as a binary predicate
+  (on red rack))``, ``Make false: (on red rack)``) or as a binary predicate
   between two object names (``green on red``), required, or forbidden after a negation;
+  an instruction that is written-out atoms and names nothing else is exactly its goal;
 - counts on a type ("all five boxes"), a lower bound on the objects of that type a set
   mentions;
 - objects listed with "and" ("the red and the blue box"), each of which a set mentions.
 
 Only ground fluents and objects of the task count, so a word that is no object name is
-never read as one. Measured on held-out template data and the suites in the README (*Atoms
+never read as one. Measured on held-out template data and the suites in docs/llm.md (*Atoms
 the instruction writes out*, *Infix atoms, counts and lists*).
 """
 
@@ -27,21 +28,23 @@ from tamp.llmplan.parsing import find_word
 @dataclass(frozen=True)
 class Constraints:
     """What a decoded goal set must satisfy: hold every ``required`` atom and no ``forbidden``
-    one, and mention at least n of the objects of each ``(objects, n)`` in ``at_least``."""
+    one, and mention at least n of the objects of each ``(objects, n)`` in ``at_least``;
+    ``exact``: the instruction is those atoms and nothing more (:func:`only_written`)."""
 
     required: frozenset = frozenset()
     forbidden: frozenset = frozenset()
     at_least: tuple[tuple[frozenset, int], ...] = ()
+    exact: bool = False
 
 
 def read_constraints(instruction: str, problem, facts) -> Constraints:
     """The constraints ``instruction`` puts on a goal set over ``facts`` (the ground task's
-    fluents) in ``problem``: :func:`written_atoms`, :func:`counted_objects` and one count of
-    one for each of :func:`listed_subjects`."""
+    fluents) in ``problem``: :func:`written_atoms`, :func:`counted_objects`, one count of
+    one for each of :func:`listed_subjects`, and whether the atoms are all it says."""
     text = written_names(instruction or "", problem.all_objects())
     want, avoid = written_atoms(text, facts)
     listed = tuple((frozenset({o}), 1) for o in sorted(listed_subjects(text, facts)))
-    return Constraints(want, avoid, counted_objects(text, problem) + listed)
+    return Constraints(want, avoid, counted_objects(text, problem) + listed, only_written(text, problem, facts))
 
 
 def written_names(instruction: str, objects) -> str:
@@ -92,46 +95,98 @@ def _negated(text: str, start: int) -> bool:
 
 
 def written_atoms(instruction: str, facts) -> tuple[frozenset, frozenset]:
-    """The atoms ``instruction`` writes out, as (asked for, asked against: those after
-    ``not``): in the domain's own syntax (``on(red, rack)``, ``inhand(blue)``), or a binary
-    predicate written as the word between two object names (``green on red``; a chain ``cyan
-    on yellow on blue`` writes both atoms; ``the`` may come before the second name; a
-    negation word earlier in its clause asks against it). Only atoms of ``facts`` (the
-    ground task's fluents) count; ``on(b, rack)`` with ``b`` a variable, an unknown
-    predicate or object, and every word that is not such a call or infix are ignored ("the
-    red box on the rack" names no atom: ``box`` is no object)."""
-    known = {(f[0].lower(), *(a.lower() for a in f[1:])): f for f in facts}
+    """The atoms ``instruction`` writes out, as (asked for, asked against): in the domain's own
+    syntax (``on(red, rack)``, ``inhand(blue)``, ``(on red rack)``, the bare atom of a
+    predicate whose name joins words, ``loco_free``; :func:`formal_atoms`), or a binary
+    predicate written as the word between two object names (``green on red``; a chain ``cyan on yellow on blue``
+    writes both atoms; ``the`` may come before the second name; a negation word earlier in
+    its clause asks against it). Only atoms of ``facts`` (the ground task's fluents) count;
+    ``on(b, rack)`` with ``b`` a variable, an unknown predicate or object, and every word
+    that is not such a call or infix are ignored ("the red box on the rack" names no atom:
+    ``box`` is no object)."""
+    known = _known(facts)
     text = instruction or ""
     want, avoid = set(), set()
-    for m in _WRITTEN.finditer(text):
-        args = tuple(a.strip().lower() for a in m.group(3).split(",")) if m.group(3).strip() else ()
-        atom = known.get((m.group(2).lower(), *args))
-        if atom is not None:
-            (avoid if m.group(1) else want).add(atom)
-    for negated, atom in _pddl_atoms(text, known):
-        (avoid if negated else want).add(atom)
+    for written in formal_atoms(text, known):
+        (avoid if written.negated else want).add(written.atom)
     for negated, atom in _infix_atoms(text, known):
         (avoid if negated else want).add(atom)
     return frozenset(want), frozenset(avoid - want)
 
 
+def _known(facts) -> dict:
+    """Each fact by its lower-case key: instructions are read in any case."""
+    return {(f[0].lower(), *(a.lower() for a in f[1:])): f for f in facts}
+
+
+@dataclass(frozen=True)
+class Written:
+    """An atom written out in formal syntax: where (``start``, ``end``), and whether it is
+    asked against."""
+
+    start: int
+    end: int
+    negated: bool
+    atom: tuple
+
+
 _PDDL_NOT = re.compile(r"\(\s*not\s*(\([^()]*\))\s*\)", re.I)
 _PDDL_ATOM = re.compile(r"\(\s*([A-Za-z_][\w-]*)((?:\s+[\w-]+)*)\s*\)")
+# "Make false: (on a b)", "(on a b) false", "not (on a b)": asked against
+_SENTENCE = re.compile(r"[.;!?\n]")
+_FALSE_BEFORE = re.compile(r"\b(?:false|untrue)\b|(?:\bnot|\bnever|\bno|¬)\s*[:=-]?\s*$", re.I)
+_FALSE_AFTER = re.compile(r"\s*(?:(?:is|are|should|must|to|be|become|made)\s+)*(?:false|untrue)\b", re.I)
 
 
-def _pddl_atoms(text: str, known: dict):
-    """(negated, atom) for each atom written in PDDL, ``(lamp-on lamp2)`` or ``(not (lamp-on
-    lamp2))``, that is in ``known`` (lower-case key -> fact)."""
-    def atom(written: str):
-        m = _PDDL_ATOM.fullmatch(written.strip())
-        return None if m is None else known.get((m.group(1).lower(), *m.group(2).lower().split()))
+def formal_atoms(text: str, known: dict) -> list[Written]:
+    """The atoms of ``known`` (lower-case key -> fact) that ``text`` writes in formal syntax,
+    in order: calls (``on(red, rack)``, ``not on(red, rack)``), PDDL (``(on red rack)``,
+    ``(not (on red rack))``) and, bare, the atoms of predicates whose names join words
+    (``loco_free``, ``wagon_at flat_car grain_silo``). An atom is asked against when negated
+    in its syntax, when "false" comes before it in its sentence, when a negation word comes
+    just before it, or when "(is) false" follows it."""
+    found: list[tuple[int, int, bool, tuple]] = []
+    for m in _WRITTEN.finditer(text):
+        args = tuple(a.strip().lower() for a in m.group(3).split(",")) if m.group(3).strip() else ()
+        if (atom := known.get((m.group(2).lower(), *args))) is not None:
+            found.append((m.start(), m.end(), bool(m.group(1)), atom))
+    for m in _PDDL_ATOM.finditer(text):
+        atom = known.get((m.group(1).lower(), *m.group(2).lower().split()))
+        if atom is not None and not any(s <= m.start() < e for s, e, _, _ in found):
+            inside = next((n for n in _PDDL_NOT.finditer(text) if n.start(1) == m.start()), None)
+            span = (inside.start(), inside.end()) if inside else (m.start(), m.end())
+            found.append((*span, inside is not None, atom))
+    for key, atom in known.items():  # bare: "loco_free", "wagon_at flat_car grain_silo"
+        if re.search(r"[_-]", key[0]):
+            bare = r"\s+".join(re.escape(k) for k in key)
+            for m in re.finditer(rf"(?<![\w(-]){bare}(?![\w-])", text, re.I):
+                if not any(s <= m.start() < e for s, e, _, _ in found):
+                    found.append((m.start(), m.end(), False, atom))
+    found.sort(key=lambda f: f[0])
+    out, since = [], 0
+    for i, (start, end, negated, atom) in enumerate(found):
+        since = max([since, *(m.end() for m in _SENTENCE.finditer(text, since, start))])
+        after = _FALSE_AFTER.match(text, end, found[i + 1][0] if i + 1 < len(found) else len(text))
+        negated = negated or bool(after or _FALSE_BEFORE.search(text, since, start))
+        out.append(Written(start, end, negated, atom))
+        since = after.end() if after else end  # "(a) false, (b)": the "false" is a's
+    return out
 
-    for m in _PDDL_NOT.finditer(text):
-        if (found := atom(m.group(1))) is not None:
-            yield True, found
-    for m in _PDDL_ATOM.finditer(_PDDL_NOT.sub(" ", text)):
-        if (found := atom(m.group(0))) is not None:
-            yield False, found
+
+def only_written(instruction: str, problem, facts) -> bool:
+    """Whether ``instruction`` is formal atoms and nothing else about the task: it writes at
+    least one (:func:`formal_atoms`) and, around them, names no object ("(on a b), (clear c) -
+    make these hold"; not "(on a b), then put c away"). Such an instruction is its goal."""
+    text = instruction or ""
+    written = formal_atoms(text, _known(facts))
+    if not written:
+        return False
+    rest, last = [], 0
+    for w in written:
+        rest.append(text[last:w.start])
+        last = w.end
+    rest = " ".join([*rest, text[last:]])
+    return not any(find_word(rest, o) for o in problem.all_objects())
 
 
 def _infix_atoms(text: str, known: dict):

@@ -13,7 +13,7 @@ feasible (putting the hook down again, to move a box first, may be the only way 
 return after a step that changed only the geometry (``pull``, whose symbolic effect is
 empty, brings a box within reach) is no undo.
 
-Measured on the instruction suites (README, *Pruning the text2motion search*): the search
+Measured on the instruction suites (docs/llm.md, *Pruning the text2motion search*): the search
 had spent its steps putting back what it had just picked up, and had pushed a box under the
 rack that the predicted set wanted on it (after which no ``pick`` of it applies). An earlier
 rule pruned an undo unless it brought the set closer; since picking up a box the set does

@@ -23,7 +23,7 @@
    before the search, the LLM decodes ``top_k`` whole plans (as the ``hierarchical``
    planner does); the best-scored one that verifies geometrically and ends where the first
    predicted goal set holds is returned, and the search runs only when none does.
-   Measured on the instruction suites with the committed adapters (2026-12-15, README): 70
+   Measured on the instruction suites with the committed adapters (2026-12-15, docs/experiments.md): 70
    of 112 rows instead of 68 (te-s6, bl-v6, bl-l6 gained: the whole-plan model also does
    what an incomplete predicted set left out; te-l3 lost, its search running on after
    shooting's geometric samples), and the six tasks x 10 seeds 98% -> 100%.
@@ -42,7 +42,7 @@
    reaching the first predicted set, a second search from the root keeps ``retry_beam``
    nodes per depth (the verifier's prefix cache makes its shared prefixes free); its node
    that reaches the set is returned, or its fallback when that holds more posterior mass. A
-   run the greedy search solves is unchanged, which a wider first search is not (README,
+   run the greedy search solves is unchanged, which a wider first search is not (docs/experiments.md,
    *A wider text2motion beam*).
 6. **Pruning** (``prune``, :mod:`tamp.llmplan.pruning`). Before a proposal is verified, the
    symbolic model says whether it can still lead to the first predicted set: with

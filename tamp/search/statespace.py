@@ -4,7 +4,8 @@ Structured goal decoding (``tamp.llmplan.decoding``) may only propose goal sets 
 reachable state satisfies: ``on(blue, rack)`` together with ``on(blue, table)`` is well
 formed but impossible. Small TAMP domains (TableEnv, the Panda towers) have a few thousand
 reachable states, so they are enumerated once, vectorised like BFS; a task whose state
-space exceeds ``max_states`` gets no space (``None``) and callers drop the filter.
+space exceeds ``max_states`` (or takes longer than its deadline) gets no space (``None``)
+and callers drop the filter.
 """
 
 from __future__ import annotations
@@ -43,6 +44,19 @@ class StateSpace:
         if avoid:
             out &= disjoint(self.rows, pack(sum(1 << f for f in set(avoid)), self.words)[None, :])
         return out
+
+    def open_facts(self, facts, avoid=()) -> tuple[int, int]:
+        """Over the states that hold every fact and none of ``avoid``: (the facts some of them
+        hold, the facts some of them lack), as ground-task bitsets. A set of literals can take
+        one more, ``f`` or ``not f``, exactly when its bit is in the first or the second: one
+        pass over the states instead of one per literal."""
+        rows = self.rows[self.holding(facts, avoid)]
+        if not len(rows):
+            return 0, 0
+        some = np.bitwise_or.reduce(rows, axis=0)
+        every = np.bitwise_and.reduce(rows, axis=0)
+        full = (1 << self.task.num_facts) - 1
+        return _value(some), full & ~_value(every)
 
     def find_rows(self, rows: np.ndarray) -> np.ndarray:
         """Each row's index in the space, -1 for a row that is not in it."""
@@ -100,8 +114,12 @@ class StateSpace:
         return dist
 
 
-def reachable_states(task: GroundTask, max_states: int = 200_000) -> StateSpace | None:
-    """The reachable state space, or None when it has more than ``max_states`` states."""
+MAX_STATES = 2_000_000  # ~0.3 KB each with the edges: a few hundred MB at most
+
+
+def reachable_states(task: GroundTask, max_states: int = MAX_STATES, deadline=None) -> StateSpace | None:
+    """The reachable state space, or None when it has more than ``max_states`` states or
+    ``deadline`` (a :class:`~tamp.deadline.Deadline`) passes before it is enumerated."""
     vt = VectorTask(task)
     frontier = vt.init_row()
     seen = StateSet(vt.words)
@@ -114,8 +132,13 @@ def reachable_states(task: GroundTask, max_states: int = 200_000) -> StateSpace 
             succ, _, _ = vt.successors(frontier[lo : lo + vt.chunk])
             rows.append(succ[seen.insert_new(succ)])
             total += len(rows[-1])
-            if total > max_states:
+            if total > max_states or (deadline is not None and deadline.expired()):
                 return None
         frontier = np.concatenate(rows) if rows else frontier[:0]
         layers.append(frontier)
     return StateSpace(task, np.concatenate(layers), vt)
+
+
+def _value(words: np.ndarray) -> int:
+    """A packed row as the ground-task bitset it packs."""
+    return sum(int(w) << (64 * k) for k, w in enumerate(words))

@@ -116,3 +116,51 @@ def test_a_word_only_one_object_name_has_names_that_object():
     assert named == {"saw", "south-shed"} and "shed" not in words
     demands = g.demands(literals(task))
     assert any(("tool-on", "saw", "south-shed") in d for d in demands)
+
+
+def test_a_quantified_request_demands_its_literal_of_each_object_of_the_type():
+    """"every tool" asks it of each tool, one demand each; an object for which it holds
+    already (h2 runs) demands nothing; without a quantifier the request is one demand."""
+    g, vocabulary = grounding("Sharpen every tool, then start all heaters.")
+    demands = g.demands(vocabulary)
+    for tool in ("chisel1", "chisel2", "saw"):
+        assert frozenset({("sharpened", tool)}) in demands
+    assert frozenset({("heater-running", "h1")}) in demands
+    assert not any(("heater-running", "h2") in d for d in demands)
+    g, vocabulary = grounding("Sharpen a tool.")
+    one_of = [frozenset({("sharpened", t) for t in ("chisel1", "chisel2", "saw")})]
+    assert g.demands(vocabulary) == one_of
+    # a restriction after the type ("every tool that ...") or a description ("both are") keeps it one request
+    for text in ("Sharpen every tool that is blunt.", "Sharpen all tools except one."):
+        g, vocabulary = grounding(text)
+        assert g.demands(vocabulary) == one_of, text
+    g, vocabulary = grounding("Sharpen chisel1; nothing else needs sharpening.")
+    assert g.demands(vocabulary) == [frozenset({("sharpened", "chisel1")})]
+
+
+def test_a_request_denied_of_everything_demands_each_fact_undone():
+    """"nothing on north" asks for every tool now on north to be off it: one demand per
+    fact; "no tool" says the type, so the facts about tools are the ones denied."""
+    for text in ("Nothing should be on north at the end.", "Leave no tool on north."):
+        g, vocabulary = grounding(text)
+        assert sorted(g.demands(vocabulary)) == [frozenset({("not", "tool-on", "chisel1", "north")}),
+                                                 frozenset({("not", "tool-on", "saw", "north")})], text  # fmt: skip
+
+
+def test_an_object_is_named_by_where_it_is_when_only_it_is_there():
+    """"the tool from south": chisel2 is the one tool on south; north holds two tools, so
+    "the tool on north" names neither. A type word of several objects is no name part."""
+    g, vocabulary = grounding("Sharpen the tool from south.")
+    assert g._read("sharpen the tool from south")[0] == {"south", "chisel2"}
+    assert g.demands(vocabulary) == [frozenset({("sharpened", "chisel2")})]
+    g, _ = grounding("Sharpen the tool on north.")
+    assert g._read("sharpen the tool on north")[0] == {"north"}
+    assert "tool" not in g._parts
+
+
+def test_names_joined_by_underscores_are_read_whole():
+    problem_text = PROBLEM.replace("chisel1", "chisel_1").replace("chisel2", "chisel_2")
+    problem = tamp.load_problem(problem_text, tamp.load_domain(DOMAIN))
+    task = tamp.ground(problem)
+    g = Grounding(problem, task, "Sharpen chisel_2.")
+    assert g.demands(literals(task)) == [frozenset({("sharpened", "chisel_2")})]

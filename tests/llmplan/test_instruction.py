@@ -113,3 +113,40 @@ def test_objects_said_in_words_are_read_as_their_names():
     text = "Take parcel 1 and Parcel 2 to room b, then loc x 1 y 0; put red on the cutting board."
     assert written_names(text, objects) == "Take parcel1 and parcel2 to roomb, then loc-x1-y0; put red on the cutting-board."
     assert written_names("Put red on the rack.", ["red", "rack"]) == "Put red on the rack."
+
+
+def test_false_before_or_after_an_atom_asks_against_it():
+    facts = tamp.ground(load(TABLEENV, "task1-all-on-rack.pddl")).facts
+    assert written_atoms("Make true: (on green rack). Make false: (on red rack).", facts) == (
+        {("on", "green", "rack")}, {("on", "red", "rack")})  # fmt: skip
+    assert written_atoms("on(blue, rack) is false, on(red, rack) true", facts) == (
+        {("on", "red", "rack")}, {("on", "blue", "rack")})  # fmt: skip
+    # "false" in an earlier sentence, or after the next atom, leaves an atom asked for
+    assert written_atoms("Nothing is false. (on red rack) and (on blue rack) false", facts) == (
+        {("on", "red", "rack")}, {("on", "blue", "rack")})  # fmt: skip
+
+
+NULLARY = """(define (domain yard)
+  (:types wagon place)
+  (:predicates (wagon_at ?w - wagon ?p - place) (loco_free) (ready))
+  (:action park :parameters (?w - wagon ?p - place) :precondition (ready)
+    :effect (and (wagon_at ?w ?p) (loco_free))))
+"""
+
+
+def test_an_instruction_of_written_atoms_only_is_exactly_its_goal(tmp_path):
+    (tmp_path / "domain.pddl").write_text(NULLARY)
+    (tmp_path / "p.pddl").write_text("(define (problem p) (:domain yard) (:objects w1 w2 - wagon depot - place)"
+                                     " (:init (ready)) (:goal (loco_free)))")  # fmt: skip
+    problem = tamp.load_problem(tmp_path / "p.pddl", tamp.load_domain(tmp_path / "domain.pddl"))
+    facts = tamp.ground(problem).facts
+    said = read_constraints("wagon_at(w1, depot) and loco_free - make these hold.", problem, facts)
+    assert said.required == {("wagon_at", "w1", "depot"), ("loco_free",)} and said.exact
+    said = read_constraints("wagon_at w2 depot; loco_free", problem, facts)  # bare, as a user may write them
+    assert said.required == {("wagon_at", "w2", "depot"), ("loco_free",)} and said.exact
+    # a word that only contains the name, or a plain word, is no nullary atom
+    assert read_constraints("Is the loco_freed? Get ready.", problem, facts) == read_constraints("", problem, facts)
+    # an object named outside the atoms: the instruction asks for more than it writes out
+    said = read_constraints("(wagon_at w1 depot), then park w2 too", problem, facts)
+    assert said.required == {("wagon_at", "w1", "depot")} and not said.exact
+    assert not read_constraints("Park w1 at the depot.", problem, facts).exact

@@ -93,7 +93,7 @@ def test_compare_rows_carry_the_instruction_the_decoded_goal_and_the_reason(tmp_
 def test_train_llm_without_templates_then_plan_with_the_adapter(tmp_path):
     shutil.copytree(COURIER, tmp_path / "courier")
     domain = tmp_path / "courier"
-    out = tamp_cli("train-llm", domain, "--examples", "4", "--heldout", "1", "--steps", "1", "--phrasings", "0",
+    out = tamp_cli("train-llm", domain, "--examples", "4", "--held-out", "1", "--steps", "1", "--phrasings", "0",
                    )
     assert out.returncode == 0, out.stderr
     adapter = domain / "llm" / "adapter"

@@ -147,3 +147,30 @@ def test_a_set_unreachable_from_the_start_prunes_nothing():
     symbolic, pruner = _pruner([("on", "cyan", "rack"), ("on", "cyan", "table")])
     assert pruner.distance(symbolic.init) is None
     assert _why(pruner, symbolic, ["pick(hook)"], "push(cyan, hook, rack)") is None
+
+
+def test_the_state_space_is_given_up_past_its_cap_or_its_deadline():
+    """Enumeration stops with no space when the states outnumber ``max_states`` or the
+    deadline passes first (a run's share of its time); within both, every state is there."""
+    from tamp.deadline import Deadline
+
+    task = Symbolic(_problem("blocks", "tower5.pddl")).task
+    space = reachable_states(task)
+    assert space is not None and len(space) > 100
+    assert reachable_states(task, max_states=len(space) - 1) is None
+    assert reachable_states(task, deadline=Deadline.after(0.0)) is None
+    assert len(reachable_states(task, deadline=Deadline.after(60.0))) == len(space)
+
+
+def test_open_facts_say_which_literals_can_join_a_set_as_a_check_per_literal_does():
+    """``open_facts`` answers, in one pass, what ``holding(...).any()`` answers per literal:
+    which fact (and which negation) some state holding the set also holds."""
+    symbolic = Symbolic(_problem("tableenv", "task2-table-then-under.pddl"))
+    task, space = symbolic.task, reachable_states(symbolic.task)
+    index = task.fact_index
+    for chosen in ([], [index[("on", "cyan", "rack")]], [index[("inhand", "hook")]]):
+        some, lacks = space.open_facts(chosen)
+        for f in range(task.num_facts):
+            assert bool(some >> f & 1) == bool(space.holding([*chosen, f]).any())
+            assert bool(lacks >> f & 1) == bool(space.holding(chosen, [f]).any())
+    assert space.open_facts([index[("on", "cyan", "rack")], index[("on", "cyan", "table")]]) == (0, 0)

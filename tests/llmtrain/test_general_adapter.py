@@ -11,7 +11,8 @@ from tamp.llmplan.prompts import GENERAL_ADAPTER, adapter_kind, adapter_path, ow
 from tamp.llmtrain.leakage import find_leaks, protected_instructions
 
 ROOT = Path(__file__).resolve().parents[2]
-BENCHMARK = [ROOT / "benchmarks" / name for name in ("new_domains", "heldout_domains", "heldout2_domains", "heldout3_domains")]  # dev, held-out
+BENCHMARK = [ROOT / "benchmarks" / name for name in ("new_domains", "heldout_domains", "heldout2_domains", "heldout3_domains",
+                                                   "heldout4_domains")]  # dev, held-out
 COURIER = Path(__file__).parent / "data" / "courier"
 
 
@@ -21,7 +22,7 @@ def manifest() -> dict:
 
 def benchmark_domains() -> list[Path]:
     found = sorted(p.parent for folder in BENCHMARK for p in folder.glob("*/domain.pddl"))
-    assert len(found) >= 15
+    assert len(found) >= 18
     return found
 
 
