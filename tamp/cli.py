@@ -19,6 +19,7 @@ from tamp.planning import PLANNERS, plan, planner_spec
 from tamp.search.heuristics import HEURISTICS
 from tamp.validate import validate
 
+from tamp.cli_files import PROBLEM_DOMAIN, domain_file, positional_files
 from tamp.cli_parser import EXIT_FAIL, EXIT_INPUT, EXIT_OK, Parser
 from tamp.progress import shown
 
@@ -33,8 +34,11 @@ class _PlannersHelp(argparse.HelpFormatter):
         return text.replace("{planners}", ", ".join(PLANNERS.names())) if "{planners}" in text else text
 
 
+EXIT_CODES = "exit codes: 0 solved (or valid); 1 no plan (or an invalid plan); 2 bad input, with a one-line error"
+
+
 def _build_parser() -> argparse.ArgumentParser:
-    parser = Parser(prog="tamp", description="Symbolic-geometric task and motion planning.")
+    parser = Parser(prog="tamp", description="Symbolic-geometric task and motion planning.", epilog=EXIT_CODES)
     from tamp.version import __version__
 
     parser.add_argument("--version", action="version", version=f"tamp {__version__}")
@@ -43,23 +47,25 @@ def _build_parser() -> argparse.ArgumentParser:
     check = sub.add_parser("check", help="parse and check domain and problem files")
     check.add_argument("files", nargs="+", metavar="FILE")
 
-    p = sub.add_parser("plan", help="plan for a problem", formatter_class=_PlannersHelp)
-    p.add_argument("domain", metavar="DOMAIN")
-    p.add_argument("problem", metavar="PROBLEM")
+    p = sub.add_parser("plan", help="plan for a problem", formatter_class=_PlannersHelp, epilog=EXIT_CODES)
+    p.add_argument("files", nargs="+", metavar="[DOMAIN] PROBLEM",
+                   help="the problem file, after its domain file (default: the domain file beside the problem)")
     p.add_argument("--planner", default="bfs",
                    help="planner name: {planners} (default bfs); options as NAME:KEY=VALUE, e.g. gbfs:heuristic=hff")
-    p.add_argument("--heuristic", choices=HEURISTICS.names(), help="heuristic for gbfs/astar")
-    p.add_argument("--time-limit", type=float, metavar="SECONDS")
-    p.add_argument("--node-limit", type=int, metavar="N")
-    p.add_argument("--seed", type=int)
+    p.add_argument("--heuristic", choices=HEURISTICS.names(), help="heuristic for gbfs/astar (default: the planner's)")
+    p.add_argument("--time-limit", type=float, metavar="SECONDS",
+                   help="seconds for the whole call: grounding, search, geometry, LLM (default: the planner's own; "
+                        "LLM planners 120)")
+    p.add_argument("--node-limit", type=int, metavar="N", help="search nodes to expand at most (default: no limit)")
+    p.add_argument("--seed", type=int, help="samples the scene and seeds the planner (default: the scene's own seed)")
     p.add_argument("--out", metavar="PLANFILE", help="also write the plan to this file")
     p.add_argument("--json", metavar="JSONFILE", help="write the result as JSON (with replay data for scenes)")
     p.add_argument("--render", metavar="OUT", help="draw key frames of a geometric plan (.png or .gif)")
 
-    v = sub.add_parser("validate", help="validate a plan file")
-    v.add_argument("domain", metavar="DOMAIN")
-    v.add_argument("problem", metavar="PROBLEM")
-    v.add_argument("plan", metavar="PLANFILE")
+    v = sub.add_parser("validate", help="validate a plan file (symbolically)", epilog=EXIT_CODES)
+    v.add_argument("files", nargs="+", metavar="[DOMAIN] PROBLEM PLANFILE",
+                   help="the plan file, after its problem and that problem's domain (default: the domain file beside "
+                        "the problem)")
 
     # Learned feasibility and planner comparison load torch / matplotlib only when they run.
     from tamp.compare.cli import register as register_compare
@@ -95,7 +101,6 @@ def main(argv: list[str] | None = None) -> int:
 # ---------------------------------------------------------------------- commands
 
 _DOMAIN_HEAD = re.compile(r"\(\s*define\s*\(\s*domain\b", re.IGNORECASE)
-_PROBLEM_DOMAIN = re.compile(r"\(\s*:domain\s+([^\s()]+)", re.IGNORECASE)
 
 
 def _check(args) -> int:
@@ -128,27 +133,26 @@ def _check(args) -> int:
 
 def _domain_for(name: str, text: str, domains: dict[str, Domain]) -> Domain:
     """The domain a problem names: among the files given, else a domain*.pddl beside it."""
-    match = _PROBLEM_DOMAIN.search(text)
+    match = PROBLEM_DOMAIN.search(text)
     wanted = match.group(1).lower() if match else None
     if wanted in domains:
         return domains[wanted]
-    for candidate in sorted(Path(name).parent.glob("*domain*.pddl")):
-        try:
-            domain = load_domain(candidate)
-        except TampError:
-            continue  # not this problem's domain, or broken: it gets its own report when checked
-        if wanted is None or domain.name == wanted:
-            domains[domain.name] = domain
-            return domain
-    raise TampError(f"no domain file found for this problem (it names domain {wanted}); pass the domain file too", file=name)
+    _, domain = domain_file(name, wanted)
+    domains[domain.name] = domain
+    return domain
 
 
 def _plan(args) -> int:
     name, spec_options = planner_spec(args.planner)  # "NAME:KEY=VALUE...": a planner with options
     if name not in PLANNERS:  # before loading files: a typo is the first thing to report
         raise PLANNERS.unknown(name)
+    positional_files(args, ("problem",))
+    if args.render and Path(args.render).suffix.lower() not in (".png", ".gif"):
+        raise TampError(f"cannot render to {args.render}: use a .png or .gif file name")
     domain = load_domain(Path(args.domain))
     problem = load_problem(Path(args.problem), domain, seed=args.seed)  # the planners default to this seed
+    if args.render and problem.scene is None:  # before planning: the run could not be drawn
+        raise TampError("--render needs a problem with a :scene", file=args.problem)
     options = {"time_limit": args.time_limit, "node_limit": args.node_limit, **spec_options}
     if args.heuristic:
         options["heuristic"] = args.heuristic
@@ -182,7 +186,8 @@ def _plan(args) -> int:
 
 
 def _summary(result: Plan) -> str:
-    """``; planner P: STATUS, <work>, search S s, geometry G s, LLM L s`` (the parts that ran)."""
+    """``; planner P: STATUS, <work>, search S s, geometry G s, LLM L s`` (the parts that ran);
+    the work in words: ``16 nodes expanded, 1 candidate plan verified``."""
     stats = result.stats
     llm, search, geometry = stats.llm, stats.search, stats.geometry
     times: list[tuple[str, float]] = []
@@ -194,21 +199,28 @@ def _summary(result: Plan) -> str:
             model += f" + adapter {Path(llm.adapter).parent.parent.name}/{Path(llm.adapter).name}"
         if llm.prompt and llm.prompt != "zero-shot":
             model += f", {llm.prompt.split(' (')[0]}"
-        work = f"{model}, {llm.calls} LLM calls, {llm.tokens} tokens, {llm.rejected} rejected proposals"
+        work = f"{model}, {_count(llm.calls, 'LLM call')}, {_count(llm.tokens, 'token')}, " \
+               f"{_count(llm.rejected, 'rejected proposal')}"
         times.append(("LLM", llm.seconds))
     else:
-        work = f"expanded {search.expanded if search is not None else 0}"
+        work = f"{_count(search.expanded if search is not None else 0, 'node')} expanded"
         times.append(("search", search.seconds if search is not None else 0.0))
     if geometry is not None:
         times.append(("geometry", geometry.seconds))
-        work += f", {geometry.candidates_verified} verified"
+        work += f", {_count(geometry.candidates_verified, 'candidate plan')} verified"
     if llm is not None:
         times.append(("total", llm.seconds_total))
     shown_times = ", ".join(f"{name} {seconds:.3f} s" for name, seconds in times)
     return f"; planner {result.planner}: {result.status}, {work}, {shown_times}"
 
 
+def _count(n: int, noun: str) -> str:
+    """``1 node``, ``4 nodes``."""
+    return f"{n} {noun}{'' if n == 1 else 's'}"
+
+
 def _validate(args) -> int:
+    positional_files(args, ("problem", "plan"))
     domain = load_domain(Path(args.domain))
     problem = load_problem(Path(args.problem), domain)
     text, file = read_source(Path(args.plan))

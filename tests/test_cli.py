@@ -157,8 +157,35 @@ def test_summary_reports_search_and_geometry_time_separately():
     assert out.returncode == 0, out.stderr
     summary = out.stderr.splitlines()[-1]
     assert re.fullmatch(
-        r"; planner bfs: solved, expanded \d+, \d+ verified, search \d+\.\d{3} s, geometry \d+\.\d{3} s, length \d+", summary
+        r"; planner bfs: solved, \d+ nodes expanded, \d+ candidate plans? verified, search \d+\.\d{3} s, "
+        r"geometry \d+\.\d{3} s, length \d+", summary
     ), summary
+
+
+def test_plan_and_validate_find_the_domain_beside_the_problem(tmp_path):
+    """``tamp plan PROBLEM`` reads the domain file beside it or one folder up, as check and
+    compare do; a problem without one is one error line naming the problem file."""
+    problem = BLOCKS / "problems" / "stack3.pddl"
+    out = tamp_cli("plan", problem, "--out", tmp_path / "p.plan")
+    assert out.returncode == 0, out.stderr
+    assert out.stdout == tamp_cli("plan", BLOCKS / "domain.pddl", problem).stdout
+    valid = tamp_cli("validate", problem, tmp_path / "p.plan")
+    assert valid.returncode == 0 and "plan valid" in valid.stdout, valid.stdout + valid.stderr
+    alone = tmp_path / "alone.pddl"
+    alone.write_text(problem.read_text())
+    lost = tamp_cli("plan", alone)
+    assert lost.returncode == 2 and lost.stderr.strip().splitlines() == [
+        f"{alone}: error: no domain file found for this problem (it names domain blocks); pass the domain file before it"]
+    many = tamp_cli("plan", BLOCKS / "domain.pddl", problem, problem)
+    assert many.returncode == 2 and "expected [DOMAIN] PROBLEM, not 3 files" in many.stderr
+
+
+def test_render_is_checked_before_planning():
+    """A problem without a scene, or an output that is no .png/.gif, is rejected before any
+    search: no plan is printed."""
+    for render, why in (("x.png", "--render needs a problem with a :scene"), ("x.txt", "use a .png or .gif file name")):
+        out = tamp_cli("plan", BLOCKS / "problems" / "stack3.pddl", "--render", render)
+        assert out.returncode == 2 and why in out.stderr and out.stdout == "", out.stderr
 
 
 def test_validate_invalid_plan_exits_1(tmp_path):
@@ -214,7 +241,8 @@ def test_time_limit_exits_1(shared):
         (["plan", "missing.pddl", "also-missing.pddl"], "missing.pddl: error: cannot read file"),
         (["plan", BLOCKS / "domain.pddl", BLOCKS / "problems" / "stack3.pddl", "--planner", "nope"], "unknown planner 'nope'"),
         (["plan", BLOCKS / "problems" / "stack3.pddl", BLOCKS / "domain.pddl"], "expected a domain, found a problem"),
-        (["plan", BLOCKS / "domain.pddl"], "the following arguments are required"),
+        (["plan", BLOCKS / "domain.pddl"], "expected a problem, found a domain"),
+        (["plan"], "the following arguments are required"),
         (["frobnicate"], "invalid choice"),
         (["validate", BLOCKS / "domain.pddl", BLOCKS / "problems" / "stack3.pddl", BLOCKS / "domain.pddl"], "expected a step"),
     ],
@@ -232,3 +260,16 @@ def test_console_script_is_installed():
     assert exe is not None
     out = subprocess.run([exe, "--help"], capture_output=True, text=True)
     assert out.returncode == 0 and "check" in out.stdout and "validate" in out.stdout
+
+
+def test_old_option_spellings_stay_as_hidden_aliases():
+    """train-llm's options are spelt as train-predicates' (``--held-out``, ``--evaluate``);
+    the old spellings still parse but are not shown."""
+    from tamp.cli import _build_parser
+
+    parser = _build_parser()
+    for old, new in ((["--heldout", "3"], ["--held-out", "3"]), (["--evaluate-only"], ["--evaluate"])):
+        assert parser.parse_args(["train-llm", "d", *old]) == parser.parse_args(["train-llm", "d", *new])
+    assert parser.parse_args(["train-llm", "d"]).heldout == 40 and not parser.parse_args(["train-llm", "d"]).evaluate_only
+    shown = tamp_cli("train-llm", "--help").stdout
+    assert "--held-out" in shown and "--evaluate " in shown and "--heldout" not in shown and "--evaluate-only" not in shown

@@ -26,7 +26,7 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
               "tamp.cli_parser")),  # fmt: skip
     ("model", ("tamp.model", "tamp.plan", "tamp.stats")),
     ("geometry", ("tamp.geometry",)),  # scenes and kinematics: the language reads scene specs
-    ("lang", ("tamp.lang",)),
+    ("lang", ("tamp.lang", "tamp.cli_files")),
     ("grounding", ("tamp.grounding", "tamp.validate")),
     ("search", ("tamp.search",)),
     ("verify", ("tamp.verify",)),

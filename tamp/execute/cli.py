@@ -22,8 +22,8 @@ def register(subparsers) -> argparse.ArgumentParser:
     # would load the geometry stack for every tamp command.
     p = subparsers.add_parser("execute", help="execute a task closed-loop in PyBullet physics "
                                              "(observe, back up, retry, replan)")  # fmt: skip
-    p.add_argument("domain", metavar="DOMAIN")
-    p.add_argument("problem", metavar="PROBLEM")
+    p.add_argument("files", nargs="+", metavar="[DOMAIN] PROBLEM",
+                   help="the problem file, after its domain file (default: the domain file beside the problem)")
     p.add_argument("--planner", default="bfs", help="planner name, as for tamp plan (default bfs)")
     p.add_argument("--seed", type=int, help="seeds the scene, planning, physics and faults")
     p.add_argument("--faults", metavar="SPEC",
@@ -41,6 +41,7 @@ def register(subparsers) -> argparse.ArgumentParser:
 
 
 def command(args) -> int:
+    from tamp.cli_files import positional_files
     from tamp.execute.faults import FaultSpec
     from tamp.lang.loader import load_domain, load_problem
     from tamp.planning import PLANNERS
@@ -53,6 +54,7 @@ def command(args) -> int:
     spec = FaultSpec.parse(args.faults)  # a TampError: tamp.cli prints its one line, exit 2
     if args.planner not in PLANNERS:
         raise PLANNERS.unknown(args.planner)
+    positional_files(args, ("problem",))
     domain = load_domain(Path(args.domain))
     problem = load_problem(Path(args.problem), domain, seed=args.seed)
     if problem.initial_scene is None:

@@ -68,7 +68,7 @@ OMPL 2 (nanobind bindings) specifics, found out on ompl 2.0.1:
   (``check_limit``, below). Every other planner gets its time limit as plain seconds.
 
 Budgets. A wall-clock limit makes the answer depend on the machine's load: with 1 s per
-query, an instruction-suite row (te-l3, README) was solved on an idle machine and unsolved
+query, an instruction-suite row (te-l3, docs/experiments.md) was solved on an idle machine and unsolved
 with two busy processes beside it: queries that fit in a second on an idle core ran out of
 it on a loaded one.
 ``check_limit`` ends a counted planner's search after that many checked states (single

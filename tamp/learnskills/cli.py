@@ -59,7 +59,8 @@ def register_train(subparsers) -> argparse.ArgumentParser:
     p.add_argument("domain_dir", metavar="DOMAIN_DIR")
     p.add_argument("--demos", metavar="DIR", help="recorded demonstrations (default DOMAIN_DIR/demos)")
     p.add_argument("--epochs", type=int, default=200, metavar="E", help="training epochs per skill (default 200)")
-    p.add_argument("--out", metavar="DIR", help="where to save the checkpoints (default DOMAIN_DIR/skills)")
+    p.add_argument("--out", metavar="DIR", help="where to save the checkpoints (default DOMAIN_DIR/learned/skills, "
+                   "where compare --skills learned reads them)")
     p.add_argument("--seed", type=int, default=0, metavar="S", help="initialisation and shuffling seed")
     p.add_argument("--evaluate", action="store_true",
                    help="train nothing: evaluate the checkpoint in --out on the demos' held-out episodes")  # fmt: skip
@@ -79,7 +80,7 @@ def train_command(args) -> int:
 
         root = Path(args.domain_dir)
         try:
-            metrics = evaluate_checkpoint(args.out or root / "skills", args.demos or root / "demos")
+            metrics = evaluate_checkpoint(args.out or root / "learned" / "skills", args.demos or root / "demos")
         except TampError as err:
             print(err.render(), file=sys.stderr)
             return EXIT_INPUT

@@ -223,7 +223,7 @@ def train_skills(domain_dir: str | Path, demos: str | Path | None = None, epochs
         models[name] = model
         if name in held_data:
             metrics[name] = evaluate(model, held_data[name], len(data.x), loss)
-    target = Path(out) if out is not None else Path(domain_dir) / "skills"
+    target = Path(out) if out is not None else Path(domain_dir) / "learned" / "skills"  # where compare reads them
     extra = {"demos": str(demos), "max_arguments": manifest["max_arguments"], "epochs": epochs, "seed": seed,
              "lambda": LAMBDA, "terminal_window": TERMINAL_WINDOW, "command": command,
              "train_seeds": _seeds(manifest, train),

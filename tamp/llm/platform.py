@@ -4,7 +4,7 @@ The embedded model's option scores are deterministic on one machine, but not acr
 machines: the CPU's instruction set picks the matrix kernels (and whether ``dtype="auto"``
 means bfloat16), and those change the last bits of a log-probability. Where two options are
 nearly tied, that flips a choice. Measured 2026-12-20: the blocks suite under the same
-commit, on an AMD EPYC with AVX512-BF16, differs from the README's earlier figures (taken on
+commit, on an AMD EPYC with AVX512-BF16, differs from the earlier figures in docs/experiments.md (taken on
 a machine without native bfloat16, so in float32) in 1 to 4 of 49 rows per LLM planner in
 bfloat16, and in all but one of those in float32. Benchmarks therefore print and save this
 description beside their figures.

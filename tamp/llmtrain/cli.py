@@ -48,7 +48,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="how goal-set targets list their atoms: sorted (the default with templates; the committed "
                         "TableEnv adapter), or mention, in the order the instruction names their objects (the "
                         "default for sampled data; the blocks and general adapters); applies to --data files too")
-    p.add_argument("--heldout", type=int, default=40, metavar="N", help="held-out instructions for the metrics (default 40)")
+    p.add_argument("--held-out", dest="heldout", type=int, default=40, metavar="N",
+                   help="held-out instructions for the metrics (default 40)")
+    p.add_argument("--heldout", dest="heldout", type=int, default=argparse.SUPPRESS, help=argparse.SUPPRESS)  # old name
     p.add_argument("--steps", type=int, default=250, metavar="N", help="optimisation steps (default 250)")
     p.add_argument("--batch", type=int, default=8, metavar="B", help="examples per step (default 8)")
     p.add_argument("--lr", type=float, default=1e-3, help="peak learning rate (default 1e-3)")
@@ -67,8 +69,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="a new LoRA even for one domain's sampled data (by default that starts from the general adapter)")
     p.add_argument("--baseline", action="store_true", help="also report the metrics of the base model without the adapter")
     p.add_argument("--threads", type=int, default=2, help="torch threads (default 2)")
-    p.add_argument("--evaluate-only", action="store_true",
+    p.add_argument("--evaluate", dest="evaluate_only", action="store_true",
                    help="no training: measure the adapter in --out on the held-out data and update its training.json")
+    p.add_argument("--evaluate-only", dest="evaluate_only", action="store_true", default=argparse.SUPPRESS,
+                   help=argparse.SUPPRESS)  # the old name
 
 
 def register(subparsers) -> argparse.ArgumentParser:
