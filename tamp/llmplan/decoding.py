@@ -326,7 +326,7 @@ def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, 
     named = named_subjects(run.problem.instruction or "", task.facts) if miss_cost else frozenset()
     said = read_constraints(run.problem.instruction or "", run.problem, task.facts) if copy_atoms else Constraints()
     if said.exact and (written := _written_set(said, consistent)) is not None:
-        decoded = GoalDecoding([written], [0.0], 0, [1.0])
+        decoded = GoalDecoding([written], [0.0], 0, [1.0], said.forbidden)
         return replace(changes_first(decoded, set(root.relations(run.problem, run.symbolic))), normalize=normalize)
     vocabulary = literals(task)
     grounding = Grounding(run.problem, task, run.problem.instruction or "", lexical) if lexical or cover else None
@@ -348,10 +348,10 @@ def _joinable(space, index: dict, atoms: tuple) -> Callable[[GroundAtom], bool]:
 
 def _written_set(said: Constraints, consistent) -> frozenset | None:
     """The goal set of an instruction that is written-out atoms only (``said.exact``): the
-    atoms asked for and the negations of those asked against; None when no reachable state
-    holds them together (then the model decodes, under the constraints)."""
-    written = said.required | frozenset(negative(a) for a in said.forbidden)
-    return written if consistent is None or consistent(tuple(written)) else None
+    atoms asked for (those asked against stay ``forbidden``, as in every decoding); None when
+    no reachable state holds them together (then the model decodes, under the constraints)."""
+    together = (*said.required, *(negative(a) for a in said.forbidden))
+    return said.required if consistent is None or consistent(together) else None
 
 
 def literals(task) -> list[GroundAtom]:
