@@ -154,8 +154,7 @@ class Grounding:
         self.negated = bool(_NEGATION & set(_negations(text)))
         self._sources = self._by_fact(domain, task)
         changing = {i for op in task.ops for i in (*op.add, *op.delete)}
-        facts = [(a.predicate.lower(), *(x.lower() for x in a.args)) for a in problem.init]
-        self.static = [f for f in facts if task.fact_index.get(f) not in changing]
+        self.static = [f for f in self._facts_now if task.fact_index.get(f) not in changing]
         self.named, self.related = self._described(self.mentioned, self.said)
         self._mentioned_types = {self.objects[o] for o in self.mentioned}
         self.initial = {f for i, f in enumerate(task.facts) if task.init >> i & 1}

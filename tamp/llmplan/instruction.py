@@ -44,7 +44,8 @@ def read_constraints(instruction: str, problem, facts) -> Constraints:
     text = written_names(instruction or "", problem.all_objects())
     want, avoid = written_atoms(text, facts)
     listed = tuple((frozenset({o}), 1) for o in sorted(listed_subjects(text, facts)))
-    return Constraints(want, avoid, counted_objects(text, problem) + listed, only_written(text, problem, facts))
+    exact = bool(want or avoid) and only_written(text, problem, facts)  # no atom written: no second reading
+    return Constraints(want, avoid, counted_objects(text, problem) + listed, exact)
 
 
 def written_names(instruction: str, objects) -> str:
