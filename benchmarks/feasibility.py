@@ -1,6 +1,6 @@
 """Learned feasibility on TableEnv: held-out metrics, then planning with it against exact checks.
 
-1. Trains the per-skill models (``tamp.learn``; ``--samples`` labelled geometric checks) into
+1. Trains the per-skill models (``tamp.learned.feasibility``; ``--samples`` labelled geometric checks) into
    a temporary folder, or loads ``--model DIR``, and prints the held-out metrics.
 2. Runs the LLM planners on the six TableEnv tasks twice, in the same process: with exact
    geometric checks for every candidate (the default) and with the learned model for
@@ -29,12 +29,12 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 import tamp  # noqa: E402
-import tamp.llmplan  # noqa: E402,F401  (registers the LLM planners)
+import tamp.llm.planners  # noqa: E402,F401  (registers the LLM planners)
 from tamp.grounding import ground  # noqa: E402
-from tamp.learn import affordance  # noqa: E402
-from tamp.learn.model import FeasibilityModel  # noqa: E402
-from tamp.learn.train import metrics_table, train_domain  # noqa: E402
-from tamp.llm.factory import make_backend  # noqa: E402
+from tamp.learned.feasibility import affordance  # noqa: E402
+from tamp.learned.feasibility.model import FeasibilityModel  # noqa: E402
+from tamp.learned.feasibility.train import metrics_table, train_domain  # noqa: E402
+from tamp.llm.backends.factory import make_backend  # noqa: E402
 
 TABLEENV = ROOT / "domains" / "tableenv"
 

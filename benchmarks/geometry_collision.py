@@ -43,7 +43,8 @@ import pybullet as p
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from tamp.geometry.collision import PYBULLET_MARGIN, CollisionWorld, held_name  # noqa: E402
-from tamp.geometry.robot import FINGER_OPENING, TCP_OFFSET, RobotModel, resolve_urdf  # noqa: E402
+from tamp.geometry.robot import FINGER_OPENING, TCP_OFFSET, RobotModel  # noqa: E402
+from tamp.geometry.urdf import resolve_urdf  # noqa: E402
 from tamp.geometry.scene import Body, Box, Compound, Cylinder, Mesh, Robot, Scene, Shape, Sphere  # noqa: E402
 from tamp.geometry.shapes import to_trimesh  # noqa: E402
 from tamp.geometry.transforms import Pose  # noqa: E402

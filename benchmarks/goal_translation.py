@@ -2,7 +2,7 @@
 
 For every row of ``domains/*/eval/instructions.tsv`` (or the files given), the local model
 (with the domain's adapter, as the planners load it) decodes goal sets exactly as text2motion
-and llmp do (:func:`tamp.llmplan.decoding.predict_goal_sets`: structured decoding, ranked by
+and llmp do (:func:`tamp.llm.planners.decoding.predict_goal_sets`: structured decoding, ranked by
 expected success, sets that already hold last). Each set is then labelled by a symbolic
 oracle: breadth-first search (no geometry) plans to a state where the set holds, and the
 row's formal goal is checked on that plan (``tamp.validate``). The planners never read the
@@ -35,8 +35,8 @@ sys.path.insert(0, str(ROOT))
 
 import tamp  # noqa: E402
 from tamp.compare.suite import Family, check_row, load_templates, read_suite  # noqa: E402
-from tamp.llmplan.common import Run  # noqa: E402
-from tamp.llmplan.decoding import MISS_COST, goal_formula, predict_goal_sets  # noqa: E402
+from tamp.llm.planners.common import Run  # noqa: E402
+from tamp.llm.planners.decoding import MISS_COST, goal_formula, predict_goal_sets  # noqa: E402
 from tamp.planning import PLANNERS  # noqa: E402
 from tamp.validate import validate  # noqa: E402
 
@@ -84,8 +84,8 @@ def translate_heldout(domain_dir: Path, path: Path, seed: int, decode: dict) -> 
     seed and its gold atoms as the formal goal. A development set for decoding choices that
     is not the suites."""
     from tamp.lang import load_domain, load_problem
-    from tamp.llmplan.parsing import Rejection, Vocabulary
-    from tamp.llmtrain.data import load
+    from tamp.llm.planners.parsing import Rejection, Vocabulary
+    from tamp.llm.train.data import load
 
     domain = load_domain(domain_dir / "domain.pddl")
     rows = []
@@ -120,7 +120,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--domain", type=Path, help="with --heldout: the domain folder the file was made for")
     parser.add_argument("--json", type=Path, help="write every row's decoded sets and labels here")
     args = parser.parse_args(argv)
-    from tamp.llm.platform import describe, summary
+    from tamp.llm.backends.platform import describe, summary
 
     print(f"environment: {summary(describe())}")
     print(f"decoding: beam {args.beam}, top {args.top}, miss cost {args.miss_cost:g}, "

@@ -55,7 +55,7 @@ def check_file(path: Path, seeds: list[int], only: set[str], time_limit: float) 
                 verdict, length, detail = "holds-initially", 0, "the goal already holds in the initial state"
             else:
                 plan = tamp.plan(problem, "bfs", seed=0, time_limit=time_limit)
-                verdict, length = judge(problem, plan)[0].value, len(plan.steps)
+                verdict, length = judge(problem, plan).verdict.value, len(plan.steps)
                 detail = " ".join(map(str, plan.steps)) if plan.solved else plan.reason
             check = Check(row.id, row.family, seed, verdict, length, round(time.perf_counter() - start, 2), detail)
             print(f"{path.parent.parent.name:9s} {check.id:6s} seed {seed} {verdict:16s} {length:3d} {check.seconds:6.2f}s  {detail[:160]}",

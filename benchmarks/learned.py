@@ -3,7 +3,7 @@
 For each problem x seed (0..N-1, never a demonstration seed) the task is executed in
 PyBullet physics with Algorithm 1 (``tamp.execute``, bfs plans, no faults) three ways: the
 hand-designed skills (planned motion, hand-written f_T), the learned policies behind their
-safety layer (:func:`tamp.learnskills.policy.use_learned`), and the learned policies with
+safety layer (:func:`tamp.learned.skills.policy.use_learned`), and the learned policies with
 the learned termination conditions. Prints per variant the execution success, the
 learned π's fallback rate (ticks where the safety layer commanded the planned motion
 instead, over all learned-policy ticks), and for the learned f_T how many skill runs it
@@ -54,7 +54,7 @@ class Run:
 
 def run_one(problem_path: Path, seed: int, variant: str, checkpoint: Path, time_limit: float) -> Run:
     import tamp
-    from tamp.learnskills.policy import use_learned
+    from tamp.learned.skills.policy import use_learned
 
     out = Run(problem_path.stem, seed, variant)
     try:
@@ -132,7 +132,7 @@ def main(argv: list[str] | None = None) -> int:
 
     torch.set_num_threads(1)
     from tamp.errors import TampError
-    from tamp.learnskills.model import LearnedSkills
+    from tamp.learned.skills.model import LearnedSkills
 
     checkpoint = Path(args.checkpoint)
     try:

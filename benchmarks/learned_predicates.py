@@ -2,7 +2,7 @@
 
 Part 1: scenes from seeds that no training run used (default 7000 on; the committed
 checkpoints were trained on seeds from 1000 and evaluated on seeds from 5000), made as the
-training data is (:mod:`tamp.learnpred.data`: the sampled scene, states along a bfs plan,
+training data is (:mod:`tamp.learned.predicates.data`: the sampled scene, states along a bfs plan,
 rearranged scenes) but with every ground atom of every state kept (no balancing of the
 negatives), each classified by the committed checkpoint of its domain
 (``domains/*/learned/predicates``): accuracy, balanced accuracy (the mean of the two
@@ -39,10 +39,10 @@ TARGET = 0.97
 def part1(domains: list[Path], seeds: list[int], data_root: Path) -> tuple[bool, list[str]]:
     import numpy as np
 
-    from tamp.learnpred.data import KINDS, Split, build, load
-    from tamp.learnpred.perceive import load_checkpoint
-    from tamp.learnpred.cli import checkpoint_dir
-    from tamp.learnpred.train import evaluate, held_out_metrics, metrics_table
+    from tamp.learned.predicates.data import KINDS, Split, build, load
+    from tamp.learned.predicates.perceive import load_checkpoint
+    from tamp.learned.predicates.cli import checkpoint_dir
+    from tamp.learned.predicates.train import evaluate, held_out_metrics, metrics_table
 
     ok, lines = True, []
     for domain_dir in domains:
@@ -78,7 +78,7 @@ def part1(domains: list[Path], seeds: list[int], data_root: Path) -> tuple[bool,
 def part2(domains: list[Path], seeds: list[int], quick: bool) -> None:
     """Execute with the learned predicates driving Observe() (``tamp.execute(predicates="learned")``)."""
     import tamp
-    from tamp.learnpred.data import ground, learned_predicates
+    from tamp.learned.predicates.data import ground, learned_predicates
 
     decided: dict[str, int] = {}
     differ: dict[str, int] = {}

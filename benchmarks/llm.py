@@ -28,8 +28,8 @@ os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from tamp.llm import local as local_module  # noqa: E402
-from tamp.llm.local import LocalModel, resolve_dtype  # noqa: E402
+from tamp.llm.backends import local as local_module  # noqa: E402
+from tamp.llm.backends.local import LocalModel, resolve_dtype  # noqa: E402
 
 SCENE = ("The robot stands in front of a table. On the table there are a red box, a blue box, a green box, a "
          "yellow box and an L-shaped hook. A rack stands at the far end of the table, out of the robot's reach. "
@@ -64,7 +64,7 @@ def planning_steps(threads: list[int], dtypes: list[str], steps: int = 4) -> Non
     """Real SayCan steps on TableEnv task 1: prompt building, scoring every grounded skill,
     and the geometric check of the chosen one, per step."""
     import tamp
-    import tamp.llmplan  # noqa: F401  (registers saycan)
+    import tamp.llm.planners  # noqa: F401  (registers saycan)
 
     root = Path(__file__).resolve().parents[1] / "domains" / "tableenv"
     domain = tamp.load_domain(str(root / "domain.pddl"))

@@ -15,7 +15,9 @@ families, all kept out of the general adapter's training data
 - ``heldout3``: three more under ``benchmarks/heldout3_domains/`` (workshop, museum,
   trainyard), written the same way after ``heldout2`` had been run;
 - ``heldout4``: three more under ``benchmarks/heldout4_domains/`` (carwash, printshop,
-  housekeeping), written the same way after ``heldout3`` had been run.
+  housekeeping), written the same way after ``heldout3`` had been run;
+- ``heldout5``: three more under ``benchmarks/heldout5_domains/`` (bakery, pharmacy, marina),
+  written the same way after ``heldout4`` had been run.
 
 Every run goes through ``tamp compare``'s runner, which judges success against the row's
 formal goal; bfs runs beside the LLM planners. Conditions:
@@ -48,7 +50,7 @@ sys.path.insert(0, str(ROOT / "benchmarks"))  # llm_planning's report helpers
 
 SETS = {"dev": ROOT / "benchmarks" / "new_domains", "heldout": ROOT / "benchmarks" / "heldout_domains",
         "heldout2": ROOT / "benchmarks" / "heldout2_domains", "heldout3": ROOT / "benchmarks" / "heldout3_domains",
-        "heldout4": ROOT / "benchmarks" / "heldout4_domains"}
+        "heldout4": ROOT / "benchmarks" / "heldout4_domains", "heldout5": ROOT / "benchmarks" / "heldout5_domains"}
 DOMAINS = {name: sorted(p.parent.parent for p in folder.glob("*/eval/instructions.tsv")) for name, folder in SETS.items()}
 LLM_PLANNERS = "saycan,text2motion,hierarchical,llmp"
 CONDITIONS = ("general", "trained", "base")
@@ -64,7 +66,7 @@ def trained_adapter(out: Path, domain: Path) -> Path:
 
 def train(domains: list[Path], out: Path, minutes: float) -> dict[str, float]:
     """``tamp train-llm`` on each domain (sampled goals, from the general adapter): minutes taken."""
-    from tamp.llmplan.prompts import GENERAL_ADAPTER
+    from tamp.llm.adapters import GENERAL_ADAPTER
 
     taken = {}
     for domain in domains:

@@ -15,7 +15,7 @@ target, met or missed.
 
 Writes ``results.{csv,md,png}`` into ``--out`` (tasks) and ``--out/suite`` (the suite, with
 ``families.csv``), and ``environment.json``: the library versions, CPU and model precision
-the scores depend on (:mod:`tamp.llm.platform`), also printed first. Exit 0 when every run
+the scores depend on (:mod:`tamp.llm.backends.platform`), also printed first. Exit 0 when every run
 completed (whatever its success), 1 if one crashed.
 """
 
@@ -143,9 +143,9 @@ def main(argv: list[str] | None = None) -> int:
             if args.quick:
                 suite = dataclasses.replace(suite, rows=suite.rows[::21][:2])
             jobs += suite_jobs(suite, planners, list(range(args.suite_seeds)), args.time_limit)
-    from tamp.llm import platform
+    from tamp.llm.backends import platform
 
-    environment = platform.describe()  # the scores' last bits depend on it (tamp/llm/platform.py)
+    environment = platform.describe()  # the scores' last bits depend on it (tamp/llm/backends/platform.py)
     print(f"{len(jobs)} runs ({n_tasks} on the tasks), {args.workers} workers, time limit {args.time_limit:g} s", flush=True)
     print(platform.summary(environment), flush=True)
     start = time.perf_counter()

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from predicates import register_predicate
-from predicates.surfaces import body, is_held
+from tamp.geometry.classifiers import register_predicate
+from tamp.geometry.surfaces import body, is_held
 from tamp.geometry.scene import Scene
 
 

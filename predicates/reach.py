@@ -11,8 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from predicates import register_predicate
-from predicates.surfaces import body, centre_xy
+from tamp.geometry.classifiers import register_predicate
+from tamp.geometry.surfaces import body, centre_xy
 from tamp.geometry.scene import Scene
 
 

@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from predicates import register_predicate
-from predicates.surfaces import body, bounds, centre_xy, horizontal_faces, is_held, over
+from tamp.geometry.classifiers import register_predicate
+from tamp.geometry.surfaces import body, bounds, centre_xy, horizontal_faces, is_held, over
 from tamp.geometry.scene import Scene
 
 REST_GAP = 0.01  # a resting body's bottom is at most 1 cm above the supporting face (m)

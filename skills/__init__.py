@@ -1,25 +1,8 @@
-"""Geometric skill implementations, bound to a domain's skills by name.
+"""The Panda/TableEnv geometric skill implementations: pick, place, stack, unstack
+(:mod:`skills.manipulation`), pull and push with the hook (:mod:`skills.hook`).
 
-A domain skill such as ``(:skill pick ...)`` is executed by the implementation
-registered here under the same name::
-
-    from skills import register_skill, SkillImplementation
-
-    @register_skill("pick")
-    class Pick(SkillImplementation):
-        ...
-
-Each implementation samples its continuous parameters (grasps, placements, hook poses),
-predicts the scene after the skill, and checks feasibility (IK, collision, motion plan).
+They plug into the engine as any package's would: each class registers itself with
+:data:`tamp.verify.skills.SKILLS` when its module is imported, and ``setup.cfg`` declares
+them under the entry-point group ``tamp.skills``, so the engine finds them by name. The
+interface they implement is :class:`tamp.verify.skills.SkillImplementation`.
 """
-
-from skills.base import SkillImplementation
-from tamp.registry import Registry
-
-SKILLS: Registry[type[SkillImplementation]] = Registry("skill implementation")
-register_skill = SKILLS.register
-
-__all__ = ["SKILLS", "SkillImplementation", "register_skill"]
-
-# The built-in implementations register themselves on import.
-from skills import hook, manipulation  # noqa: E402,F401

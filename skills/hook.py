@@ -28,8 +28,7 @@ from typing import Any, Iterator
 
 import numpy as np
 
-from skills import register_skill
-from skills.base import SkillImplementation, StepOutcome
+from tamp.verify.skills import SkillImplementation, StepOutcome, register_skill
 from skills.grasping import aabb, bottom_offset, lift, top_of
 from skills.legs import Leg, reach_then
 from skills.manipulation import TABLE, follow_hand

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from skills.base import Segment, StepOutcome
+from tamp.verify.skills import Segment, StepOutcome
 from tamp.geometry.scene import Scene
 
 

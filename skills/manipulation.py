@@ -11,8 +11,7 @@ from typing import Any, Iterator
 
 import numpy as np
 
-from skills import register_skill
-from skills.base import SkillImplementation, StepOutcome
+from tamp.verify.skills import SkillImplementation, StepOutcome, register_skill
 from skills.grasping import grasp_candidates, lift, never_placeable, placements
 from skills.legs import Leg, reach_then
 from tamp.geometry.scene import Box, Grasp, Scene

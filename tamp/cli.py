@@ -70,10 +70,10 @@ def _build_parser() -> argparse.ArgumentParser:
     # Learned feasibility and planner comparison load torch / matplotlib only when they run.
     from tamp.compare.cli import register as register_compare
     from tamp.execute.cli import register as register_execute
-    from tamp.learn.cli import register as register_learn
-    from tamp.learnpred.cli import register as register_learnpred
-    from tamp.learnskills.cli import register as register_learnskills
-    from tamp.llmtrain.cli import register as register_train_llm
+    from tamp.learned.feasibility.cli import register as register_learn
+    from tamp.learned.predicates.cli import register as register_learnpred
+    from tamp.learned.skills.cli import register as register_learnskills
+    from tamp.llm.train.cli import register as register_train_llm
 
     register_learn(sub)
     register_learnskills(sub)
@@ -87,7 +87,7 @@ def _build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     args = _build_parser().parse_args(argv)
     try:
-        if hasattr(args, "func"):  # subcommands registered by tamp.learn and tamp.compare
+        if hasattr(args, "func"):  # subcommands registered by tamp.learned.feasibility and tamp.compare
             return args.func(args)
         return {"check": _check, "plan": _plan, "validate": _validate}[args.command](args)
     except TampError as err:

@@ -105,7 +105,7 @@ class LLMUsage(Record):
     backend: str = ""
     model: str | None = None
     adapter: str | None = None
-    adapter_kind: str | None = None  # domain | general | given | none (tamp.llmplan.prompts.adapter_kind)
+    adapter_kind: str | None = None  # domain | general | given | none (tamp.llm.adapters.adapter_kind)
     prompt: str | None = None  # zero-shot, or the few-shot examples' count and file
     load_seconds: float = 0.0
     calls: int = 0

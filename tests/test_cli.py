@@ -134,15 +134,15 @@ def test_help_and_errors_list_every_registered_planner():
 
 def test_lazily_registered_planners_are_the_ones_their_module_registers():
     """The plugin planners are the package's "tamp.planners" entry points: known without
-    importing tamp.llmplan, registered by importing it, and named nowhere in the engine."""
+    importing tamp.llm.planners, registered by importing it, and named nowhere in the engine."""
     code = (
         "import sys, tamp\n"
         "from importlib.metadata import distributions\n"
         "from tamp.planning import PLANNERS, PLANNER_ENTRY_POINTS\n"
         "declared = sorted({ep.name for d in distributions() for ep in d.entry_points if ep.group == PLANNER_ENTRY_POINTS})\n"
         "known, before = PLANNERS.names(), set(PLANNERS._items)\n"
-        "cold = 'tamp.llmplan' not in sys.modules\n"
-        "import tamp.llmplan\n"
+        "cold = 'tamp.llm.planners' not in sys.modules\n"
+        "import tamp.llm.planners\n"
         "print(len(declared) >= 4, set(declared) <= set(known), cold, sorted(set(PLANNERS._items) - before) == declared)\n"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)

@@ -10,7 +10,7 @@ import pytest
 
 import tamp
 from tamp.deadline import Deadline
-from tamp.llm.base import Generation, LanguageModel, OptionScore, ScoreResult
+from tamp.llm.backends.base import Generation, LanguageModel, OptionScore, ScoreResult
 
 DOMAINS = Path(__file__).resolve().parents[1] / "domains"
 TABLEENV, BLOCKS = DOMAINS / "tableenv", DOMAINS / "blocks"
@@ -131,7 +131,7 @@ def tower3():
 
 def test_llm_run_verification_stops_at_the_call_deadline(slow_motions):
     """Run.verify used to give each verification a fresh budget of at least 2 s."""
-    from tamp.llmplan.common import Run
+    from tamp.llm.planners.common import Run
 
     problem = tower3()
     steps = next(tamp.enumerate_plans(problem))  # 4 feasible steps: 8 slow motions, about 2 s
@@ -139,7 +139,7 @@ def test_llm_run_verification_stops_at_the_call_deadline(slow_motions):
     result = run.verify(steps)
     assert run.elapsed() < 0.5 + SLACK, f"{run.elapsed():.2f} s for a 0.5 s limit"
     assert not result.ok and result.exhausted
-    assert run.ctx.deadline.end <= run.deadline.end  # a child never outlives the call
+    assert run.geometry.ctx.deadline.end <= run.deadline.end  # a child never outlives the call
 
 
 @pytest.mark.parametrize("planner", ["saycan", "hierarchical"])

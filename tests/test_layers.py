@@ -19,7 +19,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1] / "tamp"
 
-# Lowest first. A module belongs to the first layer with a prefix it equals or starts
+# Lowest first. A module belongs to the layer of the longest prefix it equals or starts
 # with plus "."; "tamp" alone is the package's public facade (tamp/__init__.py).
 LAYERS: list[tuple[str, tuple[str, ...]]] = [
     ("base", ("tamp.errors", "tamp.cores", "tamp.manifests", "tamp.registry", "tamp.progress", "tamp.deadline", "tamp.jsonable", "tamp.version",
@@ -32,9 +32,9 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
     ("verify", ("tamp.verify",)),
     ("planning", ("tamp.planning", "tamp.plan_json", "tamp.sim")),
     ("api", ("tamp",)),
-    ("llm", ("tamp.llm",)),
-    ("llmplan", ("tamp.llmplan",)),
-    ("apps", ("tamp.compare", "tamp.learn", "tamp.llmtrain", "tamp.execute", "tamp.learnskills", "tamp.learnpred")),
+    ("llm", ("tamp.llm", "tamp.llm.backends", "tamp.llm.server")),  # the wing's facade re-exports the backend interface
+    ("llmplan", ("tamp.llm.planners",)),
+    ("apps", ("tamp.compare", "tamp.llm.train", "tamp.execute", "tamp.learned")),
     ("cli", ("tamp.cli", "tamp.__main__")),
 ]
 
@@ -50,11 +50,12 @@ def modules() -> dict[str, Path]:
 
 
 def layer_of(module: str) -> int:
-    for index, (_, prefixes) in enumerate(LAYERS):
-        for prefix in prefixes:
-            if module == prefix or (prefix != "tamp" and module.startswith(prefix + ".")):
-                return index
-    raise AssertionError(f"{module} is in no layer: add it to LAYERS")
+    """The layer of the longest prefix ``module`` equals or starts with (plus ".")."""
+    found = [(len(prefix), index) for index, (_, prefixes) in enumerate(LAYERS) for prefix in prefixes
+             if module == prefix or (prefix != "tamp" and module.startswith(prefix + "."))]  # fmt: skip
+    if not found:
+        raise AssertionError(f"{module} is in no layer: add it to LAYERS")
+    return max(found)[1]
 
 
 def _is_type_checking(node: ast.AST) -> bool:
@@ -173,3 +174,17 @@ def test_the_checks_can_fail():
     assert "tamp.verify.planner" in edges["tamp.planning"]  # a lazy (in-function) import
     assert "tamp.geometry.scene" not in edges["tamp.model.problem"]  # under TYPE_CHECKING
     assert cycles({"a": {"b": 1}, "b": {"c": 1}, "c": {"a": 1}, "d": {"a": 1}}) == [["a", "b", "c"]]
+
+
+def test_the_engine_names_no_implementation_package():
+    """Skills and predicates plug in through entry points (``tamp.skills``,
+    ``tamp.predicates``): no module of the engine imports the ``skills`` or ``predicates``
+    packages, lazily or not."""
+    offenders = []
+    for module, path in modules().items():
+        for node in ast.walk(ast.parse(path.read_text(), str(path))):
+            names = [a.name for a in node.names] if isinstance(node, ast.Import) else (
+                [node.module or ""] if isinstance(node, ast.ImportFrom) and not node.level else [])  # fmt: skip
+            offenders += [f"{module}:{node.lineno} imports {n}" for n in names
+                          if n.split(".")[0] in ("skills", "predicates")]  # fmt: skip
+    assert not offenders, offenders

@@ -10,10 +10,10 @@ import math
 
 import pytest
 
-import predicates
-from predicates import PREDICATES, classify
+import predicates.spatial
 from predicates.reach import WORKSPACE
 from predicates.spatial import REST_GAP
+from tamp.geometry.classifiers import PREDICATES, classify
 from tamp import TampError
 from tamp.geometry.scene import Body, Box, Compound, Cylinder, Grasp, Robot, Scene, Sphere
 from tamp.geometry.transforms import Pose
@@ -44,7 +44,7 @@ def rack_body(x: float = 0.6, y: float = -0.1) -> Body:
 
 def test_builtin_classifiers_are_registered():
     for name in ("on", "ontable", "clear", "under", "inhand", "handempty", "inworkspace"):
-        assert name in PREDICATES
+        assert name in PREDICATES  # known from the entry points, before their modules are imported
     assert predicates.spatial.on is PREDICATES.get("on")
 
 

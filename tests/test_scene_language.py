@@ -16,7 +16,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import tamp
-from predicates import register_predicate
+from tamp.geometry.classifiers import register_predicate
 from tamp import TampError
 from tamp.geometry.initial_state import check_init_matches_scene, initial_atoms
 from tamp.geometry.scene import PANDA_HOME, PANDA_URDF, Box, Compound, Cylinder, Grasp, Mesh, Sphere

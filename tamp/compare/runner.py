@@ -3,7 +3,8 @@
 A run loads the problem with its seed (a new geometric instance per seed); a suite run
 (:mod:`tamp.compare.suite`) then substitutes its row's instruction and formal goal. It
 calls ``tamp.plan(problem, planner, seed=seed, time_limit=...)`` and scores the result
-itself, never trusting the planner's own ``solved`` alone (:func:`judge`, :class:`Verdict`):
+itself, never trusting the planner's own ``solved`` alone (:func:`tamp.verify.verdict.judge`,
+the verdict every planner reaches its ``solved`` by):
 
 - ``success``: the planner says solved, ``tamp.validate`` accepts the steps against the
   formal goal, and, for a problem with a scene, the plan carries verified geometry for
@@ -26,13 +27,12 @@ import os
 import time
 import traceback
 from dataclasses import asdict, dataclass
-from enum import Enum
 from itertools import product
 from pathlib import Path
 from typing import TYPE_CHECKING, Callable
 
 from tamp.planning import planner_spec
-from tamp.verify.outcome import final_state, goal_holds, verified_geometry
+from tamp.verify.verdict import Verdict, goal_scores, judge  # noqa: F401 (re-exported: compare scores by them)
 
 if TYPE_CHECKING:
     from tamp.model import Problem
@@ -45,19 +45,7 @@ FIELDS = (
 )  # fmt: skip
 
 
-class Verdict(str, Enum):
-    """Why a run counts as a success or not (the first check that fails)."""
-
-    SUCCESS = "success"
-    ERROR = "error"  # the planner raised
-    UNSOLVED = "unsolved"  # the planner says it found no plan
-    INAPPLICABLE = "inapplicable"  # tamp.validate: a step's precondition fails
-    GOAL_MISSED = "goal-missed"  # tamp.validate: the steps run but miss the formal goal
-    UNVERIFIED = "unverified"  # a scene problem's plan without geometry verified for these steps
-    SCENE_GOAL_MISSED = "scene-goal-missed"  # the verified final scene does not satisfy the goal
-
-
-# Rejection kinds that structured decoding rules out (tamp.llmplan.parsing); preconditions may still fail.
+# Rejection kinds that structured decoding rules out (tamp.llm.planners.parsing); preconditions may still fail.
 FORM_REJECTIONS = ("malformed", "unknown-skill", "unknown-predicate", "unknown-object", "wrong-arity", "wrong-type")
 
 
@@ -150,56 +138,10 @@ def problem_label(path: str | Path) -> str:
 # ---------------------------------------------------------------------- scoring
 
 
-def _completion(ev, node, state, binding) -> float:
-    """Fraction of top-level conjuncts that hold (best disjunct of a disjunction)."""
-    from tamp.model import And, Exists, Forall, Or
-
-    if isinstance(node, And):
-        parts = [(p, binding) for p in node.parts]
-    elif isinstance(node, Forall):
-        parts = [(node.body, b) for b in ev.bindings(node.variables, binding)]
-    elif isinstance(node, Or):
-        return max((_completion(ev, p, state, binding) for p in node.parts), default=0.0)
-    elif isinstance(node, Exists):
-        return max((_completion(ev, node.body, state, b) for b in ev.bindings(node.variables, binding)), default=0.0)
-    else:
-        return float(ev.holds(node, state, binding))
-    if not parts:
-        return 1.0
-    return sum(float(ev.holds(p, state, b)) for p, b in parts) / len(parts)
-
-
-def goal_scores(problem, state) -> tuple[bool, float]:
-    """(goal holds, sub-goal completion) in ``state`` (a set of ground atom tuples)."""
-    from tamp.validate import Evaluator
-
-    state = frozenset(state)
-    return goal_holds(problem, state), _completion(Evaluator(problem), problem.goal, state, {})
-
-
-def judge(problem: Problem, plan: Plan) -> tuple[Verdict, float]:
-    """The run's verdict against ``problem.goal`` (the formal goal) and its sub-goal completion."""
-    from tamp.validate import validate
-
-    holds, completion = goal_scores(problem, final_state(problem, plan))
-    if not plan.solved:
-        return Verdict.UNSOLVED, completion
-    valid = validate(problem, plan.steps)
-    if not valid:
-        missed = valid.failed_step == len(plan.steps) + 1
-        return (Verdict.GOAL_MISSED if missed else Verdict.INAPPLICABLE), completion
-    if problem.initial_scene is not None:
-        if plan.steps and not verified_geometry(plan):
-            return Verdict.UNVERIFIED, completion
-        if not holds:
-            return Verdict.SCENE_GOAL_MISSED, completion
-    return Verdict.SUCCESS, completion
-
-
 def score(problem: Problem, plan: Plan) -> tuple[bool, float]:
     """(success, sub-goal completion): :func:`judge`'s verdict as a flag."""
-    verdict, completion = judge(problem, plan)
-    return verdict is Verdict.SUCCESS, completion
+    judgement = judge(problem, plan)
+    return judgement.success, judgement.completion
 
 
 def job_problem(job: Job) -> Problem:
@@ -246,8 +188,9 @@ def run_job(job: Job) -> dict:
             run.llm_rejected_precondition = llm.rejected_by_kind.get("precondition", 0)
         if geo is not None:
             run.geo_samples, run.geo_motion_plans = geo.samples, geo.motion_plans
-        verdict, completion = judge(problem, plan)
-        run.success, run.verdict, run.subgoals = verdict is Verdict.SUCCESS, verdict.value, round(completion, 4)
+        judgement = judge(problem, plan)
+        run.success, run.verdict = judgement.success, judgement.verdict.value
+        run.subgoals = round(judgement.completion, 4)
         if job.execute and problem.initial_scene is not None:
             execute_plan(run, problem, name, options, plan, job.skills, Path(job.domain_path).parent, job.predicates)
     except Exception as exc:  # noqa: BLE001 -- a planner failure is a failed run, never a traceback
@@ -262,7 +205,7 @@ def run_job(job: Job) -> dict:
 
 def decoded_goal(plan: Plan) -> str:
     """An LLM planner's first decoded goal set as a PDDL conjunction, or ``""``."""
-    from tamp.llmplan.common import first_goal
+    from tamp.llm.planners.common import first_goal
 
     llm = plan.stats.llm
     return first_goal(llm.details if llm is not None else None)
@@ -287,7 +230,7 @@ def execute_plan(run: Run, problem: Problem, planner: str, options: dict, plan: 
     planner_options = {k: v for k, v in options.items() if k != "time_limit"}  # execute gives each call its budget
     learned = contextlib.nullcontext()
     if skills != "planned":
-        from tamp.learnskills.policy import use_learned
+        from tamp.learned.skills.policy import use_learned
 
         learned = use_learned(Path(domain_dir or ".") / "learned" / "skills", termination=skills == "learned-ft")
     with learned:

@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from predicates.surfaces import bounds, centre_xy, horizontal_faces, over
+from tamp.geometry.surfaces import bounds, centre_xy, horizontal_faces, over
 from tamp.geometry.initial_state import initial_atoms
 from tamp.geometry.scene import Box, Grasp, Scene
 from tamp.geometry.transforms import Pose
@@ -113,9 +113,9 @@ def classify(problem: Problem, scene: Scene) -> State:
 
 
 #: Observe()'s ``predicates`` readings besides "geometric": name -> fn(problem, world, scene, geometric
-#: state) -> (state, [(atom, geometric, learned) where they differ]). "learned": tamp.learnpred.perceive.
+#: state) -> (state, [(atom, geometric, learned) where they differ]). "learned": tamp.learned.predicates.perceive.
 PERCEPTIONS: Registry = Registry("predicate reading")
-PERCEPTIONS.register_lazy("learned", "tamp.learnpred.perceive")
+PERCEPTIONS.register_lazy("learned", "tamp.learned.predicates.perceive")
 
 
 def readings() -> list[str]:

@@ -60,7 +60,8 @@ import fcl
 import numpy as np
 
 from tamp.errors import TampError
-from tamp.geometry.robot import TCP, RobotModel, resolve_urdf
+from tamp.geometry.robot import TCP, RobotModel
+from tamp.geometry.urdf import resolve_urdf
 from tamp.geometry.scene import Body, Box, Compound, Cylinder, Mesh, Scene, Shape, Sphere
 from tamp.geometry.shapes import body_objects, fcl_geometries, fcl_transform, load_mesh, penetration
 

@@ -13,7 +13,7 @@ import inspect
 import itertools
 from dataclasses import dataclass, field
 
-from predicates import PREDICATES, Classifier
+from tamp.geometry.classifiers import PREDICATES, Classifier
 from tamp.errors import SourcePos, TampError
 from tamp.geometry.scene import Scene
 from tamp.model import Atom, Predicate, Problem

@@ -293,7 +293,7 @@ def _check_scene(problem: Problem) -> None:
                 f"movable scene body {name} is not an object of the problem or a constant of domain {domain.name}",
                 body.pos,
             )
-    from predicates import PREDICATES  # the classifier registry; only geometric problems need it
+    from tamp.geometry.classifiers import PREDICATES  # the classifier registry; only geometric problems need it
 
     decided = [p for p in domain.predicates.values() if p.parameters and p.name in PREDICATES]
     for obj, type_name in problem.objects.items():

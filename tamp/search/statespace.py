@@ -1,6 +1,6 @@
 """The reachable state space of a small task, for asking which fact sets can hold together.
 
-Structured goal decoding (``tamp.llmplan.decoding``) may only propose goal sets that some
+Structured goal decoding (``tamp.llm.planners.decoding``) may only propose goal sets that some
 reachable state satisfies: ``on(blue, rack)`` together with ``on(blue, table)`` is well
 formed but impossible. Small TAMP domains (TableEnv, the Panda towers) have a few thousand
 reachable states, so they are enumerated once, vectorised like BFS; a task whose state

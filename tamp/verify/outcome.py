@@ -1,6 +1,6 @@
 """What a plan leaves behind: the state of its verified final scene, by the predicate classifiers.
 
-Shared by the LLM planners' final check (:meth:`tamp.llmplan.common.Run.finish`) and by
+Shared by the LLM planners' final check (:meth:`tamp.llm.planners.common.Run.finish`) and by
 ``tamp compare``'s scoring (:func:`tamp.compare.runner.judge`), so that a planner's
 ``solved`` and compare's verdict read the same state.
 """

@@ -1,7 +1,9 @@
 """Task and motion planning: symbolic candidates, geometric verification, the first feasible plan.
 
 Candidates come from the plan enumerator in breadth-first (nondecreasing length) order,
-after the symbolic planner's own plan. Loops are allowed: a skill whose effect is purely
+after the symbolic planner's own plan; the first that the one verdict accepts
+(:func:`tamp.verify.verdict.check`: verified geometry, and the goal in the classifiers'
+state of its final scene) is the plan. Loops are allowed: a skill whose effect is purely
 geometric (pulling a box into reach) leaves the symbolic state as it was. A plan whose verification
 fails at step k proves its prefix of k+1 steps infeasible (within the sampling budget),
 so every later candidate with that prefix is skipped without a look.
@@ -22,6 +24,7 @@ from tamp.progress import tick
 from tamp.stats import StepFailure, VerificationStats
 from tamp.verify.context import GeometryContext, VerifyOptions
 from tamp.verify.replay import replay_data
+from tamp.verify.verdict import check
 from tamp.verify.verifier import PrefixCache, Verification, verify
 
 
@@ -47,7 +50,7 @@ def plan_with_geometry(
         return _with_geometry_stats(symbolic, ctx, 0, start, None)
     cache: PrefixCache = {}
     dead: set[tuple[Step, ...]] = set()
-    tried = 0
+    tried = missed = 0
     last: Verification | None = None
     limit = max_length if max_length is not None else len(symbolic) + 6
     candidates: Iterable[list[Step]] = itertools.chain(
@@ -67,12 +70,18 @@ def plan_with_geometry(
         if last.ok:
             plan = Plan(list(steps), symbolic.planner, True, PlanStatus.SOLVED, "", replace(symbolic.stats))
             plan.geometry = replay_data(ctx, last)
-            return _with_geometry_stats(plan, ctx, tried, start, last)
+            judgement = check(problem, plan)
+            if judgement.success:
+                return _with_geometry_stats(plan, ctx, tried, start, last)
+            missed += 1  # the motion did not bring about what the effects claim: try the next candidate
+            continue
         if last.exhausted:  # out of time: the failure proves nothing about the prefix
             break
         dead.add(key[: last.failed_step + 1])
     reason = "no symbolic plan passed geometric verification"
-    if last is not None:
+    if missed:
+        reason += f" ({missed} verified, but the goal did not hold in the final scene)"
+    if last is not None and not last.ok:
         reason += f" ({tried} tried; the last failed at {last.message()})"
     if deadline.expired():
         reason += f"; {deadline.describe()} reached"

@@ -20,7 +20,7 @@ from typing import Iterator
 import numpy as np
 import pybullet_data
 
-from skills.base import Segment
+from tamp.verify.skills import Segment
 from tamp.geometry.robot import FINGER_OPENING, TCP_LINK, TCP_OFFSET, RobotModel
 from tamp.geometry.scene import Body, Box, Compound, Cylinder, Grasp, Mesh, Robot, Scene, Shape, Sphere
 from tamp.geometry.transforms import Pose

@@ -11,8 +11,7 @@ import time
 from collections import Counter
 from dataclasses import dataclass, field
 
-from skills import SKILLS
-from skills.base import Segment, StepOutcome
+from tamp.verify.skills import SKILLS, Segment, StepOutcome
 from tamp.errors import TampError
 from tamp.geometry.scene import Scene
 from tamp.plan import Step

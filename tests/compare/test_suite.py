@@ -142,12 +142,12 @@ def test_judge_geometry_for_other_steps_and_unsolved():
     problem = dataclasses.replace(problem, goal=tamp.parse_formula("(inhand green)"))
     other = tamp.plan(dataclasses.replace(problem, goal=tamp.parse_formula("(inhand red)")), "bfs", seed=0)
     good = tamp.plan(problem, "bfs", seed=0)
-    assert judge(problem, good)[0] is Verdict.SUCCESS
+    assert judge(problem, good).verdict is Verdict.SUCCESS
     borrowed = dataclasses.replace(good, geometry=other.geometry)  # verified, but for (pick red)
-    assert judge(problem, borrowed)[0] is Verdict.UNVERIFIED
-    assert judge(problem, dataclasses.replace(good, solved=False))[0] is Verdict.UNSOLVED
+    assert judge(problem, borrowed).verdict is Verdict.UNVERIFIED
+    assert judge(problem, dataclasses.replace(good, solved=False)).verdict is Verdict.UNSOLVED
     bad = dataclasses.replace(good, steps=[tamp.Step("stack", ("green", "red"))], geometry=None)
-    assert judge(problem, bad)[0] is Verdict.INAPPLICABLE
+    assert judge(problem, bad).verdict is Verdict.INAPPLICABLE
 
 
 # ---------------------------------------------------------------------- the command

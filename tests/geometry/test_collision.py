@@ -19,7 +19,8 @@ import pytest
 
 from tamp.geometry.collision import PYBULLET_MARGIN, CollisionWorld, Contact
 from tamp.geometry.ik import solve_ik
-from tamp.geometry.robot import FINGER_OPENING, resolve_urdf
+from tamp.geometry.robot import FINGER_OPENING
+from tamp.geometry.urdf import resolve_urdf
 from tamp.geometry.scene import PANDA_HOME, Body, Box, Compound, Grasp, Scene
 from tamp.geometry.shapes import body_objects
 from tamp.geometry.transforms import Pose

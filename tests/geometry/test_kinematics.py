@@ -11,7 +11,8 @@ import pybullet_data
 import pytest
 
 from tamp.geometry.ik import pose_error, solve_ik
-from tamp.geometry.robot import FINGER_OPENING, TCP_OFFSET, RobotModel, convex_hull, offset_hull
+from tamp.geometry.hull import convex_hull, offset_hull
+from tamp.geometry.robot import FINGER_OPENING, TCP_OFFSET, RobotModel
 from tamp.geometry.scene import PANDA_HOME, PANDA_URDF
 from tamp.geometry.transforms import Pose, quat_to_matrix
 

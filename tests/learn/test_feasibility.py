@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 
 import tamp
-from tamp.learn.features import feature_names, featurize
-from tamp.learn.train import roc_auc
+from tamp.learned.feasibility.features import feature_names, featurize
+from tamp.learned.feasibility.train import roc_auc
 
 ROOT = Path(__file__).resolve().parents[2]
 TABLEENV = ROOT / "domains" / "tableenv"
@@ -26,14 +26,14 @@ def task4():
 
 @pytest.fixture(scope="module")
 def dataset():
-    from tamp.learn.data import generate
+    from tamp.learned.feasibility.data import generate
 
     return generate(TABLEENV, samples=300, seed=0)
 
 
 @pytest.fixture(scope="module")
 def trained(dataset):
-    from tamp.learn.train import train
+    from tamp.learned.feasibility.train import train
 
     return train(dataset, epochs=200, seed=0)
 
@@ -80,7 +80,7 @@ def test_data_labels_both_classes(dataset):
 
 
 def test_training_beats_chance(trained):
-    from tamp.learn.data import generate
+    from tamp.learned.feasibility.data import generate
 
     model, metrics = trained
     for m in metrics.values():
@@ -94,7 +94,7 @@ def test_training_beats_chance(trained):
 
 
 def test_save_load_predict(trained, task4, tmp_path):
-    from tamp.learn import FeasibilityModel, affordance
+    from tamp.learned.feasibility import FeasibilityModel, affordance
 
     model, _ = trained
     model.save(tmp_path)
@@ -118,18 +118,18 @@ def test_save_load_predict(trained, task4, tmp_path):
 
 def test_cli(tmp_path):
     out = tmp_path / "model"
-    cmd = [sys.executable, "-m", "tamp.learn.cli", str(TABLEENV), "--samples", "40", "--epochs", "30", "--out", str(out)]
+    cmd = [sys.executable, "-m", "tamp.learned.feasibility.cli", str(TABLEENV), "--samples", "40", "--epochs", "30", "--out", str(out)]
     done = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
     assert "accuracy" in done.stdout and "40/40 checks" in done.stderr
     assert (out / "feasibility.json").is_file() and list(out.glob("*.pt"))
-    bad = subprocess.run([sys.executable, "-m", "tamp.learn.cli", str(tmp_path / "nope")], capture_output=True, text=True)
+    bad = subprocess.run([sys.executable, "-m", "tamp.learned.feasibility.cli", str(tmp_path / "nope")], capture_output=True, text=True)
     assert bad.returncode == 2 and "Traceback" not in bad.stderr
 
 
 def test_load_broken_model(trained, tmp_path):
     """A missing manifest, a garbage checkpoint, or weights of another shape: one TampError naming the file."""
-    from tamp.learn import FeasibilityModel
+    from tamp.learned.feasibility import FeasibilityModel
 
     with pytest.raises(tamp.TampError, match="feasibility.json: no such file"):
         FeasibilityModel.load(tmp_path / "none")

@@ -17,7 +17,7 @@ def tiny_data(tmp_path_factory) -> tuple[Path, dict, str]:
     """(folder, manifest, the stderr log) of the data of tower3 with one training and one held-out seed."""
     import torch
 
-    from tamp.learnpred.data import build
+    from tamp.learned.predicates.data import build
 
     torch.set_num_threads(1)
     out = tmp_path_factory.mktemp("predicate-data")
@@ -29,7 +29,7 @@ def tiny_data(tmp_path_factory) -> tuple[Path, dict, str]:
 @pytest.fixture(scope="session")
 def tiny_checkpoint(tiny_data, tmp_path_factory):
     """(folder, report) of a checkpoint trained for a few steps on ``tiny_data``."""
-    from tamp.learnpred.train import train_predicates
+    from tamp.learned.predicates.train import train_predicates
 
     out = tmp_path_factory.mktemp("predicates")
     report = train_predicates([BLOCKS], tiny_data[0], out, steps=5, seed=0, threads=1, command="test")

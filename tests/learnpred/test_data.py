@@ -18,9 +18,9 @@ def _tower3(seed: int = 1000):
 
 def test_labels_are_the_geometric_classifiers_on_a_block_placed_on_another():
     from tamp.execute.observe import classify
-    from tamp.learnpred.clouds import Renderer
-    from tamp.learnpred.data import State, state_instances
-    from tamp.learnpred.model import POINTS
+    from tamp.learned.predicates.clouds import Renderer
+    from tamp.learned.predicates.data import State, state_instances
+    from tamp.learned.predicates.model import POINTS
 
     problem = _tower3()
     scene = problem.initial_scene
@@ -38,9 +38,9 @@ def test_labels_are_the_geometric_classifiers_on_a_block_placed_on_another():
 
 
 def test_the_side_camera_sees_a_box_under_the_rack():
-    from tamp.learnpred.clouds import Renderer
-    from tamp.learnskills.demos import point_clouds
-    from predicates import classify
+    from tamp.learned.predicates.clouds import Renderer
+    from tamp.learned.skills.demos import point_clouds
+    from tamp.geometry.classifiers import classify
 
     domain = tamp.load_domain(str(TABLEENV / "domain.pddl"))
     problem = tamp.load_problem(str(TABLEENV / "problems" / "task2-table-then-under.pddl"), domain, seed=1000)
@@ -55,7 +55,7 @@ def test_the_side_camera_sees_a_box_under_the_rack():
 
 
 def test_data_has_both_splits_with_positives_and_resumes(tiny_data):
-    from tamp.learnpred.data import build, load
+    from tamp.learned.predicates.data import build, load
 
     out, manifest, log = tiny_data
     assert [s["split"] for s in manifest["sets"]] == ["train", "held_out"]
@@ -74,15 +74,15 @@ def test_data_has_both_splits_with_positives_and_resumes(tiny_data):
 def test_overlapping_seed_ranges_are_refused(tmp_path):
     import pytest
     from tamp.errors import TampError
-    from tamp.learnpred.data import build
+    from tamp.learned.predicates.data import build
 
     with pytest.raises(TampError, match="overlap"):
         build([BLOCKS], tmp_path, [1000, 1001], [1001], problems="tower3", log=io.StringIO())
 
 
 def test_plan_states_hold_with_the_fingers_closed_and_the_wrist_camera_sees_the_grasp():
-    from tamp.learnpred.clouds import HAND, Renderer
-    from tamp.learnpred.data import plan_states
+    from tamp.learned.predicates.clouds import HAND, Renderer
+    from tamp.learned.predicates.data import plan_states
 
     problem = _tower3()
     plan = tamp.plan(problem, "bfs", seed=1000)

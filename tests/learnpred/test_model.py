@@ -13,7 +13,7 @@ from tests.learnpred.conftest import BLOCKS
 
 
 def test_a_few_steps_train_and_the_checkpoint_loads(tiny_checkpoint):
-    from tamp.learnpred.model import LearnedPredicates
+    from tamp.learned.predicates.model import LearnedPredicates
 
     out, report = tiny_checkpoint
     assert set(report.metrics) == {"on", "inhand"}
@@ -28,7 +28,7 @@ def test_a_few_steps_train_and_the_checkpoint_loads(tiny_checkpoint):
 
 
 def test_a_mismatched_checkpoint_is_a_clear_error(tiny_checkpoint, tmp_path):
-    from tamp.learnpred.model import METADATA, LearnedPredicates, PointNet
+    from tamp.learned.predicates.model import METADATA, LearnedPredicates, PointNet
 
     out, _ = tiny_checkpoint
     with pytest.raises(TampError, match="no learned classifier for predicate under"):
@@ -66,7 +66,7 @@ def test_a_mismatched_checkpoint_is_a_clear_error(tiny_checkpoint, tmp_path):
 
 
 def test_cli_reports_a_missing_checkpoint_in_one_line(tmp_path, capsys):
-    from tamp.learnpred.cli import main
+    from tamp.learned.predicates.cli import main
 
     code = main(["train-predicates", str(BLOCKS), "--evaluate", "--out", str(tmp_path / "none"),
                  "--data", str(tmp_path / "data")])  # fmt: skip
@@ -77,7 +77,7 @@ def test_cli_reports_a_missing_checkpoint_in_one_line(tmp_path, capsys):
 
 
 def test_cli_evaluates_a_checkpoint(tiny_data, tiny_checkpoint, capsys):
-    from tamp.learnpred.cli import main
+    from tamp.learned.predicates.cli import main
 
     code = main(["train-predicates", str(BLOCKS), "--evaluate", "--out", str(tiny_checkpoint[0]),
                  "--data", str(tiny_data[0]), "--seeds", "1", "--held-out", "1", "--problems", "tower3",

@@ -45,7 +45,7 @@ def test_an_unknown_reading_is_an_error():
 def test_disagreements_are_recorded_as_atom_geometric_learned(tiny_checkpoint):
     from tamp.execute.observe import observe
     from tamp.execute.physics import PhysicsWorld
-    from tamp.learnpred.perceive import use_checkpoint
+    from tamp.learned.predicates.perceive import use_checkpoint
 
     domain = tamp.load_domain(str(BLOCKS / "domain.pddl"))
     problem = tamp.load_problem(str(BLOCKS / "problems" / "tower3.pddl"), domain, seed=3)

@@ -16,7 +16,7 @@ def demos(tmp_path_factory) -> tuple[Path, dict, str]:
     """(folder, manifest, the stderr log) of two recorded episodes."""
     import torch
 
-    from tamp.learnskills.demos import record
+    from tamp.learned.skills.demos import record
 
     torch.set_num_threads(1)
     out = tmp_path_factory.mktemp("demos")

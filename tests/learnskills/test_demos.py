@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from tamp.errors import TampError
-from tamp.learnskills.demos import ARRAYS, MANIFEST, load_episode, record
+from tamp.learned.skills.demos import ARRAYS, MANIFEST, load_episode, record
 
 from .conftest import BLOCKS
 

@@ -6,7 +6,7 @@ import numpy as np
 import torch
 
 from tamp.geometry.robot import RobotModel
-from tamp.learnskills.fk import TorchFK, panda_fk
+from tamp.learned.skills.fk import TorchFK, panda_fk
 
 torch.set_num_threads(1)
 

@@ -8,8 +8,8 @@ import torch
 
 import tamp
 from tamp.execute.interfaces import POLICIES, Hooks
-from tamp.learnskills.model import LearnedSkills, Normaliser
-from tamp.learnskills.policy import LearnedPolicy, use_learned
+from tamp.learned.skills.model import LearnedSkills, Normaliser
+from tamp.learned.skills.policy import LearnedPolicy, use_learned
 
 from .conftest import BLOCKS
 
@@ -18,7 +18,7 @@ torch.set_num_threads(1)
 
 @pytest.fixture(scope="module")
 def learned(demos, tmp_path_factory):
-    from tamp.learnskills.train import train_skills
+    from tamp.learned.skills.train import train_skills
 
     out = tmp_path_factory.mktemp("policy_skills")
     train_skills(BLOCKS, demos[0], epochs=2, out=out, seed=0)
@@ -66,7 +66,7 @@ def test_learned_policy_runs_with_counted_fallbacks(learned):
 def test_collision_is_unsafe(learned):
     from tamp.geometry.collision import CollisionWorld
     from tamp.geometry.robot import RobotModel
-    from tamp.learnskills.policy import _LearnedRun
+    from tamp.learned.skills.policy import _LearnedRun
 
     domain = tamp.load_domain(str(BLOCKS / "domain.pddl"))
     scene = tamp.load_problem(str(BLOCKS / "problems" / "tower3.pddl"), domain, seed=1001).initial_scene
@@ -94,7 +94,7 @@ def test_use_learned_swaps_and_restores(learned):
 def test_learned_termination_decides_only_the_last_segment_and_counts_its_calls(learned):
     from tamp.execute.interfaces import TERMINATIONS, Termination
     from tamp.execute.policies import PlannedMotion
-    from tamp.learnskills.termination import LearnedTermination
+    from tamp.learned.skills.termination import LearnedTermination
 
     pick = learned.skill("pick")
     # always "ended": the last segment ends at its first tick, before the hand-written f_T would
@@ -129,7 +129,7 @@ def test_execute_reports_the_learned_counts_in_its_trace(learned):
 
 @pytest.mark.parametrize("domain, skills", [("blocks", ["pick", "stack"]), ("tableenv", ["pick", "place"])])
 def test_the_committed_checkpoints_load_for_their_domain(domain, skills):
-    from tamp.learnskills.model import feature_size
+    from tamp.learned.skills.model import feature_size
 
     root = BLOCKS.parent / domain / "learned" / "skills"
     learned = LearnedSkills.load(root)

@@ -9,8 +9,8 @@ import pytest
 import torch
 
 from tamp.errors import TampError
-from tamp.learnskills.model import METADATA, LearnedSkills, feature_size
-from tamp.learnskills.train import evaluate_checkpoint, load_demos, skill_data, train_skills
+from tamp.learned.skills.model import METADATA, LearnedSkills, feature_size
+from tamp.learned.skills.train import evaluate_checkpoint, load_demos, skill_data, train_skills
 
 from .conftest import BLOCKS
 

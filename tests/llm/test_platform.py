@@ -1,9 +1,9 @@
-"""tamp.llm.platform: what the embedded model's scores depend on, as benchmarks record it."""
+"""tamp.llm.backends.platform: what the embedded model's scores depend on, as benchmarks record it."""
 
 from importlib import metadata
 
-from tamp.llm import platform
-from tamp.llm.local import resolve_dtype
+from tamp.llm.backends import platform
+from tamp.llm.backends.local import resolve_dtype
 
 
 def test_describe_names_the_installed_libraries_cpu_and_resolved_precision(monkeypatch):

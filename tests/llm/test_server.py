@@ -17,11 +17,11 @@ from dataclasses import dataclass
 import pytest
 
 from tamp.errors import TampError
-from tamp.llm.base import Generation, LanguageModel, ScoreResult
-from tamp.llm.factory import make_backend
-from tamp.llm.openai import OpenAIModel
+from tamp.llm.backends.base import Generation, LanguageModel, ScoreResult
+from tamp.llm.backends.factory import make_backend
+from tamp.llm.backends.openai import OpenAIModel
 from tamp.llm.server import LLMServer, parse_args
-from tamp.llm.server_guard import Limits, is_loopback
+from tamp.llm.server.guard import Limits, is_loopback
 
 COUNTING = "1, 2, 3, 4, 5, 6,"  # greedy SmolLM2 keeps counting: a generation that never stops early
 

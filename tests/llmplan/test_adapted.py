@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 
 import tamp
-from tamp.llm.replay import ReplayModel
+from tamp.llm.backends.replay import ReplayModel
 
 ROOT = Path(__file__).resolve().parents[2]
 TABLEENV = ROOT / "domains" / "tableenv"
@@ -52,7 +52,7 @@ def replay():
 
 
 def test_the_replay_was_recorded_with_the_shipped_adapter(replay):
-    from tamp.llm.local import adapter_sha
+    from tamp.llm.adapters import adapter_sha
 
     assert replay.adapter and replay.adapter.endswith(adapter_sha(ADAPTER)[:12]), "re-record: the adapter changed"
 
@@ -135,7 +135,7 @@ def test_live_counts_and_listed_objects_are_in_every_predicted_set():
 
 
 def record() -> None:
-    from tamp.llm.factory import make_backend
+    from tamp.llm.backends.factory import make_backend
 
     if REPLAY.exists():
         REPLAY.unlink()  # only this adapter's answers

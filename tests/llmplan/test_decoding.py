@@ -8,10 +8,10 @@ from pathlib import Path
 import pytest
 
 import tamp
-from tamp.llmplan.common import Run
-from tamp.llmplan.decoding import by_expected_success, decode_goal_sets, option_values, predict_goal_sets
-from tamp.llmplan.decoding import holds as goal_holds
-from tamp.llmplan.parsing import is_negative, positive
+from tamp.llm.planners.common import Run
+from tamp.llm.planners.decoding import by_expected_success, decode_goal_sets, option_values, predict_goal_sets
+from tamp.llm.planners.decoding import holds as goal_holds
+from tamp.llm.planners.parsing import is_negative, positive
 from tamp.lang import parse_formula
 from tamp.search.statespace import reachable_states
 
@@ -26,7 +26,7 @@ def load(folder: Path, name: str, seed: int = 0):
 
 @pytest.fixture(scope="module")
 def model():
-    from tamp.llm.factory import make_backend
+    from tamp.llm.backends.factory import make_backend
 
     return make_backend("local", dtype="float32", adapter="none")
 
@@ -67,7 +67,7 @@ def test_impossible_pairs_are_unsatisfiable():
 
 
 def test_pmi_is_the_log_probability_ratio(model):
-    from tamp.llmplan.common import LLMAccount
+    from tamp.llm.planners.session import LLMAccount
 
     account = LLMAccount(model)
     prompt, null = "Put the red box on the rack.\nGoal: ", "\nGoal: "
@@ -110,7 +110,7 @@ def test_decoded_goal_sets_are_well_formed_and_consistent(model, normalize):
 def test_decoding_follows_the_model_and_respects_consistency(model):
     """With a vocabulary of two contradictory atoms, the model's favourite comes first and
     the other can never join it."""
-    from tamp.llmplan.common import LLMAccount
+    from tamp.llm.planners.session import LLMAccount
 
     atoms = [("on", "red", "rack"), ("on", "red", "table")]
     prompt = "The red box must end on the rack. Goal predicate set: ["
@@ -128,7 +128,7 @@ def test_options_end_on_token_boundaries_of_the_whole_answer(model):
     """An atom option ends with the comma or the brackets after it: the full answer's
     log-probability is then exactly the sum of the options' (a quote-ending option would
     end in a token that the whole answer never has)."""
-    from tamp.llmplan.common import LLMAccount
+    from tamp.llm.planners.session import LLMAccount
 
     account = LLMAccount(model)
     prompt = "Goal predicate set: ["
@@ -139,7 +139,7 @@ def test_options_end_on_token_boundaries_of_the_whole_answer(model):
 
 
 def test_expected_success_ranks_a_set_above_the_sets_it_contains():
-    from tamp.llmplan.decoding import by_expected_success, undominated
+    from tamp.llm.planners.decoding import by_expected_success, undominated
 
     a, b, c = frozenset({"x"}), frozenset({"x", "y"}), frozenset({"z"})
     scores = [math.log(0.5), math.log(0.4), math.log(0.1)]  # a likely, b = a + y, c unrelated
@@ -159,7 +159,7 @@ def test_a_long_shot_superset_does_not_outrank_the_set_it_contains():
     """"Pick up the red box.": {inhand(red)} with 99% of the mass, the same plus two rack
     atoms with 1% (an adapter measured so, 2026-12-21). Without a risk per unasked atom the
     1% set came first; with it, only a superset with at least ``risk`` times the mass does."""
-    from tamp.llmplan.decoding import SUPERSET_RISK, by_expected_success
+    from tamp.llm.planners.decoding import SUPERSET_RISK, by_expected_success
 
     hold = frozenset({("inhand", "red")})
     more = hold | {("on", "blue", "rack"), ("on", "green", "rack")}
@@ -174,7 +174,7 @@ def test_a_long_shot_superset_does_not_outrank_the_set_it_contains():
 
 
 def test_sets_that_already_hold_come_after_those_that_need_a_change():
-    from tamp.llmplan.decoding import GoalDecoding, changes_first
+    from tamp.llm.planners.decoding import GoalDecoding, changes_first
 
     now = {("on", "red", "table"), ("on", "blue", "table")}
     held, change, partly = frozenset(now), frozenset({("on", "red", "rack")}), frozenset({("on", "red", "table"), ("inhand", "blue")})
@@ -188,7 +188,7 @@ def test_sets_that_already_hold_come_after_those_that_need_a_change():
 def test_a_set_that_leaves_a_named_object_out_pays_the_miss_cost(model):
     """Closing a set costs ``miss_cost`` per named object none of its atoms mentions: the
     finished sets' scores differ by exactly that, and a high cost leaves only covering sets."""
-    from tamp.llmplan.common import LLMAccount
+    from tamp.llm.planners.session import LLMAccount
 
     atoms = [("on", "red", "rack"), ("on", "blue", "rack"), ("on", "green", "rack")]
     surface = lambda a: f"{a[0]}({', '.join(a[1:])})"  # noqa: E731
@@ -211,7 +211,7 @@ def test_a_set_that_leaves_a_request_unmet_pays_the_cover_cost(model):
     """Closing a set costs ``cover_cost`` per demand (a request's literals) none of its atoms
     is: the finished sets' scores differ by exactly that, and a high cost leaves only sets
     that meet every demand."""
-    from tamp.llmplan.common import LLMAccount
+    from tamp.llm.planners.session import LLMAccount
 
     atoms = [("on", "red", "rack"), ("on", "blue", "rack"), ("on", "green", "rack")]
     surface = lambda a: f"{a[0]}({', '.join(a[1:])})"  # noqa: E731
@@ -233,7 +233,7 @@ def test_a_set_that_leaves_a_request_unmet_pays_the_cover_cost(model):
 def test_each_atom_of_a_set_adds_its_prior_to_the_score(model):
     """``prior``: every atom a set holds adds its prior to the set's score, so a set's score
     moves by exactly the sum of its atoms' priors, and a large cost keeps an atom out."""
-    from tamp.llmplan.common import LLMAccount
+    from tamp.llm.planners.session import LLMAccount
 
     atoms = [("on", "red", "rack"), ("on", "blue", "rack"), ("on", "green", "rack")]
     surface = lambda a: f"{a[0]}({', '.join(a[1:])})"  # noqa: E731
@@ -256,7 +256,7 @@ def test_written_out_atoms_are_in_every_decoded_set_and_negated_ones_in_none(mod
     """Lexically constrained decoding: the model alone decodes sets without on(blue, rack) or
     with on(green, rack); with the one required and the other forbidden, every set has the
     one and none the other, and an impossible requirement is dropped rather than leaving no set."""
-    from tamp.llmplan.common import LLMAccount
+    from tamp.llm.planners.session import LLMAccount
 
     atoms = [("on", "red", "rack"), ("on", "blue", "rack"), ("on", "green", "rack"), ("on", "blue", "table")]
     surface = lambda a: f"{a[0]}({', '.join(a[1:])})"  # noqa: E731
@@ -283,7 +283,7 @@ def test_written_out_atoms_are_in_every_decoded_set_and_negated_ones_in_none(mod
 def test_a_counted_set_closes_only_once_it_mentions_that_many_objects(model):
     """For "Put the red box on the rack." the model closes sets with fewer than three boxes; with
     a count of three boxes every set names three, and a count no set can meet is dropped."""
-    from tamp.llmplan.common import LLMAccount
+    from tamp.llm.planners.session import LLMAccount
 
     boxes = ("red", "green", "blue")
     atoms = [("on", b, "rack") for b in boxes] + [("on", b, "table") for b in boxes]
@@ -304,7 +304,7 @@ def test_a_counted_set_closes_only_once_it_mentions_that_many_objects(model):
 def test_an_atom_written_after_not_is_kept_false_by_the_planners_goal():
     """The forbidden atoms are part of the decoded goal: llmp plans to the set *and* their
     negation (goal_formula), and a set that holds only while one of them does is not held."""
-    from tamp.llmplan.decoding import goal_formula, holds
+    from tamp.llm.planners.decoding import goal_formula, holds
 
     red, green = ("on", "red", "rack"), ("on", "green", "rack")
     assert str(goal_formula(frozenset({green}), frozenset({red}))) == str(
@@ -317,7 +317,7 @@ def test_an_atom_written_after_not_is_kept_false_by_the_planners_goal():
 def test_negative_literals_are_decodable_held_and_planned_as_negations():
     """Goal sets may ask for an atom to be false: the vocabulary holds the negation of every
     fact that holds initially and a skill can delete, and holds/goal_formula read them."""
-    from tamp.llmplan.decoding import goal_formula, literals
+    from tamp.llm.planners.decoding import goal_formula, literals
 
     problem = load(TABLEENV, "task5-two-to-rack.pddl")
     task = tamp.ground(problem)

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 import tamp
-from tamp.llmplan.common import Run
+from tamp.llm.planners.common import Run
 from tamp.plan import Plan, Step
 
 TABLEENV = Path(__file__).resolve().parents[2] / "domains" / "tableenv"
@@ -21,7 +21,7 @@ def load(name: str, seed: int = 0):
 
 @pytest.fixture(scope="module")
 def model():
-    from tamp.llm.factory import make_backend
+    from tamp.llm.backends.factory import make_backend
 
     return make_backend("local", dtype="float32", adapter="none")
 
@@ -56,7 +56,7 @@ def test_a_verified_search_plan_is_kept_with_its_replay_data(model):
     plan = run.finish(list(found.steps), verified=found)
     assert plan.solved and plan.geometry is found.geometry
     assert plan.stats["geometry"] == found.stats["geometry"]
-    assert run.verifications == 0  # not verified a second time
+    assert run.geometry.verifications == 0  # not verified a second time
 
 
 def test_text2motion_reaching_a_predicted_set_that_is_not_the_goal_is_not_solved(model):

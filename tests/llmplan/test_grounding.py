@@ -1,11 +1,11 @@
-"""Lexical grounding (tamp.llmplan.grounding): which goal literals an instruction's own words
+"""Lexical grounding (tamp.llm.planners.grounding): which goal literals an instruction's own words
 point at, read from the domain's names and templates. No model needed."""
 
 from __future__ import annotations
 
 import tamp
-from tamp.llmplan.decoding import literals
-from tamp.llmplan.grounding import Grounding, stem
+from tamp.llm.planners.decoding import literals
+from tamp.llm.planners.grounding import Grounding, stem
 
 # a small domain written for this test: no :text on the predicates, templates on two skills
 DOMAIN = """

@@ -1,4 +1,4 @@
-"""What an instruction says outright (tamp.llmplan.instruction): written-out and infix atoms,
+"""What an instruction says outright (tamp.llm.planners.instruction): written-out and infix atoms,
 counts, listed objects. No model needed."""
 
 from __future__ import annotations
@@ -6,7 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import tamp
-from tamp.llmplan.instruction import counted_objects, listed_subjects, named_subjects, read_constraints, written_atoms
+from tamp.llm.planners.instruction import counted_objects, listed_subjects, named_subjects, read_constraints, written_atoms
 
 ROOT = Path(__file__).resolve().parents[2]
 TABLEENV = ROOT / "domains" / "tableenv"
@@ -107,7 +107,7 @@ def test_read_constraints_gathers_written_atoms_counts_and_listed_objects():
 
 
 def test_objects_said_in_words_are_read_as_their_names():
-    from tamp.llmplan.instruction import written_names
+    from tamp.llm.planners.instruction import written_names
 
     objects = ["rooma", "roomb", "parcel1", "parcel2", "loc-x1-y0", "red", "cutting-board"]
     text = "Take parcel 1 and Parcel 2 to room b, then loc x 1 y 0; put red on the cutting board."

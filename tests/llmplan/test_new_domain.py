@@ -10,8 +10,8 @@ import subprocess
 import sys
 from pathlib import Path
 
-from tamp.llmplan.common import understood
-from tamp.llmplan.prompts import GENERAL_ADAPTER
+from tamp.llm.planners.common import understood
+from tamp.llm.adapters import GENERAL_ADAPTER
 
 COURIER = Path(__file__).resolve().parents[1] / "llmtrain" / "data" / "courier"
 
@@ -133,8 +133,8 @@ def test_saycan_ends_only_where_a_decoded_goal_holds(tmp_path):
 
 def test_hierarchical_proposals_end_where_a_decoded_goal_holds(tmp_path):
     import tamp
-    from tamp.llmplan.decoding import holds
-    from tamp.llmplan.state import Symbolic
+    from tamp.llm.planners.decoding import holds
+    from tamp.llm.planners.state import Symbolic
 
     task = problem(tmp_path, "parcel-at(parcel1, roomb)", "(parcel-at parcel1 roomb)")
     out, record = _plan_json(tmp_path, task, "hierarchical:done_value=goals")
@@ -156,7 +156,7 @@ def test_an_adapter_trained_on_this_domain_alone_counts_as_its_own(tmp_path):
     """``auto`` scoring (sum under the domain's own adapter) must not depend on where
     ``tamp train-llm --out`` put the adapter; the general adapter is never a domain's own."""
     import tamp
-    from tamp.llmplan.prompts import trained_here
+    from tamp.llm.adapters import trained_here
 
     task = problem(tmp_path, "Walk to room b.", "(robot-at roomb)")
     loaded = tamp.load_problem(task, tamp.load_domain(tmp_path / "domain.pddl"))

@@ -7,9 +7,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import tamp
-from tamp.llmplan import DONE, Rejection, Vocabulary, split_items, split_sets
-from tamp.llmplan.prompts import build, load_fewshot, next_options
-from tamp.llmplan.state import Symbolic
+from tamp.llm.planners import DONE, Rejection, Vocabulary, split_items, split_sets
+from tamp.llm.planners.prompts import build, load_fewshot, next_options
+from tamp.llm.planners.state import Symbolic
 from tamp.plan import Step
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -165,7 +165,7 @@ def test_nothing_an_llm_says_crashes(task1, vocab, text):
 
 
 def test_negative_literals_are_written_and_read_back(vocab):
-    from tamp.llmplan.parsing import negative
+    from tamp.llm.planners.parsing import negative
 
     literal = negative(("on", "red", "rack"))
     assert vocab.atom_surface(literal) == "not on(red, rack)"

@@ -16,8 +16,8 @@ from pathlib import Path
 import pytest
 
 import tamp
-import tamp.llmplan  # noqa: F401  (registers saycan, text2motion, hierarchical)
-from tamp.llm.replay import ReplayModel
+import tamp.llm.planners  # noqa: F401  (registers saycan, text2motion, hierarchical)
+from tamp.llm.backends.replay import ReplayModel
 
 ROOT = Path(__file__).resolve().parents[2]
 TABLEENV = ROOT / "domains" / "tableenv"
@@ -52,8 +52,10 @@ def check_honest(problem, plan, planner: str) -> None:
         assert r["kind"] and r["reason"]
     assert plan.planner == planner
     assert "geometry" in plan.stats and plan.stats["geometry"]["candidates_verified"] >= 0
-    if plan.solved:
-        assert tamp.validate(problem, plan).valid
+    if plan.solved:  # every exit path of every planner: solved means the one verdict accepts the plan
+        from tamp.verify.verdict import check
+
+        assert tamp.validate(problem, plan).valid and check(problem, plan).success
         assert plan.geometry is not None and len(plan.geometry["steps"]) == len(plan)
         from tamp.verify.context import GeometryContext
         from tamp.verify.verifier import verify
@@ -126,7 +128,7 @@ def test_learned_affordance_hook(replay):
 
 def test_final_check_verifies_and_validates(replay):
     """The path every planner returns through: solved only when verified and the goal holds."""
-    from tamp.llmplan.common import Run
+    from tamp.llm.planners.common import Run
     from tamp.plan import Step
 
     problem = load()
@@ -135,7 +137,7 @@ def test_final_check_verifies_and_validates(replay):
     node = run.root()
     for step in good:
         node = run.extend(node, step)
-        assert not isinstance(node, tamp.llmplan.Rejection), node
+        assert not isinstance(node, tamp.llm.planners.Rejection), node
     plan = run.finish(node.steps)
     assert plan.solved and plan.status == "solved"
     check_honest_stats = plan.stats["llm"]
@@ -144,7 +146,7 @@ def test_final_check_verifies_and_validates(replay):
     short = run.finish(good[:2])
     assert not short.solved and short.status == "goal-not-reached" and short.geometry is None
     rejected = run.extend(run.root(), Step("place", ("red", "rack")))
-    assert isinstance(rejected, tamp.llmplan.Rejection) and rejected.kind == "precondition"
+    assert isinstance(rejected, tamp.llm.planners.Rejection) and rejected.kind == "precondition"
 
 
 def test_options_are_checked():
@@ -176,7 +178,7 @@ def test_saycan_rules_out_a_learned_choice_that_fails_verification():
 
 
 def record() -> None:
-    from tamp.llm.factory import make_backend
+    from tamp.llm.backends.factory import make_backend
 
     model = ReplayModel(make_backend("local", dtype="float32"), REPLAY, mode="record")
     for case, (planner, options) in CASES.items():

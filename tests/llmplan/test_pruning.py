@@ -1,4 +1,4 @@
-"""The text2motion search's pruning (tamp.llmplan.pruning) and the state space's distances it
+"""The text2motion search's pruning (tamp.llm.planners.pruning) and the state space's distances it
 rests on: exact checks on real scenes, no model."""
 
 from __future__ import annotations
@@ -9,8 +9,8 @@ from pathlib import Path
 import pytest
 
 import tamp
-from tamp.llmplan.pruning import Pruner
-from tamp.llmplan.state import Node, Symbolic
+from tamp.llm.planners.pruning import Pruner
+from tamp.llm.planners.state import Node, Symbolic
 from tamp.plan import Step
 from tamp.search.statespace import reachable_states
 

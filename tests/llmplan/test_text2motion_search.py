@@ -15,7 +15,7 @@ TABLEENV = Path(__file__).resolve().parents[2] / "domains" / "tableenv"
 
 @pytest.fixture(scope="module")
 def model():
-    from tamp.llm.factory import make_backend
+    from tamp.llm.backends.factory import make_backend
 
     return make_backend("local", dtype="float32", adapter="none")
 

@@ -1,6 +1,6 @@
 """The training strings are exactly the strings the LLM planners score (the prompt contract).
 
-A planner run (:class:`tamp.llmplan.common.Run`) is stepped through the verified BFS plan;
+A planner run (:class:`tamp.llm.planners.common.Run`) is stepped through the verified BFS plan;
 its prompts, built from its own relationships and executed skills, must equal the examples'.
 """
 
@@ -14,12 +14,12 @@ from pathlib import Path
 import pytest
 
 import tamp
-from tamp.llm.local import LocalModel
-from tamp.llmplan import prompts
-from tamp.llmplan.common import Run
-from tamp.llmtrain.data import (Dataset, DataStats, examples_of, generate, goal_examples_of, mention_order, order_goal_targets,
+from tamp.llm.backends.local import LocalModel
+from tamp.llm.planners import prompts
+from tamp.llm.planners.common import Run
+from tamp.llm.train.data import (Dataset, DataStats, examples_of, generate, goal_examples_of, mention_order, order_goal_targets,
                                 with_goal)
-from tamp.llmtrain.templates import instantiate, load_templates, rephrase
+from tamp.llm.train.templates import instantiate, load_templates, rephrase
 
 ROOT = Path(__file__).resolve().parents[2]
 TABLE = ROOT / "domains" / "tableenv"
@@ -50,7 +50,7 @@ def test_examples_equal_the_planner_prompts(model, task, family, seed):
     assert len(nexts) == len(plan.steps) + 1
 
     run = Run(task_problem, "train", model, seed, None)
-    fs = prompts.FewShot(header=run.fewshot.header, examples=[])
+    fs = prompts.FewShot(header=run.session.fewshot.header, examples=[])
     node = run.root()
     for k, example in enumerate(nexts):
         executed = run.executed_text(node)

@@ -12,9 +12,9 @@ from pathlib import Path
 import pytest
 
 import tamp
-from tamp.llmtrain.data import object_names, scene_templates
-from tamp.llmtrain.leakage import find_leaks, normalise, protected_instructions
-from tamp.llmtrain.templates import _FIELD, bindings, load_templates
+from tamp.llm.train.data import object_names, scene_templates
+from tamp.llm.train.leakage import find_leaks, normalise, protected_instructions
+from tamp.llm.train.templates import _FIELD, bindings, load_templates
 
 ROOT = Path(__file__).resolve().parents[2]
 DOMAINS = ["tableenv", "blocks"]

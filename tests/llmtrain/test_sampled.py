@@ -6,10 +6,10 @@ import dataclasses
 from pathlib import Path
 
 import tamp
-from tamp.llmtrain import sampled
-from tamp.llmtrain.phrasing import FAMILIES, FRAMES
-from tamp.llmtrain.rename import renamed_copy
-from tamp.llmplan.verbalise import Words, sibling_splits, split_words
+from tamp.llm.train import sampled
+from tamp.llm.train.phrasing import FAMILIES, FRAMES
+from tamp.llm.train.rename import renamed_copy
+from tamp.llm.planners.verbalise import Words, sibling_splits, split_words
 
 COURIER = Path(__file__).parent / "data" / "courier"
 ROOT = Path(__file__).resolve().parents[2]
@@ -98,7 +98,7 @@ def test_renamed_copies_keep_the_structure_with_fresh_names(tmp_path):
 def test_bucketed_batches_cover_each_epoch_once_with_less_padding():
     import random
 
-    from tamp.llmtrain.train import TrainConfig, _next_batch
+    from tamp.llm.train.train import TrainConfig, _next_batch
 
     rng = random.Random(0)
     encoded = [([0] * rng.randint(20, 600), []) for _ in range(8 * 16 * 2)]
@@ -117,7 +117,7 @@ def test_bucketed_batches_cover_each_epoch_once_with_less_padding():
 def test_rephrasings_and_step_wordings_that_leak_a_protected_instruction_are_dropped(tmp_path):
     import shutil
 
-    from tamp.llmtrain.leakage import find_leaks, protected_instructions
+    from tamp.llm.train.leakage import find_leaks, protected_instructions
 
     shutil.copytree(COURIER, tmp_path / "courier")
     first = sampled.generate(tmp_path / "courier", 30, 0, seed=0, log=None, phrasings=2)
@@ -135,7 +135,7 @@ def test_sampled_goals_ask_for_negations_and_say_them():
     """Atoms a walk made false are asked for as negative literals, said negated, written
     ``not p(a)`` in the targets and ``(not (p a))`` in the formal goal; most one-step goals
     are dropped, so the next-skill data does not teach stopping after the first step."""
-    from tamp.llmplan.verbalise import negated
+    from tamp.llm.planners.verbalise import negated
 
     assert negated("lamp 1 is on") == "lamp 1 is not on"
     assert negated("the robot's hands are empty") == "the robot's hands are not empty"

@@ -13,8 +13,8 @@ import pytest
 
 import tamp
 from tamp.errors import TampError
-from tamp.llmtrain.data import FamilyDraw, with_goal
-from tamp.llmtrain.templates import bindings, goal_text, instantiate, load_templates, rephrase
+from tamp.llm.train.data import FamilyDraw, with_goal
+from tamp.llm.train.templates import bindings, goal_text, instantiate, load_templates, rephrase
 
 ROOT = Path(__file__).resolve().parents[2]
 TABLE = ROOT / "domains" / "tableenv"
@@ -116,7 +116,7 @@ def test_rephrasings_keep_the_binding_and_goal_and_use_only_training_phrasings()
 def test_lexicon_splits_training_and_heldout_words_and_keeps_the_suite_words_out_of_training(name):
     import re
 
-    from tamp.llmtrain.leakage import protected_instructions
+    from tamp.llm.train.leakage import protected_instructions
 
     t = load_templates(ROOT / "domains" / name)
     lex = dataclasses.replace(t.lexicon, rate=1.0)  # every {x} and listed phrase is replaced

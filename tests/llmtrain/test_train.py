@@ -11,10 +11,10 @@ from pathlib import Path
 import pytest
 
 from tamp.errors import TampError
-from tamp.llm.local import MODEL_ID, LocalModel, cached_folder
-from tamp.llmtrain.data import generate
-from tamp.llmtrain.evaluate import evaluate
-from tamp.llmtrain.train import TrainConfig, base_model, encode, save_adapter, train
+from tamp.llm.backends.local import MODEL_ID, LocalModel, cached_folder
+from tamp.llm.train.data import generate
+from tamp.llm.train.evaluate import evaluate
+from tamp.llm.train.train import TrainConfig, base_model, encode, save_adapter, train
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -104,7 +104,7 @@ def test_cli_reports_a_bad_adapter_in_one_line(tiny, tmp_path):
 def test_continued_training_starts_from_the_given_adapter(tiny, tmp_path):
     from safetensors.torch import load_file
 
-    from tamp.llmtrain.train import lora_model
+    from tamp.llm.train.train import lora_model
 
     data, tokenizer, _, out = tiny
     with pytest.raises(TampError, match="its LoRA rank is 8, not --rank 4"):
@@ -121,7 +121,7 @@ def test_continued_training_starts_from_the_given_adapter(tiny, tmp_path):
 
 
 def test_planners_show_goal_sets_only_to_adapters_trained_with_them(tmp_path):
-    from tamp.llmplan.prompts import adapter_shows_goals
+    from tamp.llm.adapters import adapter_shows_goals
 
     assert not adapter_shows_goals(None) and not adapter_shows_goals(tmp_path)  # no training.json
     (tmp_path / "training.json").write_text(json.dumps({"data": {"goal_shown": 0.0}}))
@@ -134,8 +134,7 @@ def test_planners_show_goal_sets_only_to_adapters_trained_with_them(tmp_path):
 
 def test_a_replayed_model_finds_the_domain_adapter_by_its_hash():
     import tamp
-    from tamp.llm.local import adapter_sha
-    from tamp.llmplan.prompts import adapter_folder
+    from tamp.llm.adapters import adapter_folder, adapter_sha
 
     table = ROOT / "domains" / "tableenv"
     problem = tamp.load_problem(table / "problems" / "task1-all-on-rack.pddl", tamp.load_domain(table / "domain.pddl"))
@@ -149,6 +148,6 @@ def test_training_returns_freed_memory_where_glibc_runs_it():
     """glibc's mallopt accepts the thresholds (a training run otherwise grew to 13 GB)."""
     import platform
 
-    from tamp.llmtrain.train import return_freed_memory
+    from tamp.llm.train.train import return_freed_memory
 
     assert return_freed_memory() is (platform.libc_ver()[0] == "glibc")

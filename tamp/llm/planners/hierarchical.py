@@ -1,0 +1,131 @@
+"""Hierarchical (propose-then-verify) LLM planning: k whole plans, each verified geometrically.
+
+The LLM proposes ``k`` complete plans by structured decoding: a beam search over the
+symbolic model in which every step is a choice among the ground skills whose preconditions
+hold (or ``done()``), scored by the model as the continuation of the plan list written so
+far (:mod:`tamp.llm.planners.decoding`). Plans are ranked by their log-softmax probability per
+decision (steps and ``done()``), and the search stops once ``k`` finished plans beat every
+open one per step. No proposal can be malformed or symbolically
+inapplicable. The proposals are verified geometrically from the initial scene, best first;
+the first that verifies is returned (the formal goal then decides ``solved``, and never
+which proposal is chosen), otherwise the one with the longest geometrically verified
+prefix, unsolved, with the reason.
+
+``done_value="model"`` (the default) leaves the end of a plan to the model; with
+``"goals"``, as in :mod:`tamp.llm.planners.saycan`, a proposal ends only where a goal set decoded
+from the instruction holds, its ``done()`` scored by the log of the posterior mass held
+there. Measured on the dev set of ``benchmarks/llm_new_domains.py`` (normalize=pmi, 30 s a
+run): ``"goals"`` 18 of 107 (median 30.6 s: the beam rarely reaches a decoded set in time),
+``"model"`` 28 of 107 (17.4 s).
+"""
+
+from __future__ import annotations
+
+import math
+
+from tamp.deadline import Deadline
+from tamp.llm.backends.base import LanguageModel
+from tamp.model import Problem
+from tamp.plan import Plan, Step
+from tamp.planning import register_planner
+from tamp.llm.planners import prompts
+from tamp.llm.planners.common import Run
+from tamp.llm.planners.probability import log_softmax
+from tamp.llm.planners.belief import GoalBelief, check_done_value, done_belief, step_limit
+from tamp.llm.planners.decoding import (GOAL_NORMALIZATIONS, GOAL_NORMALIZE, check_normalize, option_values_many,
+                                   resolve_normalize)
+from tamp.llm.planners.grounding import LEXICAL_WEIGHT
+
+
+def decode_plans(run: Run, width: int, max_steps: int, normalize: str,
+                 belief: GoalBelief | None = None) -> list[tuple[float, list[Step]]]:  # fmt: skip
+    """Up to ``width`` whole plans (score, steps), best first, by beam search over skills.
+    With a ``belief``, ``done()`` also scores the log of its mass held where the plan ends
+    (a plan ends only where a predicted goal set holds)."""
+    prompt, null = run.prompt_pair("plan", run.root(), normalize)
+    live: list[tuple[float, int, list[Step]]] = [(0.0, run.symbolic.init, [])]
+    finished: list[tuple[float, list[Step]]] = []
+    for depth in range(max_steps + 1):
+        if run.out_of_time():
+            break
+        grown = []
+        applicables, asked = [], []  # every live plan's next options, scored in one pass
+        for score, state, steps in live:
+            executed = [run.vocab.surface(s.skill, s.args) for s in steps]
+            applicable = run.symbolic.applicable(state) if depth < max_steps else []
+            options = prompts.next_options(executed, [run.vocab.surface(s.skill, s.args) for s in applicable])
+            tail = ", ".join(repr(e) for e in executed)  # what build(..., executed=) appends
+            applicables.append(applicable)
+            asked.append((prompt + tail, options, None if null is None else null + tail))
+        answers = option_values_many(run.llm, asked, normalize)
+        for (score, state, steps), applicable, (_, options, _), raw in zip(live, applicables, asked, answers):
+            values = log_softmax(raw)
+            for i in sorted(range(len(options)), key=lambda j: -values[j])[:width]:
+                if not math.isfinite(values[i]):
+                    continue
+                if i == len(applicable):  # done()
+                    held = 1.0 if belief is None else belief.mass(run.symbolic.atoms(state))
+                    if held > 0.0:
+                        finished.append((score + values[i] + math.log(held), steps))
+                else:
+                    grown.append((score + values[i], run.symbolic.apply(state, applicable[i]), [*steps, applicable[i]]))
+        live = sorted(grown, key=lambda h: -h[0])[:width]
+        finished.sort(key=lambda h: -per_step(h))
+        if not live or (len(finished) >= width and per_step(finished[width - 1]) >= max(per_step(h) for h in live)):
+            break  # the open plans already score worse per step than the best `width` finished ones
+    return [(per_step(h), h[1]) for h in finished[:width]]
+
+
+def per_step(hypothesis) -> float:
+    """A plan's log-probability per decision (its steps and ``done()``): a total would favour
+    plans that stop early, since every step adds a factor below 1."""
+    return hypothesis[0] / (len(hypothesis[-1]) + 1)
+
+
+@register_planner("hierarchical")
+def hierarchical(
+    problem: Problem,
+    backend: str | LanguageModel = "local",
+    seed: int | None = None,
+    time_limit: Deadline | float | None = 120.0,
+    max_steps: int | None = None,
+    top_k: int = 3,
+    normalize: str = GOAL_NORMALIZE,
+    examples=None,
+    adapter: str | bool | None = None,
+    done_value: str = "model",
+    lexical: float = LEXICAL_WEIGHT,
+) -> Plan:
+    """``top_k`` (k) whole plans proposed by the LLM; the first feasible one (see the module
+    docstring). ``normalize``, ``done_value``, ``lexical`` and ``max_steps`` as in
+    :func:`tamp.llm.planners.saycan.saycan`."""
+    check_normalize(normalize, GOAL_NORMALIZATIONS)
+    check_done_value(done_value)
+    run = Run(problem, "hierarchical", backend, seed, time_limit, examples, adapter=adapter)
+    normalize = resolve_normalize(normalize, run.session.own_adapter)
+    candidates: list[dict] = []
+    extra = {"candidates": candidates, "normalize": normalize, "decoding": "structured", "done_value": done_value}
+    belief = done_belief(run, done_value, lexical, extra)
+    extra["max_steps"] = max_steps = step_limit(run, max_steps, belief)
+    best: tuple[int, list[Step], str] | None = None  # (verified prefix length, steps, reason)
+    for score, steps in decode_plans(run, max(1, int(top_k)), max_steps, normalize, belief):
+        info = {"steps": [str(s) for s in steps], "score": round(score, 3)}
+        candidates.append(info)
+        if run.out_of_time():
+            info["reason"] = "not verified: time limit reached"
+            break
+        v = run.verify(steps) if run.geometry is not None and steps else None
+        verified = len(steps) if v is None or v.ok else (v.failed_step or 0)
+        reason = "" if v is None or v.ok else f"geometric verification failed at {v.message()}"
+        info["verified_prefix"] = verified
+        if verified == len(steps):  # the best-scored plan that is feasible is the answer
+            return run.finish(steps, "", extra)
+        info["reason"] = reason
+        if best is None or verified > best[0]:
+            best = (verified, steps, reason)
+    if best is None:
+        return run.finish([], "the language model proposed no plan" + (f" ({run.llm.used.errors[-1]})" if run.llm.used.errors else ""),
+                          extra)  # fmt: skip
+    verified, steps, reason = best
+    why = f"no proposed plan is geometrically feasible; the best verified {verified} of {len(steps)} steps ({reason})"
+    return run.finish(steps, why, extra)

@@ -1,0 +1,3 @@
+from tamp.llm.server.app import main
+
+main()
