@@ -59,7 +59,7 @@ MISS_COST = 0.0
 COVER_COST = 3.0  # nats a goal set pays per request of the instruction it leaves unmet
 # Under PMI a set holds at most this many atoms more than the instruction makes requests, and
 # at least DEPTH_FLOOR: each atom is one more pass of the model over every open option, and
-# PMI scores, unlike summed ones, give no bound to stop at (346 suite rows, 2026-12-25: 2
+# PMI scores, unlike summed ones, give no bound to stop at (347 suite rows, 2026-12-25: 2
 # have a gold goal larger than that).
 REQUEST_SLACK = 2
 DEPTH_FLOOR = 3
