@@ -1,4 +1,6 @@
-"""What the LLM planners share: the backend and its accounting, geometry, and the final check.
+"""What the LLM planners share: one run's clock, symbolic model and vocabulary, its language
+session (:mod:`tamp.llm.planners.session`) and geometry handle (:mod:`tamp.verify.handle`), and
+the final check.
 
 Every plan an LLM planner returns as solved has passed full geometric verification (from
 the initial scene, with the run's prefix cache), ``tamp.validate`` against the
@@ -22,6 +24,7 @@ from tamp.llm.planners.decoding import option_values
 from tamp.llm.planners.parsing import Rejection, Vocabulary
 from tamp.llm.planners.session import LanguageSession
 from tamp.llm.planners.state import Node, Symbolic, objects_of
+
 # The share of a run's time the state space may take. Its filter and distances (which sets
 # can hold, how far a set is) drive decoding, pruning and step budgets; without it, on the
 # third held-out set's four scenes of 0.5-1.3 million states (200,000 was the cap),
@@ -71,7 +74,9 @@ def first_goal(extra: dict | None) -> str:
 
 
 class Run:
-    """One LLM planning run: problem, vocabulary, symbolic model, geometry, clock, accounting."""
+    """One LLM planning run: the clock, problem, vocabulary and symbolic model, with a
+    language session (``session``; ``llm`` is its account) and, for a problem with a scene,
+    a geometry handle (``geometry``)."""
 
     def __init__(self, problem: Problem, planner: str, backend, seed: int | None, time_limit: Deadline | float | None,
                  examples=None, verify_options=None, adapter: str | bool | None = None):  # fmt: skip
