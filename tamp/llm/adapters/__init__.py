@@ -52,9 +52,9 @@ def adapter_option(problem: Problem, backend, adapter: str | bool | None) -> dic
     if adapter is False:
         return {"adapter": "none"}
     if adapter is None:
-        if os.environ.get("TAMP_LLM_ADAPTER", "").strip().lower() in ("none", "0", "off", "false"):
+        if os.environ.get(ADAPTER_ENV, "").strip().lower() in ("none", "0", "off", "false"):
             return {"adapter": "none"}
-        if os.environ.get("TAMP_LLM_ADAPTER"):
+        if os.environ.get(ADAPTER_ENV):
             return {}  # the backend reads the path from the environment itself
         found = adapter_path(problem)
         return {"adapter": str(found)} if found is not None else {}

@@ -139,11 +139,11 @@ class Grounding:
     def __init__(self, problem, task, instruction: str, weight: float = LEXICAL_WEIGHT) -> None:
         from tamp.llm.planners.instruction import written_names
 
+        objects = problem.all_objects()
         self.weight = weight
-        self.objects = {o.lower(): t for o, t in problem.all_objects().items()}
+        self.objects = {o.lower(): t for o, t in objects.items()}
         self._typed = {stem(w): {o.lower() for o in problem.objects_of_type(t)} for t in problem.domain.types
                        for w in [t.lower()] if t != "object" and w.isalpha()}  # fmt: skip
-        objects = problem.all_objects()
         text = self._text = spelled_out(written_names(instruction or "", objects), objects).lower()
         domain = problem.domain
         self._own = {p: self._own_words(domain, p) for p in {f[0] for f in task.facts} | set(domain.predicates)}
@@ -243,12 +243,16 @@ class Grounding:
     def _with_short(self, words: list[str], content: dict[str, float]) -> dict[str, float]:
         """``content`` with the domain's abbreviated words that ``words`` spell out
         ("printed" says ``prtd``)."""
+        if not self._short_words:
+            return content
         for w in words:
-            if w in STOPWORDS or not self._short_words:
+            if w in STOPWORDS:
                 continue
+            s = stem(w)
+            weight = content.get(_CANONICAL.get(s, s), 1.0)
             for short in self._short_words:
-                if abbreviates(short, w) or abbreviates(short, stem(w)):
-                    content[short] = max(content.get(short, 0.0), content.get(_CANONICAL.get(stem(w), stem(w)), 1.0))
+                if abbreviates(short, w) or abbreviates(short, s):
+                    content[short] = max(content.get(short, 0.0), weight)
         return content
 
     def _placed(self, tokens: list[str]) -> set[str]:
