@@ -3,7 +3,7 @@
 Sets of domains, written for this benchmark only by a helper that saw only the file
 formats, each with an instruction suite (``eval/instructions.tsv``) over SayCan's seven
 families, all kept out of the general adapter's training data
-(``tests/llmtrain/test_general_adapter.py`` checks it):
+(``tests/llm/train/test_general_adapter.py`` checks it):
 
 - ``dev``: the six under ``benchmarks/new_domains/`` (three plain IPC-style without ``:text``,
   three with templates). Their failures have been read while the planners and the data

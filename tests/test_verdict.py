@@ -1,6 +1,6 @@
 """The one verdict (tamp.verify.verdict): each check catches what it names, and every search
 planner calls a plan solved only when the verdict accepts it. (The LLM planners' exit paths
-are covered in tests/llmplan/test_planners.py, whose honesty check applies the verdict.)"""
+are covered in tests/llm/planners/test_planners.py, whose honesty check applies the verdict.)"""
 
 from __future__ import annotations
 

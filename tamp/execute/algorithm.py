@@ -67,6 +67,7 @@ from tamp.plan import Plan, Step
 from tamp.planning import PLANNERS
 from tamp.planning import plan as plan_task
 from tamp.validate import Evaluator
+from tamp.verify.verdict import check_execution
 
 if TYPE_CHECKING:  # physics imports pybullet
     from tamp.execute.physics import PhysicsWorld
@@ -353,6 +354,9 @@ def execute(
         final, fingers, sim_time = world.observe(), world.fingers(), float(world.time)
         rtf = world.real_time_factor
         stepping = sim_time / rtf if 0 < rtf < float("inf") else 0.0
+    judgement = check_execution(problem, status is ExecutionStatus.SUCCESS, reason, final)
+    if status is ExecutionStatus.SUCCESS and not judgement.success:
+        status, reason = ExecutionStatus.GOAL_NOT_HELD, judgement.reason
     records = run.faults.finish(status is ExecutionStatus.SUCCESS)
     return ExecutionResult(
         status=status,
@@ -377,4 +381,5 @@ def execute(
         key_frames=run.key_frames,
         predicates=predicates,
         disagreements=[(_show(atom), bool(was), bool(now)) for atom, was, now in run.disagreements],
+        completion=judgement.completion,
     )

@@ -24,6 +24,7 @@ class ExecutionStatus(StrEnum):
     PLAN_EXHAUSTED = "plan-exhausted"  # the last plan ran to its end without reaching the goal
     NO_PLAN = "no-plan"  # the planner found no plan from the observed state
     TIME_LIMIT = "time-limit"  # the wall-clock budget ran out
+    GOAL_NOT_HELD = "goal-not-held"  # observed as reached, but the classifiers do not find the goal in the final scene
 
 
 # ---------------------------------------------------------------------- trace events
@@ -188,6 +189,7 @@ class ExecutionResult:
     key_frames: list[KeyFrame] = field(default_factory=list)
     predicates: str = "geometric"  # how Observe() read the state
     disagreements: list[tuple[str, bool, bool]] = field(default_factory=list)  # ("(on a b)", geometric, learned) per differing reading
+    completion: float = 0.0  # the share of the goal's conjuncts holding in the final scene (tamp.verify.verdict)
 
     @property
     def success(self) -> bool:
@@ -254,6 +256,7 @@ class ExecutionResult:
             "trajectory": [[round(t, 5), [round(v, 5) for v in q]] for t, q in self.trajectory],
             "predicates": self.predicates,
             "disagreements": [list(d) for d in self.disagreements],
+            "completion": round(self.completion, 4),
             "trace": [e.to_dict() for e in self.trace],
             "key_frames": [k.to_dict() for k in self.key_frames],
         }

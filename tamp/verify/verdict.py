@@ -12,7 +12,9 @@ A plan is a success when, in this order (:class:`Verdict` names the first check 
 is the verdict a run gets (a plan its planner calls unsolved is ``UNSOLVED``). The BFS
 planner's geometric search and the LLM planners' final check call :func:`check` before they
 call a plan solved, and ``tamp compare`` scores every run by :func:`judge`, so a planner's
-``solved`` and compare's ``success`` are one decision.
+``solved`` and compare's ``success`` are one decision. :func:`check_execution` is the verdict
+on a run in physics (``tamp.execute``): the goal in the classifiers' state of the final
+physical scene, whatever the run's own observations (learned predicates, say) reported.
 """
 
 from __future__ import annotations
@@ -21,7 +23,7 @@ from dataclasses import dataclass
 from enum import Enum
 from typing import TYPE_CHECKING
 
-from tamp.verify.outcome import final_state, goal_holds, verified_geometry
+from tamp.verify.outcome import final_state, goal_holds, scene_state, verified_geometry
 
 if TYPE_CHECKING:
     from tamp.model import Problem
@@ -38,6 +40,7 @@ class Verdict(str, Enum):
     GOAL_MISSED = "goal-missed"  # tamp.validate: the steps run but miss the formal goal
     UNVERIFIED = "unverified"  # a scene problem's plan without geometry verified for these steps
     SCENE_GOAL_MISSED = "scene-goal-missed"  # the verified final scene does not satisfy the goal
+    NOT_EXECUTED = "not-executed"  # an execution in physics stopped short of the goal
 
 
 @dataclass(frozen=True)
@@ -77,6 +80,22 @@ def check(problem: Problem, plan: Plan) -> Judgement:
     state = final_state(problem, plan)
     if problem.initial_scene is not None and not goal_holds(problem, state):
         return Judgement(Verdict.SCENE_GOAL_MISSED, completion(problem, state), SCENE_GOAL_REASON)
+    return Judgement(Verdict.SUCCESS, completion(problem, state))
+
+
+EXECUTED_GOAL_REASON = ("the execution observed the goal, but it does not hold in the final physical scene "
+                        "(by the predicate classifiers)")  # fmt: skip
+
+
+def check_execution(problem: Problem, reached: bool, reason: str, scene) -> Judgement:
+    """The verdict on an execution that ended in ``scene`` (the physical world's last
+    observation), having ``reached`` the goal by its own observations or stopped for
+    ``reason``: success only when the goal also holds in the classifiers' state of ``scene``."""
+    state = scene_state(problem, scene)
+    if not reached:
+        return Judgement(Verdict.NOT_EXECUTED, completion(problem, state), reason)
+    if not goal_holds(problem, state):
+        return Judgement(Verdict.SCENE_GOAL_MISSED, completion(problem, state), EXECUTED_GOAL_REASON)
     return Judgement(Verdict.SUCCESS, completion(problem, state))
 
 

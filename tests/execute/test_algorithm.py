@@ -51,7 +51,7 @@ def test_tower_without_faults_is_built_in_physics():
     assert result.plans == [["(pick green)", "(stack green blue)", "(pick red)", "(stack red green)"]]
     assert result.skills_executed == result.plan_length == 4
     assert result.replans == result.retrials == result.backups == 0
-    assert goal_holds_in(result, problem)
+    assert goal_holds_in(result, problem) and result.completion == 1.0  # the verdict on the final physical scene
     assert [e.event for e in result.trace][:2] == ["observe", "plan"] and result.trace[-1].goal_holds
     assert all(e.effects_hold and e.ok for e in events(result, "skill"))
     times = [t for t, _ in result.trajectory]
@@ -111,6 +111,19 @@ def test_max_retrials_is_a_failure():
     assert result.skills_executed == 1 and result.retrials == 0
     assert [f.recovered for f in result.faults] == [False]
     assert events(result, "replan") == []
+    assert 0.0 <= result.completion < 1.0
+
+
+def test_the_execution_verdict_reads_the_final_scene_not_the_runs_own_observation():
+    """An execution that observed the goal is a success only where the classifiers find it in
+    the final scene: the start of tower3, claimed reached, is no success."""
+    from tamp.verify.verdict import Verdict, check_execution
+
+    problem = load(BLOCKS, "tower3")
+    claimed = check_execution(problem, True, "", problem.initial_scene)
+    assert claimed.verdict is Verdict.SCENE_GOAL_MISSED and claimed.completion < 1.0
+    stopped = check_execution(problem, False, "no plan", problem.initial_scene)
+    assert stopped.verdict is Verdict.NOT_EXECUTED and stopped.reason == "no plan"
 
 
 def test_an_llm_planner_replans_from_the_observed_state():

@@ -21,16 +21,20 @@ if TYPE_CHECKING:
     from tamp.model import Problem
 
 ADAPTER_ENV = "TAMP_LLM_ADAPTER"
-_OFF = ("none", "off", "")
+_OFF = ("none", "off", "0", "false")  # what turns the adapter off, in an argument or in the environment
+
+
+def _off(value) -> bool:
+    return str(value).strip().lower() in _OFF
 
 
 def resolve_adapter(adapter: str | os.PathLike | None = None) -> Path | None:
     """The adapter folder to use: ``adapter``, else ``TAMP_LLM_ADAPTER``; None when either says ``none``."""
-    env = os.environ.get(ADAPTER_ENV)
-    if env is not None and env.strip().lower() in _OFF:
+    env = os.environ.get(ADAPTER_ENV) or None  # set but empty: unset
+    if env is not None and _off(env):
         return None
     value = adapter if adapter is not None else env
-    if value is None or str(value).strip().lower() in _OFF:
+    if value is None or not str(value).strip() or _off(value):
         return None
     path = Path(value).expanduser()
     if not (path / "adapter_config.json").is_file() or not (path / "adapter_model.safetensors").is_file():
@@ -52,7 +56,7 @@ def adapter_option(problem: Problem, backend, adapter: str | bool | None) -> dic
     if adapter is False:
         return {"adapter": "none"}
     if adapter is None:
-        if os.environ.get(ADAPTER_ENV, "").strip().lower() in ("none", "0", "off", "false"):
+        if os.environ.get(ADAPTER_ENV) and _off(os.environ[ADAPTER_ENV]):
             return {"adapter": "none"}
         if os.environ.get(ADAPTER_ENV):
             return {}  # the backend reads the path from the environment itself

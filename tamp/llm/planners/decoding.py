@@ -66,6 +66,11 @@ DEPTH_FLOOR = 3
 # The share of a run's remaining time the decoder may use before it stops adding atoms (once
 # some set is closed): planning the sets needs the rest.
 DECODE_SHARE = 0.6
+# After the first atom, a hypothesis is extended only by the literals that scored among its
+# parent's best SHORTLIST (and the written-out ones): each pass of the model costs about as
+# much as the option tokens it scores, and an atom far down one position's ranking rarely
+# tops the next (see docs/llm-new-domains.md, eighth session). 0 scores every literal.
+SHORTLIST = 16
 # Goal sets: ``auto`` decodes under PMI unless the model's adapter was trained on this domain
 # (``sum``). A model on a domain it never saw copies the listed relations ("Launder the black
 # dress." decoded as in-hamper(black-dress), which the prompt lists, 8 nats above
@@ -139,6 +144,7 @@ def _by_option(result, options: list[str], key: str) -> list[float]:
 class _Hypothesis:
     score: float
     atoms: tuple[GroundAtom, ...] = field(compare=False)
+    shortlist: frozenset | None = field(default=None, compare=False)  # literals that may join next; None: any
 
 
 def _complement(literal: GroundAtom) -> GroundAtom:
@@ -185,7 +191,7 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
                      at_least: tuple = (), prior: dict | None = None,
                      demands: list[frozenset] = (), cover_cost: float = 0.0,
                      joinable: Callable[[tuple], Callable] | None = None,
-                     deadline: Deadline | None = None) -> GoalDecoding:  # fmt: skip
+                     deadline: Deadline | None = None, shortlist: int = SHORTLIST) -> GoalDecoding:  # fmt: skip
     """Goal sets over ``vocabulary`` (ground atoms; ``surface(atom)`` is how the prompt writes
     one), decoded after ``prompt``, which ends where the goal list opens (``...: [``).
     ``consistent(atoms)``: whether a set of atoms can hold together (options that would make
@@ -213,7 +219,9 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
     instruction, the literals that meet it (:meth:`~tamp.llm.planners.grounding.Grounding.demands`);
     closing a set costs ``cover_cost`` per request none of its atoms meets. ``joinable(atoms)``:
     which literals can join ``atoms`` (a predicate), the same as ``consistent`` per literal
-    but in one pass. ``deadline``: once it has passed and some set is closed, no atom is added."""
+    but in one pass. ``deadline``: once it has passed and some set is closed, no atom is added.
+    ``shortlist``: after the first atom, only the literals among the parent hypothesis's best
+    ``shortlist`` options (and the required ones) are offered (0: every literal)."""
     vocabulary = [a for a in vocabulary if a not in forbidden]
     required = required & frozenset(vocabulary)
     if consistent is not None and required and not consistent(tuple(required)):
@@ -227,18 +235,19 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
         if finished and deadline is not None and deadline.expired():
             break
         grown: list[_Hypothesis] = []
-        asked = _requests(live, prompt, null_prompt, texts, depth + 1 < max_atoms,
-                          lambda atoms: _extensions(atoms, vocabulary, consistent, required, joinable))  # fmt: skip
+        offered = lambda h: _extensions(h.atoms, vocabulary, consistent, required, joinable, h.shortlist)  # noqa: E731
+        asked = _requests(live, prompt, null_prompt, texts, depth + 1 < max_atoms, offered)
         answers = option_values_many(account, [request for _, _, request in asked], normalize) if asked else []
         for (hyp, rest, (_, options, _)), values in zip(asked, answers):
             _close_only_when_said(values, hyp.atoms, rest, named, miss_cost, required, at_least, prior)
             _cost_unmet(values, hyp.atoms, rest, demands, cover_cost)
             calls += 1
+            best = _best_literals(values, rest, shortlist, demands) if shortlist else None
             for i in sorted(range(len(options)), key=lambda j: -values[j])[: max(1, beam)]:
                 if not math.isfinite(values[i]):
                     continue
                 atoms = (*hyp.atoms, rest[i % len(rest)])
-                (finished if i < len(rest) else grown).append(_Hypothesis(hyp.score + values[i], atoms))
+                (finished if i < len(rest) else grown).append(_Hypothesis(hyp.score + values[i], atoms, best))
         # keep the best partial sets; identical sets reached in another order are one hypothesis
         unique: dict[frozenset, _Hypothesis] = {}
         for h in sorted(grown, reverse=True):
@@ -253,7 +262,7 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
         again = decode_goal_sets(account, prompt, null_prompt, vocabulary, surface, normalize, beam, max_atoms, top,
                                  consistent, named, miss_cost, required, forbidden, prior=prior,
                                  demands=demands, cover_cost=cover_cost, joinable=joinable,
-                                 deadline=deadline)  # fmt: skip
+                                 deadline=deadline, shortlist=shortlist)  # fmt: skip
         return replace(again, calls=again.calls + calls)
     return _ranked(finished, top, calls, forbidden)
 
@@ -265,7 +274,7 @@ def _requests(live: list[_Hypothesis], prompt: str, null_prompt: str | None, tex
     each leaving it open. The whole beam is scored in one pass."""
     asked = []
     for hyp in live:
-        rest = extensions(hyp.atoms)
+        rest = extensions(hyp)
         if rest:
             written = "[" + " ".join(texts[a] + "," for a in hyp.atoms)
             sep = " " if hyp.atoms else ""
@@ -286,12 +295,30 @@ def _ranked(finished: list[_Hypothesis], top: int, calls: int, forbidden: frozen
                         forbidden)  # fmt: skip
 
 
-def _extensions(atoms: tuple, vocabulary: list, consistent, required: frozenset, joinable=None) -> list:
+def _best_literals(values: list[float], rest: list, keep: int, demands=()) -> frozenset:
+    """The ``keep`` literals of ``rest`` with the best value over their options (closing the
+    set or not: ``values`` holds ``len(rest)`` of each, closing first), and the best two that
+    meet each of ``demands``, so that every request can still be met."""
+    n = len(rest)
+    best: dict = {}
+    for j, v in enumerate(values):
+        if math.isfinite(v) and v > best.get(rest[j % n], -math.inf):
+            best[rest[j % n]] = v
+    ranked = sorted(best, key=lambda a: -best[a])
+    kept = set(ranked[:keep])
+    for demand in demands:
+        kept.update([a for a in ranked if a in demand][:2])
+    return frozenset(kept)
+
+
+def _extensions(atoms: tuple, vocabulary: list, consistent, required: frozenset, joinable=None,
+                shortlist: frozenset | None = None) -> list:  # fmt: skip
     """The literals of ``vocabulary`` that may join the set ``atoms``: not in it, not its
-    complement's negation, and (``consistent``, or ``joinable`` in one pass) leaving room for
-    the ``required`` ones."""
+    complement's negation, in ``shortlist`` (or required) when one is given, and
+    (``consistent``, or ``joinable`` in one pass) leaving room for the ``required`` ones."""
     chosen = set(atoms)
-    rest = [a for a in vocabulary if a not in chosen and _complement(a) not in chosen]
+    rest = [a for a in vocabulary if a not in chosen and _complement(a) not in chosen
+            and (shortlist is None or a in shortlist or a in required)]  # fmt: skip
     needed = tuple(required - chosen)  # with the written-out atoms still to come: the set must be able to take them
     if joinable is not None:
         fits = joinable((*atoms, *needed))
@@ -361,7 +388,7 @@ def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, 
     grounding = Grounding(run.problem, task, run.problem.instruction or "", lexical) if lexical or cover else None
     prior = grounding.priors(vocabulary) if lexical else None
     demands = grounding.demands(vocabulary) if cover else []
-    if grounding is not None and normalize == "pmi":  # summed scores stop by their own bound
+    if cover and normalize == "pmi":  # summed scores stop by their own bound
         max_atoms = min(max_atoms, max(DEPTH_FLOOR, len(demands) + REQUEST_SLACK))
     decoded = decode_goal_sets(run.llm, prompt, null, vocabulary, run.vocab.atom_surface, normalize=normalize,
                                beam=beam, max_atoms=max_atoms, top=top, consistent=consistent, named=named,

@@ -126,6 +126,15 @@ _REQUEST = re.compile(r"[,.;:!?]|\b(?:then|and|afterwards)\b")
 _PLACE = frozenset("in at on from inside near beside by".split())  # "the wagon in the coal_yard"
 _QUANTIFIERS = frozenset("both all every each".split())  # "both parts": the request asks it of each part
 _RESTRICTED = frozenset("of that which with whose not but except are is were was stand sit lie".split())
+# words that open a description of an object by what holds of it now ("the car that's in a bay",
+# "whatever's cooling on the rack"), and how many words after one the description may take
+_RELATIVE = frozenset("that which who whatever whichever everything anything".split())
+RELATIVE_SPAN = 5
+# a part of the instruction saying one of these is also about what the last part naming anything
+# named ("wash the coupe and get it dried"; "her" and "him" for boats and the like), or (plural)
+# about everything named before ("wash the coupe and the SUV and dry them both")
+_PRONOUNS = frozenset("it its itself her him".split())
+_PLURAL = frozenset("them they their themselves".split())
 MEETS = 0.5  # the share of a literal's words a request must say for the literal to meet it
 
 
@@ -152,7 +161,7 @@ class Grounding:
                              for w in words if abbreviated(w)}  # fmt: skip
         self._parts, self._short_parts = self._name_parts()
         self._facts_now = [tuple(x.lower() for x in (a.predicate, *a.args)) for a in problem.init]
-        self.clauses = [self._read(part) for part in _CLAUSE.split(text)]
+        self.clauses = [(named, words) for named, words, _ in self._read_parts(_CLAUSE.split(text))]
         self.mentioned = set().union(*(m for m, _ in self.clauses)) if self.clauses else set()
         self.said = {w: v for _, words in self.clauses for w, v in words.items()}
         self.negated = bool(_NEGATION & set(_negations(text)))
@@ -238,7 +247,22 @@ class Grounding:
         for i, o in enumerate(owners):  # in a run of such words the first says which ("the soil sample")
             if o is not None and (i == 0 or owners[i - 1] is None):
                 named.add(o)
-        return named | self._placed(tokens), self._with_short(words, _canonical(_content(words)))
+        named |= self._placed(tokens) | self._relative(tokens)
+        return named, self._with_short(words, _canonical(_content(words)))
+
+    def _read_parts(self, parts: list[str]) -> list[tuple[set[str], dict[str, float], set[str]]]:
+        """(objects named, content words, objects a pronoun refers to) of each part
+        (:meth:`_read`): a part saying a pronoun also names what the last part naming
+        anything named, or (:data:`_PLURAL`) everything the parts before it named."""
+        out, before, earlier = [], set(), set()
+        for part in parts:
+            named, words = self._read(part)
+            tokens = set(_WORD.findall(part))
+            referred = (earlier if _PLURAL & tokens else before if _PRONOUNS & tokens else set()) - named
+            out.append((named | referred, words, referred))
+            before = named | referred or before
+            earlier = earlier | named
+        return out
 
     def _with_short(self, words: list[str], content: dict[str, float]) -> dict[str, float]:
         """``content`` with the domain's abbreviated words that ``words`` spell out
@@ -272,6 +296,53 @@ class Grounding:
                         out |= there
                     break
         return out
+
+    def _relative(self, tokens: list[str]) -> set[str]:
+        """Objects described by what holds of them now: a relative phrase whose words say an
+        initial fact ("the car that's already in a bay": ``in-bay(car3, bay2)`` names ``car3``;
+        "whatever's cooling on the rack"; "the car that isn't dirty": the cars of which no
+        such fact holds), or a word before a kind word ("the muddy cars"). Of the fact's
+        objects, those of the kind before the phrase when there is one, else those the phrase
+        does not name; a phrase that names objects says only facts about them."""
+        out: set[str] = set()
+        for i, t in enumerate(tokens):
+            kind = self._kind(tokens[i - 1]) if i else set()
+            if t.split("'")[0] in _RELATIVE:
+                span = tokens[i + 1 : i + 1 + RELATIVE_SPAN]
+                denied = t.endswith("n't") or "not" in _negations(" ".join(span[:2]))
+            elif i and self._kind(t) and self._adjective(tokens[i - 1]):
+                span, kind, denied = [tokens[i - 1]], self._kind(t), False
+            else:
+                continue
+            out |= self._holding(span, kind, denied)
+        return out
+
+    def _adjective(self, token: str) -> bool:
+        """Whether ``token`` may describe the kind word after it: no function word, no kind,
+        no object's name or part of one ("the blue van" names ``blue-van``)."""
+        return (token not in STOPWORDS and token not in self.objects and not self._kind(token)
+                and self._owner(token) is None)  # fmt: skip
+
+    def _holding(self, span: list[str], kind: set[str], denied: bool) -> set[str]:
+        """The objects a description ``span`` picks (:meth:`_relative`): those of the initial
+        facts it says (of ``kind``, when given), or (``denied``) those of ``kind`` of which no
+        fact of a predicate it says holds."""
+        words = self._with_short(span, _canonical(_content(span)))
+        named = {o for w in span for o in ({w} & set(self.objects) or self._kind(w))}
+        parts = set(span)
+        said = {f for f in self._facts_now if (not named or set(f[1:]) & named) and self._spans(f[0], words, parts)}
+        if denied:
+            return {o for o in kind if not any(o in f[1:] for f in said)} if kind and said else set()
+        objects = {o for f in said for o in f[1:]}
+        return objects & kind if kind else objects - named
+
+    def _spans(self, predicate: str, words: dict[str, float], parts: set[str]) -> bool:
+        """Whether a description says ``predicate``: all of one of its word sets, or, when it
+        has no own words (``in-bay``: a function word and a type), every part of its name."""
+        own = [w for w in self._own.get(predicate, ()) if w]
+        if own:
+            return any(_fraction(w, words) >= 1.0 for w in own)
+        return set(split_words(predicate)) <= parts | {"is", "has"}
 
     def _skill_words(self, skill) -> list[dict[str, float]]:
         drop = _type_stems(skill.parameters)
@@ -369,28 +440,32 @@ class Grounding:
         literals = list(literals)
         vocabulary = set(literals)
         out, before = [], {}
-        for part in _REQUEST.split(self._text):
-            named, words = self._read(part)
+        parts = _REQUEST.split(self._text)
+        for part, (named, words, referred) in zip(parts, self._read_parts(parts)):
             words = words or (before if named else {})
             before = words
             if not words or _PARTIAL_DENIAL & set(_WORD.findall(part)):
                 continue
             about = self._described(named, words)[0] if named else set()
             meets = self._meeting(literals, words, about, bool(_DENIAL & set(_negations(part))))
-            for each in self._each(part, meets, words, vocabulary) if meets else ():
+            for each in self._each(part, meets, words, vocabulary, referred) if meets else ():
                 if each not in out:
                     out.append(each)
         return out
 
-    def _each(self, part: str, meets: frozenset, words: dict[str, float], vocabulary: set) -> list[frozenset]:
+    def _each(self, part: str, meets: frozenset, words: dict[str, float], vocabulary: set,
+              referred: set[str] = frozenset()) -> list[frozenset]:  # fmt: skip
         """A request's demands: one per fact it denies of everything ("nothing on bench2":
         each ``not on(x, bench2)``); one per object of a type it quantifies ("drill both
-        parts", "every lamp"), the literals of ``meets`` about that object, for the objects of
-        which none holds yet (a can already at the shed asks for nothing); else ``meets``."""
+        parts", "every lamp") or of those its pronoun refers to ("dry them both"), the literals
+        of ``meets`` about that object, for the objects of which none holds yet (a can already
+        at the shed asks for nothing); else ``meets``."""
         tokens = _WORD.findall(part)
         if _NONE & set(tokens):
             return [frozenset([a]) for a in self._denied(tokens, meets, words, vocabulary)]
         typed = self._quantified(tokens, _QUANTIFIERS)
+        if not typed and referred and _QUANTIFIERS & set(tokens):  # "dry them both"
+            typed = [set(referred)]
         if not typed:
             return [meets]
         each = [frozenset(a for a in meets if o in {x.lower() for x in positive(a)[1:]})
