@@ -67,7 +67,8 @@ DEPTH_FLOOR = 3
 # some set is closed): planning the sets needs the rest.
 DECODE_SHARE = 0.6
 # After the first atom, a hypothesis is extended only by the literals that scored among its
-# parent's best SHORTLIST (and the written-out ones): each pass of the model costs about as
+# parent's best SHORTLIST (and the written-out ones, and the best two meeting each request of
+# the instruction, so every request can still be met): each pass of the model costs about as
 # much as the option tokens it scores, and an atom far down one position's ranking rarely
 # tops the next (see docs/llm-new-domains.md, eighth session). 0 scores every literal.
 SHORTLIST = 16

@@ -306,8 +306,8 @@ class Grounding:
         does not name; a phrase that names objects says only facts about them."""
         out: set[str] = set()
         for i, t in enumerate(tokens):
-            kind = self._kind(tokens[i - 1]) if i else set()
             if t.split("'")[0] in _RELATIVE:
+                kind = self._kind(tokens[i - 1]) if i else set()
                 span = tokens[i + 1 : i + 1 + RELATIVE_SPAN]
                 denied = t.endswith("n't") or "not" in _negations(" ".join(span[:2]))
             elif i and self._kind(t) and self._adjective(tokens[i - 1]):
@@ -328,7 +328,7 @@ class Grounding:
         facts it says (of ``kind``, when given), or (``denied``) those of ``kind`` of which no
         fact of a predicate it says holds."""
         words = self._with_short(span, _canonical(_content(span)))
-        named = {o for w in span for o in ({w} & set(self.objects) or self._kind(w))}
+        named = {o for w in span for o in ({w} if w in self.objects else self._kind(w))}
         parts = set(span)
         said = {f for f in self._facts_now if (not named or set(f[1:]) & named) and self._spans(f[0], words, parts)}
         if denied:
