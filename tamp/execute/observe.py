@@ -14,11 +14,11 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from tamp.geometry.surfaces import bounds, centre_xy, horizontal_faces, over
-from tamp.geometry.initial_state import initial_atoms
 from tamp.geometry.scene import Box, Grasp, Scene
 from tamp.geometry.transforms import Pose
 from tamp.model import Atom, Problem
 from tamp.registry import Registry
+from tamp.verify.outcome import scene_state as classify  # the atoms true in a scene, by the classifiers
 
 if TYPE_CHECKING:  # physics imports pybullet
     from tamp.execute.physics import PhysicsWorld
@@ -105,11 +105,6 @@ def wait_for_rest(world: "PhysicsWorld") -> float:
             break
         world.step(chunk)
     return world.time - start
-
-
-def classify(problem: Problem, scene: Scene) -> State:
-    """The atoms true in ``scene``."""
-    return frozenset((a.predicate, *a.args) for a in initial_atoms(problem, scene))
 
 
 #: Observe()'s ``predicates`` readings besides "geometric": name -> fn(problem, world, scene, geometric

@@ -248,7 +248,12 @@ class Grounding:
             if o is not None and (i == 0 or owners[i - 1] is None):
                 named.add(o)
         named |= self._placed(tokens) | self._relative(tokens)
-        return named, self._with_short(words, _canonical(_content(words)))
+        return named, self._content_words(words)
+
+    def _content_words(self, words: list[str]) -> dict[str, float]:
+        """The content words of ``words`` (stems, synonyms as one), with the domain's
+        abbreviated words they spell out (:meth:`_with_short`)."""
+        return self._with_short(words, _canonical(_content(words)))
 
     def _read_parts(self, parts: list[str]) -> list[tuple[set[str], dict[str, float], set[str]]]:
         """(objects named, content words, objects a pronoun refers to) of each part
@@ -310,8 +315,8 @@ class Grounding:
                 kind = self._kind(tokens[i - 1]) if i else set()
                 span = tokens[i + 1 : i + 1 + RELATIVE_SPAN]
                 denied = t.endswith("n't") or "not" in _negations(" ".join(span[:2]))
-            elif i and self._kind(t) and self._adjective(tokens[i - 1]):
-                span, kind, denied = [tokens[i - 1]], self._kind(t), False
+            elif i and (kind := self._kind(t)) and self._adjective(tokens[i - 1]):
+                span, denied = [tokens[i - 1]], False
             else:
                 continue
             out |= self._holding(span, kind, denied)
@@ -327,7 +332,7 @@ class Grounding:
         """The objects a description ``span`` picks (:meth:`_relative`): those of the initial
         facts it says (of ``kind``, when given), or (``denied``) those of ``kind`` of which no
         fact of a predicate it says holds."""
-        words = self._with_short(span, _canonical(_content(span)))
+        words = self._content_words(span)
         named = {o for w in span for o in ({w} if w in self.objects else self._kind(w))}
         parts = set(span)
         said = {f for f in self._facts_now if (not named or set(f[1:]) & named) and self._spans(f[0], words, parts)}
@@ -339,10 +344,13 @@ class Grounding:
     def _spans(self, predicate: str, words: dict[str, float], parts: set[str]) -> bool:
         """Whether a description says ``predicate``: all of one of its word sets, or, when it
         has no own words (``in-bay``: a function word and a type), every part of its name."""
-        own = [w for w in self._own.get(predicate, ()) if w]
-        if own:
-            return any(_fraction(w, words) >= 1.0 for w in own)
+        if any(self._own.get(predicate, ())):
+            return self._says_all(predicate, words)
         return set(split_words(predicate)) <= parts | {"is", "has"}
+
+    def _says_all(self, predicate: str, words: dict[str, float]) -> bool:
+        """Whether ``words`` say all of one of ``predicate``'s own word sets."""
+        return any(_fraction(w, words) >= 1.0 for w in self._own.get(predicate, ()))
 
     def _skill_words(self, skill) -> list[dict[str, float]]:
         drop = _type_stems(skill.parameters)
@@ -383,7 +391,7 @@ class Grounding:
         they share ("light up roomb": ``lamp-in(lamp2, roomb)``)."""
         named = set(mentioned)
         for fact in self.static:
-            if any(_fraction(w, said) >= 1.0 for w in self._own.get(fact[0], ())):
+            if self._says_all(fact[0], said):
                 named |= set(fact[1:])
         related: set[str] = set()
         for fact in self.static:
