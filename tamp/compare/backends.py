@@ -60,6 +60,10 @@ class Backend:
         """Block until a submitted attempt finishes: (its index, its row or a :class:`Crash`)."""
         raise NotImplementedError
 
+    def running(self) -> list[int]:
+        """The indices of the attempts running now, where the backend knows them (else none)."""
+        return []
+
     def close(self) -> None:
         """Stop the workers (also after an interrupt: none is left running)."""
 
@@ -85,6 +89,9 @@ class InlineBackend(Backend):
     def next_done(self) -> tuple[int, dict | Crash]:
         index, job = self._queue.popleft()
         return index, self.work(job)
+
+    def running(self) -> list[int]:
+        return [self._queue[0][0]] if self._queue else []  # the next one runs as soon as the caller asks
 
 
 def _serve(conn: Connection, work: Callable[[Job], dict], threads: int = 1) -> None:
@@ -195,6 +202,9 @@ class ProcessBackend(Backend):
             outcome = Crash(_death(worker.process.exitcode))
         self._dispatch()
         return index, outcome
+
+    def running(self) -> list[int]:
+        return sorted(w.index for w in self._workers if w.index is not None)
 
     def close(self) -> None:
         for w in self._workers:

@@ -3,7 +3,8 @@
 [--time-limit S] [--domain DOMAIN]``.
 
 Runs every planner on every problem with seeds 0..N-1 in W worker processes (a progress line
-on stderr when it is a terminal), prints the table per planner x problem, and writes
+on stderr naming the running jobs when it is a terminal, else a line per finished run),
+prints the table per planner x problem, and writes
 ``results.csv`` (one row per run), ``results.md`` and ``results.png`` into ``--out`` (default ``compare-out/``). A
 planner's failure (unknown planner, crash) is a failed run with its message. Exit 0 when
 the runs completed, whatever their success; 2 on bad input.
@@ -23,6 +24,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import itertools
 import sys
 from pathlib import Path
 
@@ -160,7 +162,7 @@ def _sweep(args, jobs: list) -> list[dict] | None:
     kept); None after printing why an existing results.csv cannot be resumed."""
     from tamp.compare.stream import Sweep
     from tamp.errors import TampError
-    from tamp.progress import shown
+    from tamp.progress import shown, tick
 
     if args.execute:
         from tamp.compare.runner import SKILL_VARIANTS
@@ -179,9 +181,14 @@ def _sweep(args, jobs: list) -> list[dict] | None:
         return None
     if args.resume:
         print(f"resuming: {len(jobs) - len(sweep.todo)} of {len(jobs)} runs already in {sweep.path}", file=sys.stderr)
+    # on a terminal one line counts the runs and names the running ones; piped, a line per finished run
+    count, total = itertools.count(1), len(sweep.todo)
+    progress = tick if sys.stderr.isatty() else lambda line: print(f"  [{next(count)}/{total}] {line}", file=sys.stderr,
+                                                                    flush=True)  # fmt: skip
     try:
         with shown("compare runs", total=len(sweep.todo), delay=0.0):
-            return sweep.run(workers=args.workers, backend=args.backend, address=args.address, retries=args.retries)
+            return sweep.run(workers=args.workers, backend=args.backend, address=args.address, retries=args.retries,
+                             progress=progress)
     except KeyboardInterrupt:
         print(f"tamp: finished runs are in {sweep.path}: the same command with --resume runs the rest", file=sys.stderr)
         raise

@@ -220,9 +220,14 @@ def write_families_csv(families: list[FamilySummary], path: Path) -> None:
             writer.writerow(asdict(family))
 
 
-def write_png(summary: list[dict], path: Path, key: str = "problem") -> None:
-    """Grouped bars: success rate per task (groups; ``key="family"``: per family) and planner
-    (bars), as Text2Motion's Fig. 4."""
+# the chart's panels: (summary field, axis label, scale); a panel whose values are all zero is left out
+PANELS = (("success", "success rate (%)", 100.0), ("time_s", "median time (s)", 1.0), ("llm_calls", "mean LLM calls", 1.0))
+
+
+def write_png(summary: list[dict], path: Path, key: str = "problem", title: str = "") -> None:
+    """Grouped bars per task (groups; ``key="family"``: per family) and planner (bars), as
+    Text2Motion's Fig. 4: success rate, and, where the summary has them, median time and
+    mean LLM calls in panels below; ``title`` above."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -230,22 +235,37 @@ def write_png(summary: list[dict], path: Path, key: str = "problem") -> None:
 
     problems = list(dict.fromkeys(s[key] for s in summary))
     planners = list(dict.fromkeys(s["planner"] for s in summary))
-    rate = {(s["planner"], s[key]): s["success"] for s in summary}
+    panels = [p for p in PANELS if all(s.get(p[0]) is not None for s in summary) and any(s[p[0]] for s in summary)]
     width = 0.8 / max(len(planners), 1)
-    fig, ax = plt.subplots(figsize=(max(4.0, 1.3 * len(problems) * max(1, len(planners)) / 2 + 2), 3.6))
-    for k, planner in enumerate(planners):
-        xs = [i - 0.4 + width * (k + 0.5) for i in range(len(problems))]
-        ys = [100 * rate.get((planner, p), 0.0) for p in problems]
-        ax.bar(xs, ys, width * 0.95, label=planner)
-    ax.set_xticks(range(len(problems)))
-    ax.set_xticklabels(problems, rotation=20, ha="right")
-    ax.set_ylabel("success rate (%)")
-    ax.set_ylim(0, 105)
-    ax.legend(fontsize="small", ncols=min(len(planners), 4), loc="upper center", bbox_to_anchor=(0.5, 1.18))
-    ax.grid(axis="y", alpha=0.3)
+    fig, axes = plt.subplots(len(panels), 1, sharex=True, squeeze=False,
+                             figsize=(max(4.0, 1.3 * len(problems) * max(1, len(planners)) / 2 + 2), 1.2 + 2.2 * len(panels)))
+    for ax, (field, label, scale) in zip(axes[:, 0], panels):
+        value = {(s["planner"], s[key]): s[field] for s in summary}
+        for k, planner in enumerate(planners):
+            xs = [i - 0.4 + width * (k + 0.5) for i in range(len(problems))]
+            ax.bar(xs, [scale * (value.get((planner, p)) or 0.0) for p in problems], width * 0.95, label=planner)
+        ax.set_ylabel(label, fontsize="small")
+        ax.grid(axis="y", alpha=0.3)
+    axes[0, 0].set_ylim(0, 105)
+    axes[-1, 0].set_xticks(range(len(problems)))
+    axes[-1, 0].set_xticklabels(problems, rotation=20, ha="right")
+    axes[0, 0].legend(fontsize="small", ncols=min(len(planners), 4), loc="lower center", bbox_to_anchor=(0.5, 1.0))
+    if title:
+        fig.suptitle(title, fontsize="medium")
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
+
+
+def _chart_title(rows: list[dict], key: str) -> str:
+    """What the chart shows and its n: "6 problems x 3 planners x 10 seeds (180 runs)"."""
+    def count(field: str, noun: str) -> str:
+        n = len({str(r.get(field)) for r in rows})
+        return f"{n} {noun}{'' if n == 1 else 's'}"
+
+    what = "instruction" if key == "family" else "problem"
+    return (f"Success, time and LLM calls per {key} and planner: {count('problem', what)} x "
+            f"{count('planner', 'planner')} x {count('seed', 'seed')} ({len(rows)} runs)")
 
 
 def write_all(rows: list[dict], out: str | Path) -> tuple[list[dict], dict[str, Path]]:
@@ -260,7 +280,8 @@ def write_all(rows: list[dict], out: str | Path) -> tuple[list[dict], dict[str, 
     if families:
         paths["families"] = folder / "families.csv"
         write_families_csv(families, paths["families"])
-        write_png([asdict(f) for f in families if f.family != ALL], paths["png"], key="family")
+        write_png([asdict(f) for f in families], paths["png"], key="family", title=_chart_title(rows, "family"))
     else:
-        write_png(summary, paths["png"])
+        every = summarize([{**r, "problem": "all problems"} for r in rows]) if len({r["problem"] for r in rows}) > 1 else []
+        write_png(summary + every, paths["png"], title=_chart_title(rows, "problem"))
     return summary, paths

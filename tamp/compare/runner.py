@@ -251,6 +251,18 @@ def jobs_for(problems: list[str], planners: list[str], seeds: list[int], time_li
     return out
 
 
+def _label(job: Job) -> str:
+    return f"{job.planner} {job.name()} seed {job.seed}"
+
+
+def _progress_line(done: Job, row: dict, running: list[Job]) -> str:
+    """What a finished run says: "llmp task1 seed 0: solved in 2.8 s; running text2motion task1 seed 0"."""
+    seconds = row.get("seconds")
+    took = f" in {seconds:.1f} s" if isinstance(seconds, (int, float)) else ""
+    now = f"; running {', '.join(map(_label, running))}" if running else ""
+    return f"{_label(done)}: {row.get('status') or row.get('verdict') or 'done'}{took}{now}"
+
+
 def run_all(jobs: list[Job], workers: int = 1, progress: Callable[[str], None] | None = None, *,
             backend: str = "process", address: str | None = None, retries: int = 2,
             on_row: Callable[[dict], None] | None = None) -> list[dict]:  # fmt: skip
@@ -286,5 +298,5 @@ def run_all(jobs: list[Job], workers: int = 1, progress: Callable[[str], None] |
             rows[i] = outcome
             if on_row is not None:
                 on_row(outcome)
-            progress(f"{job.planner} {job.name()} seed {job.seed}")
+            progress(_progress_line(job, outcome, [jobs[r] for r in pool.running()]))
     return [rows[i] for i in range(len(jobs))]

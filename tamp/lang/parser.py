@@ -113,6 +113,7 @@ def parse_domain(text: str, file: str | None = None) -> Domain:
     result = _parse(text, file, "start")
     if not isinstance(result, Domain):
         raise TampError("expected a domain, found a problem", result.positions.get("define"), file=file, source=text)
+    result.spelling = written_spellings(text)
     return result
 
 
@@ -122,7 +123,22 @@ def parse_problem(text: str, domain: Domain, file: str | None = None) -> Problem
     if not isinstance(result, Problem):
         raise TampError("expected a problem, found a domain", result.positions.get("define"), file=file, source=text)
     result.domain = domain
+    result.spelling = written_spellings(text)
     return result
+
+
+_NAME = re.compile(r'"(?:\\.|[^"\\])*"|;[^\n]*|[A-Za-z][A-Za-z0-9_\-]*')  # strings and comments match, and are skipped
+
+
+def written_spellings(text: str) -> dict[str, str]:
+    """Lower-case name -> how ``text`` first writes it, for the names it writes with capitals
+    (``inCanister``, ``filmA``); names outside strings and comments only."""
+    out: dict[str, str] = {}
+    for match in _NAME.finditer(text):
+        word = match.group(0)
+        if word[0] not in "\";" and word != word.lower():
+            out.setdefault(word.lower(), word)
+    return out
 
 
 def parse_formula(text: str) -> Any:

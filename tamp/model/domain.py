@@ -88,7 +88,9 @@ class Domain:
     """A planning domain.
 
     ``types`` maps every type to its parent (``object`` maps to ``None``);
-    ``constants`` maps constant names to types.
+    ``constants`` maps constant names to types. Names are lower case (PDDL is case
+    insensitive); ``spelling`` keeps how the file wrote those it wrote otherwise
+    (``incanister`` -> ``inCanister``), for the words of a name (:meth:`written`).
     """
 
     name: str
@@ -100,6 +102,11 @@ class Domain:
     file: str | None = None
     source: str | None = field(default=None, repr=False)
     positions: dict[str, SourcePos] = field(default_factory=dict, repr=False)
+    spelling: dict[str, str] = field(default_factory=dict, repr=False, compare=False)
+
+    def written(self, name: str) -> str:
+        """``name`` as the domain file wrote it (``inCanister`` for ``incanister``)."""
+        return self.spelling.get(name, name)
 
     def is_subtype(self, sub: str, sup: str) -> bool:
         """True if ``sub`` equals ``sup`` or inherits from it."""

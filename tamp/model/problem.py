@@ -40,6 +40,7 @@ class Problem:
     file: str | None = None
     source: str | None = field(default=None, repr=False)
     positions: dict[str, SourcePos] = field(default_factory=dict, repr=False)
+    spelling: dict[str, str] = field(default_factory=dict, repr=False, compare=False)  # as Domain.spelling
     scene: SceneSpec | None = field(default=None, repr=False)
     scene_file: str | None = None
     initial_scene: Scene | None = field(default=None, repr=False)
@@ -57,6 +58,10 @@ class Problem:
     def all_objects(self) -> dict[str, str]:
         """Domain constants and problem objects, name -> type."""
         return {**self.domain.constants, **self.objects}
+
+    def written(self, name: str) -> str:
+        """``name`` as the problem or domain file wrote it (``filmA`` for ``filma``)."""
+        return self.spelling.get(name) or self.domain.written(name)
 
     def objects_of_type(self, type_name: str) -> list[str]:
         """Objects (constants first, then declaration order) whose type is ``type_name`` or a subtype."""

@@ -19,6 +19,15 @@ def _compare(*args, cwd=None):
     return subprocess.run([sys.executable, "-m", "tamp.compare.cli", *args], capture_output=True, text=True, timeout=120, cwd=cwd)
 
 
+def test_piped_progress_is_a_line_per_finished_run_naming_the_running_ones(tmp_path):
+    done = _compare(*PROBLEMS, "--planners", "bfs", "--seeds", "2", "--workers", "2", "--out", str(tmp_path))
+    assert done.returncode == 0, done.stderr
+    lines = [line.strip() for line in done.stderr.splitlines() if line.strip().startswith("[")]
+    assert len(lines) == 4 and lines[-1].startswith("[4/4] ")
+    assert all(": solved in " in line for line in lines)
+    assert "; running bfs " in lines[0]  # two workers: the other job is still running when the first ends
+
+
 def test_compare_blocks(tmp_path):
     out = tmp_path / "out"
     done = _compare(*PROBLEMS, "--planners", "bfs,astar,nosuch", "--seeds", "2", "--workers", "2",
@@ -69,3 +78,11 @@ def test_run_job_in_process_errors_are_rows():
     job = Job(PROBLEMS[1], str(BLOCKS / "domain.pddl"), "nosuch", 0, 5.0)
     row = run_job(job)
     assert row["success"] is False and row["status"] == "error" and "unknown planner" in row["error"]
+
+
+def test_the_chart_title_gives_its_n():
+    from tamp.compare.report import _chart_title
+
+    rows = [{"problem": p, "planner": pl, "seed": s} for p in ("a", "b") for pl in ("bfs", "llmp") for s in (0, 1, 2)]
+    assert _chart_title(rows, "problem").endswith(": 2 problems x 2 planners x 3 seeds (12 runs)")
+    assert _chart_title(rows[:1], "family").endswith(": 1 instruction x 1 planner x 1 seed (1 runs)")

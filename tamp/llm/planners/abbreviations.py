@@ -49,14 +49,15 @@ def _in_order(letters: str, word: str) -> bool:
     return all(ch in it for ch in letters)
 
 
-def spelled_out(instruction: str, objects) -> str:
+def spelled_out(instruction: str, objects, written=str) -> str:
     """``instruction`` with every object said by the words its abbreviated name stands for
     written as that name: "room A" -> ``rm-a``, "report 2" -> ``rpt2``. Each token matches a
     name part as itself or a word the part abbreviates, at least one by abbreviation; a part
-    of one letter must be said as a capital ("room A", not "room a": "a" is a word)."""
+    of one letter must be said as a capital ("room A", not "room a": "a" is a word). Names
+    are split as ``written`` spells them."""
     spoken = {}
     for name in objects:
-        parts = split_words(name)
+        parts = split_words(written(name))
         if any(abbreviated(p) for p in parts):
             spoken[name] = parts
     if not spoken:

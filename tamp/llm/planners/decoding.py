@@ -244,7 +244,7 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
             _cost_unmet(values, hyp.atoms, rest, demands, cover_cost)
             calls += 1
             best = _best_literals(values, rest, shortlist, demands) if shortlist else None
-            for i in sorted(range(len(options)), key=lambda j: -values[j])[: max(1, beam)]:
+            for i in _chosen(values, hyp.atoms, rest, beam, demands if cover_cost else ()):
                 if not math.isfinite(values[i]):
                     continue
                 atoms = (*hyp.atoms, rest[i % len(rest)])
@@ -266,6 +266,24 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
                                  deadline=deadline, shortlist=shortlist)  # fmt: skip
         return replace(again, calls=again.calls + calls)
     return _ranked(finished, top, calls, forbidden)
+
+
+def _chosen(values: list[float], atoms: tuple, rest: list, beam: int, demands=()) -> list[int]:
+    """The options a hypothesis grows by: its best ``beam``, and, when all of them close a set
+    that leaves a request of ``demands`` unmet, its best option that goes on with a literal
+    meeting one (else any): a set stopped short of a request is weighed against one that
+    meets it ("print it onto all three sheets")."""
+    n = len(rest)
+    chosen = sorted(range(len(values)), key=lambda j: -values[j])[: max(1, beam)]
+    if not demands or len(values) == n or any(i >= n for i in chosen) or not math.isfinite(values[chosen[0]]):
+        return chosen
+    unmet = [d for d in demands if not d.intersection((*atoms, rest[chosen[0]]))]
+    if unmet:
+        going = [j for j in range(n, len(values)) if math.isfinite(values[j])]
+        meeting = [j for j in going if any(rest[j - n] in d for d in unmet)]
+        if meeting or going:
+            chosen.append(max(meeting or going, key=lambda j: values[j]))
+    return chosen
 
 
 def _requests(live: list[_Hypothesis], prompt: str, null_prompt: str | None, texts: dict, more: bool,

@@ -96,9 +96,9 @@ def _content(words: Iterable[str], drop: frozenset = frozenset()) -> dict[str, f
     return out
 
 
-def _type_stems(parameters) -> frozenset[str]:
+def _type_stems(parameters, written=str) -> frozenset[str]:
     """The stems of the parameters' type names: they say which object, not which relation."""
-    return frozenset(stem(w) for p in parameters for w in split_words(str(p.type or "")))
+    return frozenset(stem(w) for p in parameters for w in split_words(written(str(p.type or ""))))
 
 
 def _template_words(text: str | None) -> list[str]:
@@ -135,6 +135,7 @@ RELATIVE_SPAN = 5
 # about everything named before ("wash the coupe and the SUV and dry them both")
 _PRONOUNS = frozenset("it its itself her him".split())
 _PLURAL = frozenset("them they their themselves".split())
+_COUNT = re.compile(r"\d+|two|three|four|five|six|seven|eight|nine|ten")  # "all three sheets"
 MEETS = 0.5  # the share of a literal's words a request must say for the literal to meet it
 
 
@@ -153,13 +154,14 @@ class Grounding:
         self.objects = {o.lower(): t for o, t in objects.items()}
         self._typed = {stem(w): {o.lower() for o in problem.objects_of_type(t)} for t in problem.domain.types
                        for w in [t.lower()] if t != "object" and w.isalpha()}  # fmt: skip
-        text = self._text = spelled_out(written_names(instruction or "", objects), objects).lower()
+        self._written = written = problem.written  # names as the files spell them: ``inCanister``
+        text = self._text = spelled_out(written_names(instruction or "", objects, written), objects, written).lower()
         domain = problem.domain
         self._own = {p: self._own_words(domain, p) for p in {f[0] for f in task.facts} | set(domain.predicates)}
         self._skills = {name.lower(): self._skill_words(sk) for name, sk in domain.skills.items()}
         self._short_words = {w for sets in (*self._own.values(), *self._skills.values()) for words in sets
                              for w in words if abbreviated(w)}  # fmt: skip
-        self._parts, self._short_parts = self._name_parts()
+        self._parts, self._shared, self._short_parts = self._name_parts()
         self._facts_now = [tuple(x.lower() for x in (a.predicate, *a.args)) for a in problem.init]
         self.clauses = [(named, words) for named, words, _ in self._read_parts(_CLAUSE.split(text))]
         self.mentioned = set().union(*(m for m, _ in self.clauses)) if self.clauses else set()
@@ -174,20 +176,22 @@ class Grounding:
         self.initial = {f for i, f in enumerate(task.facts) if task.init >> i & 1}
         self.clauses = [(set().union(*self._described(named, words)), words) for named, words in self.clauses]
 
-    def _name_parts(self) -> tuple[dict[str, str], dict[str, set[str]]]:
-        """(word -> the one object whose name has it, abbreviated part -> the objects whose
-        names have it). The first: "fridge" -> ``sample-fridge``, for the words of object
-        names that no other object's name has and that are none of the domain's own words for
-        relations and skills ("stamp" stays a verb beside ``stamp-desk``) nor the name of a
-        type of several objects ("wagon" beside ``box_wagon``). The second: ``bk`` ->
-        ``{bk1}``, ``rpt`` -> ``{rpt1, rpt2}`` (:mod:`tamp.llm.planners.abbreviations`)."""
+    def _name_parts(self) -> tuple[dict[str, str], dict[str, set[str]], dict[str, set[str]]]:
+        """(word -> the one object whose name has it, stem of a word -> the several whose
+        names have it, abbreviated part -> the objects whose names have it). The first:
+        "fridge" -> ``sample-fridge``, for the words of object names that no other object's
+        name has and that are none of the domain's own words for relations and skills ("stamp"
+        stays a verb beside ``stamp-desk``) nor the name of a type of several objects ("wagon"
+        beside ``box_wagon``). The second, of such words: "sheet" -> ``sheeta``, ``sheetb``.
+        The third: ``bk`` -> ``{bk1}``, ``rpt`` -> ``{rpt1, rpt2}``
+        (:mod:`tamp.llm.planners.abbreviations`)."""
         own = {w for sets in self._own.values() for words in sets for w in words}
         own |= {w for sets in self._skills.values() for words in sets for w in words}
         own |= {w for w, objects in self._typed.items() if len(objects) > 1}  # "the wagon": any of the wagons
         owners: dict[str, set[str]] = {}
         short: dict[str, set[str]] = {}
         for name in self.objects:
-            for w in split_words(name):
+            for w in split_words(self._written(name)):
                 if w in STOPWORDS or _CANONICAL.get(stem(w), stem(w)) in own:
                     continue
                 if len(w) >= 3 and w.isalpha():
@@ -195,7 +199,8 @@ class Grounding:
                 if abbreviated(w):
                     short.setdefault(w, set()).add(name)
         unique = {w: next(iter(names)) for w, names in owners.items() if len(names) == 1 and w not in self.objects}
-        return unique, short
+        shared = {stem(w): names for w, names in owners.items() if len(names) > 1 and w not in self.objects}
+        return unique, shared, short
 
     def _owner(self, token: str) -> str | None:
         """The one object a word names by a part of its name, said or abbreviated ("the
@@ -212,12 +217,14 @@ class Grounding:
 
     def _kind(self, token: str) -> set[str]:
         """The objects a word of a kind means: a type's ("parts", "printers" for type
-        ``prt``), or those whose names share the abbreviated part it stands for ("reports":
-        ``rpt1``, ``rpt2``)."""
+        ``prt``), or those whose names share it ("sheets": ``sheetA``, ``sheetB``) or the
+        abbreviated part it stands for ("reports": ``rpt1``, ``rpt2``)."""
         if token in STOPWORDS:
             return set()
         if stem(token) in self._typed:
             return self._typed[stem(token)]
+        if stem(token) in self._shared:  # "the sheets": sheetA, sheetB, sheetC
+            return self._shared[stem(token)]
         objects, is_type = self._abbreviation(token)
         return objects if is_type or len(objects) > 1 else set()
 
@@ -259,15 +266,30 @@ class Grounding:
         """(objects named, content words, objects a pronoun refers to) of each part
         (:meth:`_read`): a part saying a pronoun also names what the last part naming
         anything named, or (:data:`_PLURAL`) everything the parts before it named."""
+        reads = self._shared_tails(parts, [self._read(part) for part in parts])
         out, before, earlier = [], set(), set()
-        for part in parts:
-            named, words = self._read(part)
+        for part, (named, words) in zip(parts, reads):
             tokens = set(_WORD.findall(part))
             referred = (earlier if _PLURAL & tokens else before if _PRONOUNS & tokens else set()) - named
             out.append((named | referred, words, referred))
             before = named | referred or before
             earlier = earlier | named
         return out
+
+    def _shared_tails(self, parts: list[str], reads: list[tuple[set[str], dict[str, float]]]) -> list[tuple]:
+        """``reads`` with a part that ends at an object taking what the next part says after
+        its first object, when that is an object of the same type: "put bag7 and bag8 on
+        cart-5" asks for bag7 on cart-5 too (and "A, B and C on D" for each, from the last)."""
+        reads = list(reads)
+        for i in range(len(parts) - 2, -1, -1):
+            last = [t for t in _WORD.findall(parts[i]) if t not in STOPWORDS][-1:]
+            first = [t for t in _WORD.findall(parts[i + 1]) if t not in STOPWORDS][:1]
+            if not (last and first and last[0] in self.objects and first[0] in self.objects and last != first):
+                continue
+            (named, words), (after, rest) = reads[i], reads[i + 1]
+            if self.objects[last[0]] == self.objects[first[0]] and named == {last[0]} and after - {first[0]}:
+                reads[i] = (named | (after - {first[0]}), {**rest, **words})
+        return reads
 
     def _with_short(self, words: list[str], content: dict[str, float]) -> dict[str, float]:
         """``content`` with the domain's abbreviated words that ``words`` spell out
@@ -313,14 +335,23 @@ class Grounding:
         for i, t in enumerate(tokens):
             if t.split("'")[0] in _RELATIVE:
                 kind = self._kind(tokens[i - 1]) if i else set()
-                span = tokens[i + 1 : i + 1 + RELATIVE_SPAN]
-                denied = t.endswith("n't") or "not" in _negations(" ".join(span[:2]))
+                span, undone = self._undone(tokens[i + 1 : i + 1 + RELATIVE_SPAN])
+                denied = (t.endswith("n't") or "not" in _negations(" ".join(span[:2]))) != undone
             elif i and (kind := self._kind(t)) and self._adjective(tokens[i - 1]):
                 span, denied = [tokens[i - 1]], False
             else:
                 continue
             out |= self._holding(span, kind, denied)
         return out
+
+    def _undone(self, span: list[str]) -> tuple[list[str], bool]:
+        """``span`` with a word "un" makes of a relation's word said as that word, and whether
+        one was: "the frame that's been uncapped" says ``capped`` denied."""
+        own = {w for sets in self._own.values() for words in sets for w in words}
+        for i, w in enumerate(span):
+            if w.startswith("un") and len(w) > 4 and stem(w[2:]) in own:
+                return [*span[:i], w[2:], *span[i + 1 :]], True
+        return span, False
 
     def _adjective(self, token: str) -> bool:
         """Whether ``token`` may describe the kind word after it: no function word, no kind,
@@ -346,21 +377,21 @@ class Grounding:
         has no own words (``in-bay``: a function word and a type), every part of its name."""
         if any(self._own.get(predicate, ())):
             return self._says_all(predicate, words)
-        return set(split_words(predicate)) <= parts | {"is", "has"}
+        return set(split_words(self._written(predicate))) <= parts | {"is", "has"}
 
     def _says_all(self, predicate: str, words: dict[str, float]) -> bool:
         """Whether ``words`` say all of one of ``predicate``'s own word sets."""
         return any(_fraction(w, words) >= 1.0 for w in self._own.get(predicate, ()))
 
     def _skill_words(self, skill) -> list[dict[str, float]]:
-        drop = _type_stems(skill.parameters)
-        return [_canonical(_content(split_words(skill.name), drop)),
+        drop = _type_stems(skill.parameters, self._written)
+        return [_canonical(_content(split_words(self._written(skill.name)), drop)),
                 _canonical(_content(_template_words(skill.text), drop))]  # fmt: skip
 
     def _own_words(self, domain, predicate: str) -> list[dict[str, float]]:
         decl = domain.predicates.get(predicate.lower())
-        drop = _type_stems(decl.parameters if decl else ())
-        own = [_canonical(_content(split_words(predicate), drop))]
+        drop = _type_stems(decl.parameters if decl else (), self._written)
+        own = [_canonical(_content(split_words(self._written(predicate)), drop))]
         if decl is not None and decl.text:
             own.append(_canonical(_content(_template_words(decl.text), drop)))
         return own
@@ -467,7 +498,7 @@ class Grounding:
         each ``not on(x, bench2)``); one per object of a type it quantifies ("drill both
         parts", "every lamp") or of those its pronoun refers to ("dry them both"), the literals
         of ``meets`` about that object, for the objects of which none holds yet (a can already
-        at the shed asks for nothing); else ``meets``."""
+        at the shed asks for nothing; after "from", less those that hold); else ``meets``."""
         tokens = _WORD.findall(part)
         if _NONE & set(tokens):
             return [frozenset([a]) for a in self._denied(tokens, meets, words, vocabulary)]
@@ -478,15 +509,27 @@ class Grounding:
             return [meets]
         each = [frozenset(a for a in meets if o in {x.lower() for x in positive(a)[1:]})
                 for o in sorted(set().union(*typed))]  # fmt: skip
+        if "from" in tokens:  # "move both frames from the east hive": what holds now is where they start
+            each = [frozenset(a for a in d if not self._holds(a)) for d in each]
         return [d for d in each if d and not any(self._holds(a) for a in d)] or [meets]
 
     def _quantified(self, tokens: list[str], quantifiers: frozenset) -> list[set[str]]:
-        """The objects of each type a word of ``quantifiers`` comes before ("both parts"), unless
-        a restriction or a description follows ("every box of a primary colour", "both boxes
-        are too far")."""
-        after = [*tokens[2:], ""]
-        return [kind for q, t, nxt in zip(tokens, tokens[1:], after)
-                if q in quantifiers and nxt not in _RESTRICTED and (kind := self._kind(t))]  # fmt: skip
+        """The objects of each type a word of ``quantifiers`` comes before ("both parts", "all
+        three sheets"), unless a restriction or a description follows ("every box of a primary
+        colour", "both boxes are too far"); of them, those an initial fact puts with the place
+        a place word names next ("both frames from the east hive")."""
+        out = []
+        for i, q in enumerate(tokens):
+            at = i + 2 if tokens[i + 1 : i + 2] and _COUNT.fullmatch(tokens[i + 1]) else i + 1
+            if q not in quantifiers or at >= len(tokens) or not (kind := self._kind(tokens[at])):
+                continue
+            nxt = tokens[at + 1 : at + 4]
+            if nxt[:1] and nxt[0] in _RESTRICTED:
+                continue
+            where = [t for t in nxt[1:] if t != "the"][:1] if nxt[:1] and nxt[0] in _PLACE else []
+            there = {o for f in self._facts_now if where and where[0] in f[1:] for o in f[1:] if o in kind}
+            out.append(there or kind)
+        return out
 
     def _denied(self, tokens: list[str], meets: frozenset, words: dict[str, float], vocabulary: set) -> list[tuple]:
         """The negations (in ``vocabulary``) of the facts holding now that a request denies of

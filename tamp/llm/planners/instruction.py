@@ -41,21 +41,22 @@ def read_constraints(instruction: str, problem, facts) -> Constraints:
     """The constraints ``instruction`` puts on a goal set over ``facts`` (the ground task's
     fluents) in ``problem``: :func:`written_atoms`, :func:`counted_objects`, one count of
     one for each of :func:`listed_subjects`, and whether the atoms are all it says."""
-    text = written_names(instruction or "", problem.all_objects())
+    text = written_names(instruction or "", problem.all_objects(), problem.written)
     want, avoid = written_atoms(text, facts)
     listed = tuple((frozenset({o}), 1) for o in sorted(listed_subjects(text, facts)))
     exact = bool(want or avoid) and only_written(text, problem, facts)  # no atom written: no second reading
     return Constraints(want, avoid, counted_objects(text, problem) + listed, exact)
 
 
-def written_names(instruction: str, objects) -> str:
+def written_names(instruction: str, objects, written=str) -> str:
     """``instruction`` with each object said in words written as its name: "room b" ->
     ``roomb``, "loc x 1 y 0" -> ``loc-x1-y0`` (:func:`tamp.llm.planners.verbalise.sibling_splits`),
     so the readers below find objects of names an instruction does not spell out. Names
-    that read as themselves (``red``, ``rack``) are left alone."""
+    that read as themselves (``red``, ``rack``) are left alone. Names are split as
+    ``written`` spells them (``tankA``: "tank a")."""
     from tamp.llm.planners.verbalise import sibling_splits
 
-    spoken = {words: name for name, words in sibling_splits(objects).items() if words != name.lower()}
+    spoken = {words: name for name, words in sibling_splits(objects, written).items() if words != name.lower()}
     if not spoken:
         return instruction
     gap = r"[\s-]+"

@@ -230,16 +230,19 @@ class Vocabulary:
         if skill == DONE:
             return "done()"
         s = self.skills.get(skill.lower())
+        written = self.problem.written
         if s is not None and s.text and "{" in s.text:
-            return s.describe(args)
-        return f"{skill}({', '.join(args)})"
+            return s.describe(tuple(map(written, args)))
+        return f"{written(skill)}({', '.join(map(written, args))})"
 
     def atom_surface(self, atom: GroundAtom) -> str:
         """Atoms are always written functionally in prompts: ``on(red, rack)``; a negative
-        literal as ``not on(red, rack)``."""
+        literal as ``not on(red, rack)``. Names are spelled as the files wrote them
+        (``inTank(triXRoll, tankA)``): parsing reads them in any case."""
         if is_negative(atom):
             return "not " + self.atom_surface(positive(atom))
-        return f"{atom[0]}({', '.join(atom[1:])})"
+        written = self.problem.written
+        return f"{written(atom[0])}({', '.join(map(written, atom[1:]))})"
 
     def _split(self, text: str, templates, names) -> tuple[str, list[str]] | None:
         """(name, args) of ``text`` by a template, the functional or the PDDL form."""

@@ -86,5 +86,5 @@ class Node:
 
 
 def objects_of(problem: Problem) -> list[str]:
-    """Objects shown to the LLM: constants and problem objects."""
-    return list(problem.all_objects())
+    """Objects shown to the LLM: constants and problem objects, as the files spell them."""
+    return [problem.written(o) for o in problem.all_objects()]

@@ -19,7 +19,8 @@
    verified until one is: a dead end only when no applicable skill is feasible (measured on
    the suite: "put every box on the rack" was lost when the model's top 3 after picking the
    hook were all infeasible).
-3. **Shooting first** (``shooting="first"``, the default; Text2Motion's *hybrid* planner):
+3. **Shooting first** (``shooting="first"``, the default with the domain's own adapter;
+   Text2Motion's *hybrid* planner):
    before the search, the LLM decodes ``top_k`` whole plans (as the ``hierarchical``
    planner does); the best-scored one that verifies geometrically and ends where the first
    predicted goal set holds is returned, and the search runs only when none does.
@@ -29,7 +30,9 @@
    shooting's geometric samples), and the six tasks x 10 seeds 98% -> 100%.
    ``shooting="fallback"`` (shoot only when the search fails) changed no suite row, since
    where the search misses the first set the shot plans miss it too; ``"none"`` is the
-   search alone.
+   search alone, the default (``"auto"``) under the general adapter: on the 60 rows of
+   held-out 6 (2026-12-25, docs/llm-new-domains.md) it solved the same 41 rows as
+   ``"first"``, with a median of 8.73 s instead of 10.09 s.
 4. **Termination.** The search ends at the best-scored node where the first predicted goal
    set (by expected success) holds in its scene, by the predicate classifiers (without a
    scene: in the symbolic state). A predicted set contained in a better-ranked one is
@@ -241,7 +244,7 @@ def _shoot(run: Run, goal: frozenset, avoid: frozenset, width: int, max_steps: i
     return None
 
 
-SHOOTING = ("none", "first", "fallback")
+SHOOTING = ("none", "first", "fallback", "auto")
 
 
 def search_depth(goal: frozenset, distance: int | None, given: int | None = None) -> int:
@@ -295,7 +298,7 @@ def text2motion(
     feasibility: Callable | None = None,
     examples=None,
     adapter: str | bool | None = None,
-    shooting: str = "first",
+    shooting: str = "auto",
     miss_cost: float = MISS_COST,
     copy_atoms: bool = True,
     retry_beam: int | None = None,
@@ -309,7 +312,8 @@ def text2motion(
     LLM's format, ``"[['on(red, rack)']]"``, or lists of such atom strings); parsed and
     checked the same way. ``proposal``: ``"score"`` or ``"generate"`` (module docstring).
     ``max_steps``: the search depth; by default :func:`search_depth` of the first predicted set.
-    ``shooting``: ``"first"``, ``"fallback"`` or ``"none"`` (module docstring, item 3).
+    ``shooting``: ``"first"``, ``"fallback"``, ``"none"``, or ``"auto"``: ``"first"`` under the
+    domain's own adapter, else ``"none"`` (module docstring, item 3).
     ``miss_cost``: what a predicted set pays per named object it leaves out
     (:func:`tamp.llm.planners.decoding.decode_goal_sets`). ``copy_atoms``: the atoms the
     instruction writes out, the counts it puts on a type and the objects it lists are
@@ -330,6 +334,8 @@ def text2motion(
     _check_options(shooting, proposal, copy_atoms, prune, normalize)
     check_normalize(goal_normalize, GOAL_NORMALIZATIONS)
     run = Run(problem, "text2motion", backend, seed, time_limit, examples, adapter=adapter)
+    if shooting == "auto":
+        shooting = "first" if run.session.own_adapter else "none"
     top_k, beam = max(1, int(top_k)), max(1, int(beam))
     belief, decoding = _goal_sets(run, goals, dict(
         normalize=goal_normalize, beam=goal_beam, top=top_k, miss_cost=miss_cost, copy_atoms=copy_atoms, lexical=lexical))

@@ -9,8 +9,8 @@ import pytest
 
 import tamp
 from tamp.llm.planners.common import Run
-from tamp.llm.planners.decoding import (_best_literals, _extensions, by_expected_success, decode_goal_sets, option_values,
-                                        predict_goal_sets)
+from tamp.llm.planners.decoding import (_best_literals, _chosen, _extensions, by_expected_success, decode_goal_sets,
+                                        option_values, predict_goal_sets)
 from tamp.llm.planners.decoding import holds as goal_holds
 from tamp.llm.planners.parsing import is_negative, positive
 from tamp.lang import parse_formula
@@ -230,6 +230,19 @@ def test_a_set_that_leaves_a_named_object_out_pays_the_miss_cost(model):
             assert score == pytest.approx(both[s] - 1.5 * missing, abs=1e-4)
     forced = decode_goal_sets(LLMAccount(model), prompt, None, atoms, surface, beam=2, top=3, named=named, miss_cost=50.0)
     assert forced.sets and all(named <= {o for a in s for o in a[1:]} for s in forced.sets)
+
+
+def test_a_hypothesis_whose_best_options_all_close_short_of_a_request_also_goes_on():
+    """Its best ``beam`` options, and, when each closes a set leaving a request unmet, the best
+    option going on with a literal that meets one ("print it on all three sheets")."""
+    a, b, c = [("p", x) for x in "abc"]
+    values = [-1.0, -2.0, -3.0, -4.0, -6.0, -5.0]  # closing a, b, c; then going on with a, b, c
+    assert _chosen(values, (), [a, b, c], 2) == [0, 1]  # no requests: the best two
+    assert _chosen(values, (), [a, b, c], 2, demands=[frozenset({a})]) == [0, 1]  # closing with a meets it
+    assert _chosen(values, (), [a, b, c], 2, demands=[frozenset({a}), frozenset({c})]) == [0, 1, 5]  # on with c
+    assert _chosen([-1.0, -2.0, -3.0, -4.0], (b,), [a, c], 1, demands=[frozenset({b})]) == [0]  # b: in the set
+    open_first = [-3.0, -2.0, -3.0, -1.0, -6.0, -5.0]
+    assert _chosen(open_first, (), [a, b, c], 2, demands=[frozenset({c})]) == [3, 1]  # one goes on already
 
 
 def test_a_set_that_leaves_a_request_unmet_pays_the_cover_cost(model):

@@ -193,3 +193,39 @@ def test_a_pronoun_is_about_what_was_named_before_it():
     assert frozenset({("sharpened", "chisel1")}) in demands and frozenset({("sharpened", "saw")}) in demands
     g, vocabulary = grounding("Pick up chisel2 and sharpen a tool.")  # no pronoun: any tool
     assert frozenset({("sharpened", t) for t in ("chisel1", "chisel2", "saw")}) in g.demands(vocabulary)
+
+
+def test_a_list_before_a_relation_asks_it_of_each():
+    """"Put chisel1 and the saw down on south": both on south, one request each."""
+    g, vocabulary = grounding("Put chisel1 and the saw down on south.")
+    assert g.demands(vocabulary) == [frozenset({("tool-on", t, "south")}) for t in ("chisel1", "saw")]
+    g, vocabulary = grounding("Pick up chisel1 and sharpen chisel2.")  # a verb of its own: no sharing
+    assert frozenset({("sharpened", "chisel1")}) not in g.demands(vocabulary)
+
+
+def test_a_quantifier_counts_and_a_place_restricts_which_objects():
+    """"all three tools": each tool; "both tools from north": the two on north now, less
+    where they start."""
+    g, vocabulary = grounding("Sharpen all three tools.")
+    assert g.demands(vocabulary) == [frozenset({("sharpened", t)}) for t in ("chisel1", "chisel2", "saw")]
+    g, vocabulary = grounding("Pick up both tools from north.")
+    assert g.demands(vocabulary) == [frozenset({("not", "tool-on", t, "north")}) for t in ("chisel1", "saw")]
+
+
+def test_a_word_made_with_un_denies_the_relation():
+    sharp = PROBLEM.replace("(has-vice south)", "(has-vice south) (sharpened chisel1) (sharpened chisel2)")
+    problem = tamp.load_problem(sharp, tamp.load_domain(DOMAIN))
+    g = Grounding(problem, tamp.ground(problem), "Pick up the tool that's still unsharpened.")
+    assert g._read("pick up the tool that's still unsharpened")[0] == {"saw"}
+
+
+def test_camel_case_names_say_their_words():
+    """``heaterRunning`` says "heater" and "running" though the parser keeps ``heaterrunning``."""
+    def camel(text: str) -> str:
+        return text.replace("heater-running", "heaterRunning").replace("tool-on", "toolOn")
+
+    problem = tamp.load_problem(camel(PROBLEM), tamp.load_domain(camel(DOMAIN)))
+    task = tamp.ground(problem)
+    g = Grounding(problem, task, "Stop the heater that is running.")
+    assert g._read("stop the heater that is running")[0] == {"h2"}
+    assert max(literals(task), key=g.prior) == ("not", "heaterrunning", "h2")

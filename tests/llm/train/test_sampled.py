@@ -30,6 +30,28 @@ def test_names_split_at_separators_digits_and_sibling_letters():
     assert sibling_splits(["kitchen"]) == {"kitchen": "kitchen"}
 
 
+def test_names_are_split_as_the_files_spell_them():
+    """PDDL is case insensitive and the parser keeps names in lower case; their words come
+    from the spelling the files wrote (``inTank``, ``triXRoll``), comments and strings aside."""
+    domain = tamp.load_domain("""
+    ; a comment saying InTank and TANKEMPTY is not a spelling
+    (define (domain darkRoom) (:requirements :strips :typing)
+      (:types film tank) (:predicates (inTank ?f - film ?t - tank) (tankEmpty ?t - tank))
+      (:action loadTank :parameters (?f - film ?t - tank) :text "load {?f} into {?t}"
+        :precondition (tankEmpty ?t) :effect (and (inTank ?f ?t) (not (tankEmpty ?t)))))""")
+    problem = tamp.load_problem("""(define (problem p) (:domain darkRoom)
+      (:objects triXRoll - film tankA tankB - tank) (:init (tankEmpty tankA) (tankEmpty tankB))
+      (:goal (inTank triXRoll tankA)))""", domain)
+    assert set(domain.predicates) == {"intank", "tankempty"}
+    assert domain.written("intank") == "inTank" and problem.written("tankempty") == "tankEmpty"
+    assert problem.written("trixroll") == "triXRoll" and problem.written("loadtank") == "loadTank"
+    assert split_words("triXRoll") == ["tri", "x", "roll"]
+    words = Words(problem)
+    assert words.obj("trixroll") == "tri x roll" and words.obj("tanka") == "tank a"
+    assert words.atom(("tankempty", "tankb")) == "tank b is empty"
+    assert words.atom(("intank", "trixroll", "tanka")) == "tri x roll is in tank a"
+
+
 def test_atoms_without_templates_read_from_their_names():
     words = Words(courier())
     assert words.atom(("robot-at", "roomb")) == "robot is at room b"

@@ -39,6 +39,14 @@ def test_labels_cover_exactly_the_target(tiny):
     assert labels[0] == -100 and labels[-1] == ids[-1]
 
 
+def trained_on_gpt2(adapter: Path, copy: Path) -> tuple[Path, dict]:
+    """A copy of ``adapter`` whose config names another base model; (the copy, its own config)."""
+    shutil.copytree(adapter, copy)
+    config = json.loads((copy / "adapter_config.json").read_text())
+    (copy / "adapter_config.json").write_text(json.dumps({**config, "base_model_name_or_path": "gpt2"}))
+    return copy, config
+
+
 def test_a_few_steps_train_and_the_adapter_loads(tiny):
     data, _, result, out = tiny
     assert result.steps == 3 and result.target_tokens > 0 and all(l > 0 for l in result.losses)
@@ -68,10 +76,7 @@ def test_adapters_that_do_not_match_the_model_are_refused(tiny, tmp_path):
     from safetensors.torch import load_file, save_file
 
     _, _, _, out = tiny
-    other = tmp_path / "other"
-    shutil.copytree(out, other)
-    config = json.loads((other / "adapter_config.json").read_text())
-    (other / "adapter_config.json").write_text(json.dumps({**config, "base_model_name_or_path": "gpt2"}))
+    other, config = trained_on_gpt2(out, tmp_path / "other")
     with pytest.raises(TampError, match=f"adapter {other} does not match model {MODEL_ID}: it was trained on gpt2"):
         LocalModel(adapter=other, dtype="float32")
     (other / "adapter_config.json").write_text(json.dumps({**config, "r": 4}))  # the tensors are rank 8
@@ -89,10 +94,7 @@ def test_adapters_that_do_not_match_the_model_are_refused(tiny, tmp_path):
 
 def test_cli_reports_a_bad_adapter_in_one_line(tiny, tmp_path):
     _, _, _, out = tiny
-    bad = tmp_path / "bad"
-    shutil.copytree(out, bad)
-    config = json.loads((bad / "adapter_config.json").read_text())
-    (bad / "adapter_config.json").write_text(json.dumps({**config, "base_model_name_or_path": "gpt2"}))
+    bad, _ = trained_on_gpt2(out, tmp_path / "bad")
     env = {**__import__("os").environ, "TAMP_LLM_ADAPTER": str(bad)}
     r = subprocess.run([sys.executable, "-m", "tamp.cli", "plan", "domains/blocks/domain.pddl", "domains/blocks/problems/stack3.pddl",
                         "--planner", "saycan"], capture_output=True, text=True, cwd=ROOT, env=env)  # fmt: skip
