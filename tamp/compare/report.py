@@ -238,7 +238,8 @@ def write_png(summary: list[dict], path: Path, key: str = "problem", title: str 
     panels = [p for p in PANELS if all(s.get(p[0]) is not None for s in summary) and any(s[p[0]] for s in summary)]
     width = 0.8 / max(len(planners), 1)
     fig, axes = plt.subplots(len(panels), 1, sharex=True, squeeze=False,
-                             figsize=(max(4.0, 1.3 * len(problems) * max(1, len(planners)) / 2 + 2), 1.2 + 2.2 * len(panels)))
+                             figsize=(min(14.0, max(4.0, 0.65 * len(problems) * max(1, len(planners)) + 2)),
+                                      1.2 + 2.2 * len(panels)))
     for ax, (field, label, scale) in zip(axes[:, 0], panels):
         value = {(s["planner"], s[key]): s[field] for s in summary}
         for k, planner in enumerate(planners):
