@@ -8,6 +8,7 @@ text2motion (the language model proposes each step, geometry checks it). One tab
 (success, plan length, time, LLM calls) is printed, and results.csv, results.md and the
 chart results.png go into --out. The hook tasks show the point of verification: the direct
 plan (pick the box) fails geometrically, and the planners find the plan with the hook.
+Exit 0 when every run completed (a plan that fails is a result), 1 when one crashed.
 """
 
 from __future__ import annotations
@@ -28,7 +29,9 @@ def compare(paths: list[Path], seed: int, workers: int, out: Path) -> list[dict]
     from tamp.compare.report import table, write_all
     from tamp.compare.runner import jobs_for, run_all
 
-    jobs = jobs_for([str(p) for p in paths], list(PLANNERS), [seed], time_limit=60)
+    # 120 s, the planners' default: a worker's first LLM run also loads the model, which on a fresh
+    # install (cold caches, both workers at once) took 60 s in CI
+    jobs = jobs_for([str(p) for p in paths], list(PLANNERS), [seed], time_limit=120)
     count = iter(range(1, len(jobs) + 1))
     rows = run_all(jobs, workers=workers,
                    progress=lambda line: print(f"  [{next(count)}/{len(jobs)}] {line}", file=sys.stderr))
@@ -66,7 +69,7 @@ def main() -> int:
     solved = {p: sum(s["success"] == 1.0 for s in summary if s["planner"] == p) for p in PLANNERS}
     print(f"== solved per planner: {', '.join(f'{p} {n}/{len(paths)}' for p, n in solved.items())}"
           f" in {time.perf_counter() - start:.1f} s (seed {args.seed})")
-    return 0 if all(n == len(paths) for n in solved.values()) else 1
+    return 1 if any(s["errors"] for s in summary) else 0  # as tamp compare: a failed plan is a result, a crash is not
 
 
 if __name__ == "__main__":
