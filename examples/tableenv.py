@@ -28,13 +28,12 @@ def compare(paths: list[Path], seed: int, workers: int, out: Path) -> list[dict]
     """Every task with every planner of :data:`PLANNERS` (``tamp compare``'s runner); the summary."""
     from tamp.compare.report import table, write_all
     from tamp.compare.runner import jobs_for, run_all
+    from tamp.progress import numbered_lines
 
     # 120 s, the planners' default: a worker's first LLM run also loads the model, which on a fresh
     # install (cold caches, both workers at once) took 60 s in CI
     jobs = jobs_for([str(p) for p in paths], list(PLANNERS), [seed], time_limit=120)
-    count = iter(range(1, len(jobs) + 1))
-    rows = run_all(jobs, workers=workers,
-                   progress=lambda line: print(f"  [{next(count)}/{len(jobs)}] {line}", file=sys.stderr))
+    rows = run_all(jobs, workers=workers, progress=numbered_lines(len(jobs)))
     summary, written = write_all(rows, out)
     print(table(summary))
     print(f"wrote {written['csv']}, {written['md']}, {written['png']}")

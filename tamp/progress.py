@@ -8,12 +8,13 @@ the elapsed time, only when stderr is a terminal and only once the work has run 
 
 from __future__ import annotations
 
+import itertools
 import sys
 import threading
 import time
 from contextlib import contextmanager
 from dataclasses import dataclass, field
-from typing import Any, Iterator, TextIO
+from typing import Any, Callable, Iterator, TextIO
 
 
 @dataclass
@@ -93,6 +94,17 @@ def shown(label: str, total: int | None = None, *, stream: TextIO | None = None,
         stop.set()
         thread.join()
         line.close()
+
+
+def numbered_lines(total: int, stream: TextIO | None = None) -> Callable[[str], None]:
+    """A progress callback for logs and pipes: each call prints ``  [k/total] line`` on
+    ``stream`` (stderr), where a terminal gets :func:`tick`'s line instead."""
+    count = itertools.count(1)
+
+    def say(line: str) -> None:
+        print(f"  [{next(count)}/{total}] {line}", file=stream or sys.stderr, flush=True)
+
+    return say
 
 
 def _isatty(stream: TextIO) -> bool:

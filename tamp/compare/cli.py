@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import itertools
 import sys
 from pathlib import Path
 
@@ -162,7 +161,7 @@ def _sweep(args, jobs: list) -> list[dict] | None:
     kept); None after printing why an existing results.csv cannot be resumed."""
     from tamp.compare.stream import Sweep
     from tamp.errors import TampError
-    from tamp.progress import shown, tick
+    from tamp.progress import numbered_lines, shown, tick
 
     if args.execute:
         from tamp.compare.runner import SKILL_VARIANTS
@@ -182,9 +181,7 @@ def _sweep(args, jobs: list) -> list[dict] | None:
     if args.resume:
         print(f"resuming: {len(jobs) - len(sweep.todo)} of {len(jobs)} runs already in {sweep.path}", file=sys.stderr)
     # on a terminal one line counts the runs and names the running ones; piped, a line per finished run
-    count, total = itertools.count(1), len(sweep.todo)
-    progress = tick if sys.stderr.isatty() else lambda line: print(f"  [{next(count)}/{total}] {line}", file=sys.stderr,
-                                                                    flush=True)  # fmt: skip
+    progress = tick if sys.stderr.isatty() else numbered_lines(len(sweep.todo))
     try:
         with shown("compare runs", total=len(sweep.todo), delay=0.0):
             return sweep.run(workers=args.workers, backend=args.backend, address=args.address, retries=args.retries,

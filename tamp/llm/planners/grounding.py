@@ -158,6 +158,7 @@ class Grounding:
         text = self._text = spelled_out(written_names(instruction or "", objects, written), objects, written).lower()
         domain = problem.domain
         self._own = {p: self._own_words(domain, p) for p in {f[0] for f in task.facts} | set(domain.predicates)}
+        self._relation_words = {w for sets in self._own.values() for words in sets for w in words}
         self._skills = {name.lower(): self._skill_words(sk) for name, sk in domain.skills.items()}
         self._short_words = {w for sets in (*self._own.values(), *self._skills.values()) for words in sets
                              for w in words if abbreviated(w)}  # fmt: skip
@@ -185,7 +186,7 @@ class Grounding:
         beside ``box_wagon``). The second, of such words: "sheet" -> ``sheeta``, ``sheetb``.
         The third: ``bk`` -> ``{bk1}``, ``rpt`` -> ``{rpt1, rpt2}``
         (:mod:`tamp.llm.planners.abbreviations`)."""
-        own = {w for sets in self._own.values() for words in sets for w in words}
+        own = set(self._relation_words)
         own |= {w for sets in self._skills.values() for words in sets for w in words}
         own |= {w for w, objects in self._typed.items() if len(objects) > 1}  # "the wagon": any of the wagons
         owners: dict[str, set[str]] = {}
@@ -317,12 +318,16 @@ class Grounding:
                 continue
             for j in range(i + 1, min(i + 6, len(tokens) - 1)):
                 if tokens[j] in _PLACE:
-                    where = tokens[j + 2] if tokens[j + 1] == "the" and j + 2 < len(tokens) else tokens[j + 1]
-                    there = {o for f in self._facts_now if where in f[1:] for o in f[1:] if o in kind and o != where}
+                    where = _after_place(tokens, j)
+                    there = self._put_with(kind, where)
                     if where in self.objects and len(there) == 1:
                         out |= there
                     break
         return out
+
+    def _put_with(self, kind: set[str], where: str | None) -> set[str]:
+        """The objects of ``kind`` an initial fact puts with ``where`` ("the wagon in the coal_yard")."""
+        return {o for f in self._facts_now if where in f[1:] for o in f[1:] if o in kind and o != where}
 
     def _relative(self, tokens: list[str]) -> set[str]:
         """Objects described by what holds of them now: a relative phrase whose words say an
@@ -347,9 +352,8 @@ class Grounding:
     def _undone(self, span: list[str]) -> tuple[list[str], bool]:
         """``span`` with a word "un" makes of a relation's word said as that word, and whether
         one was: "the frame that's been uncapped" says ``capped`` denied."""
-        own = {w for sets in self._own.values() for words in sets for w in words}
         for i, w in enumerate(span):
-            if w.startswith("un") and len(w) > 4 and stem(w[2:]) in own:
+            if w.startswith("un") and len(w) > 4 and stem(w[2:]) in self._relation_words:
                 return [*span[:i], w[2:], *span[i + 1 :]], True
         return span, False
 
@@ -523,12 +527,10 @@ class Grounding:
             at = i + 2 if tokens[i + 1 : i + 2] and _COUNT.fullmatch(tokens[i + 1]) else i + 1
             if q not in quantifiers or at >= len(tokens) or not (kind := self._kind(tokens[at])):
                 continue
-            nxt = tokens[at + 1 : at + 4]
-            if nxt[:1] and nxt[0] in _RESTRICTED:
+            nxt = tokens[at + 1] if at + 1 < len(tokens) else ""
+            if nxt in _RESTRICTED:
                 continue
-            where = [t for t in nxt[1:] if t != "the"][:1] if nxt[:1] and nxt[0] in _PLACE else []
-            there = {o for f in self._facts_now if where and where[0] in f[1:] for o in f[1:] if o in kind}
-            out.append(there or kind)
+            out.append((self._put_with(kind, _after_place(tokens, at + 1)) or kind) if nxt in _PLACE else kind)
         return out
 
     def _denied(self, tokens: list[str], meets: frozenset, words: dict[str, float], vocabulary: set) -> list[tuple]:
@@ -562,6 +564,12 @@ class Grounding:
         if negated:
             said = [a for a in said if is_negative(a)] or said
         return frozenset(said)
+
+
+def _after_place(tokens: list[str], at: int) -> str | None:
+    """The word a place word at ``at`` names ("in the coal_yard": ``coal_yard``), one "the" skipped."""
+    j = at + 2 if tokens[at + 1 : at + 2] == ["the"] else at + 1
+    return tokens[j] if j < len(tokens) else None
 
 
 def _negations(text: str) -> list[str]:
