@@ -5,7 +5,8 @@ for none); ``TAMP_LLM_ADAPTER`` (a folder, or ``none``); the domain's own adapte
 (``<domain folder>/llm/adapter``, made by ``tamp train-llm``); else the general adapter
 shipped in this folder (``general/``, trained across many domains; its ``training.json``
 holds the command). A run then asks what it got (:func:`adapter_kind`, :func:`trained_here`,
-:func:`adapter_shows_goals`): that decides the prompts and the goal scoring.
+:func:`trained_on_templates`, :func:`adapter_shows_goals`): that decides the prompts and the
+goal scoring.
 """
 
 from __future__ import annotations
@@ -120,6 +121,19 @@ def trained_on(folder: Path) -> list[str]:
     except (OSError, ValueError, KeyError, TypeError):
         return []
     return [Path(d).name for d in domains] if isinstance(domains, list) else []
+
+
+def trained_on_templates(folder: Path | str | None) -> bool:
+    """Whether an adapter was trained on a domain's hand-written instruction templates
+    (``llm/instructions.json``, its ``training.json``'s ``data.templates``) rather than on
+    sampled goals with generic phrasings, as ``tamp train-llm`` makes without them."""
+    if not folder:
+        return False
+    try:
+        templates = json.loads((Path(folder) / "training.json").read_text())["data"]["templates"]
+    except (OSError, ValueError, KeyError, TypeError):
+        return False
+    return isinstance(templates, str) and templates.endswith("instructions.json")
 
 
 def adapter_folder(problem: Problem, adapter: str | None) -> Path | None:

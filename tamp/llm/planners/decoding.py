@@ -72,13 +72,15 @@ DECODE_SHARE = 0.6
 # much as the option tokens it scores, and an atom far down one position's ranking rarely
 # tops the next (see docs/llm-new-domains.md, eighth session). 0 scores every literal.
 SHORTLIST = 16
-# Goal sets: ``auto`` decodes under PMI unless the model's adapter was trained on this domain
-# (``sum``). A model on a domain it never saw copies the listed relations ("Launder the black
+# Goal sets: ``auto`` decodes under PMI unless the model's adapter was trained on this domain's
+# hand-written templates (``sum``). A model on a domain it never saw copies the listed relations ("Launder the black
 # dress." decoded as in-hamper(black-dress), which the prompt lists, 8 nats above
 # laundered(black-dress)); the content-free prompt lists them too, so PMI keeps what the
 # instruction adds. Dev set of benchmarks/llm_new_domains.py, llmp, general adapter: sum
 # 44/107, pmi 69/107. With TableEnv's own adapter PMI decodes sets that cannot be planned
 # (task 2 seed 8: 120 s, unsolved; sum: 7.5 s, solved), and ``sum`` may stop decoding early.
+# An adapter ``tamp train-llm`` made from sampled goals (4 minutes from the general one) still
+# copies the list: held-out 7 (read since), llmp under sum 16/52, under pmi 33/52, general 27/52.
 GOAL_NORMALIZE = "auto"
 GOAL_NORMALIZATIONS = (*NORMALIZATIONS, "auto")
 
@@ -91,10 +93,10 @@ def check_normalize(normalize: str, allowed: tuple[str, ...] = NORMALIZATIONS) -
     return normalize
 
 
-def resolve_normalize(normalize: str, own_adapter: bool) -> str:
-    """``normalize`` with ``auto`` resolved: ``sum`` under the domain's own adapter, else ``pmi``
-    (see :data:`GOAL_NORMALIZE`)."""
-    return ("sum" if own_adapter else "pmi") if normalize == "auto" else normalize
+def resolve_normalize(normalize: str, own_templates: bool) -> str:
+    """``normalize`` with ``auto`` resolved: ``sum`` under the domain's own adapter trained on
+    its hand-written templates, else ``pmi`` (see :data:`GOAL_NORMALIZE`)."""
+    return ("sum" if own_templates else "pmi") if normalize == "auto" else normalize
 
 
 def check_copy_atoms(copy_atoms) -> bool:
@@ -390,7 +392,7 @@ def predict_goal_sets(run, normalize: str = "sum", beam: int = 2, top: int = 3, 
     set costs per request of the instruction it leaves unmet (nats; 0 turns it off)."""
     task = run.symbolic.task
     root = run.root()
-    normalize = resolve_normalize(normalize, run.session.own_adapter)
+    normalize = resolve_normalize(normalize, run.session.own_templates)
     prompt, null = run.prompt_pair("goals", root, normalize)
     space = run.state_space
     consistent = joinable = None

@@ -102,7 +102,7 @@ def hierarchical(
     check_normalize(normalize, GOAL_NORMALIZATIONS)
     check_done_value(done_value)
     run = Run(problem, "hierarchical", backend, seed, time_limit, examples, adapter=adapter)
-    normalize = resolve_normalize(normalize, run.session.own_adapter)
+    normalize = resolve_normalize(normalize, run.session.own_templates)
     candidates: list[dict] = []
     extra = {"candidates": candidates, "normalize": normalize, "decoding": "structured", "done_value": done_value}
     belief = done_belief(run, done_value, lexical, extra)

@@ -63,7 +63,7 @@ def saycan(
     """SayCan: greedy skill selection by p_LLM x p_affordance (see the module docstring).
 
     ``normalize``: ``"auto"`` (the default: ``"sum"``, the summed log-probability, under the
-    domain's own adapter, where it measured best, ``benchmarks/llm_planning.py --normalize
+    domain's own adapter trained on its templates, where it measured best, ``benchmarks/llm_planning.py --normalize
     mean,sum,pmi``; ``"pmi"`` elsewhere: 32 of the 107 dev rows of
     ``benchmarks/llm_new_domains.py`` against 15), ``"sum"``, ``"mean"`` (per-token mean) or
     ``"pmi"`` (see :mod:`tamp.llm.planners.decoding`). ``done_value``: ``"goals"`` or ``"model"``
@@ -73,7 +73,7 @@ def saycan(
     check_normalize(normalize, GOAL_NORMALIZATIONS)
     check_done_value(done_value)
     run = Run(problem, "saycan", backend, seed, time_limit, examples, adapter=adapter)
-    normalize = resolve_normalize(normalize, run.session.own_adapter)
+    normalize = resolve_normalize(normalize, run.session.own_templates)
     extra = {"normalize": normalize, "done_value": done_value}
     belief = done_belief(run, done_value, lexical, extra)
     extra["max_steps"] = max_steps = step_limit(run, max_steps, belief)

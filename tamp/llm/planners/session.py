@@ -126,7 +126,8 @@ class LanguageSession:
     trained on prompts without few-shot examples, so it gets none unless ``examples`` are given."""
 
     def __init__(self, problem: Problem, backend, adapter: str | bool | None = None, examples=None) -> None:
-        from tamp.llm.adapters import adapter_folder, adapter_kind, adapter_option, adapter_shows_goals, trained_here
+        from tamp.llm.adapters import (adapter_folder, adapter_kind, adapter_option, adapter_shows_goals, trained_here,
+                                       trained_on_templates)
         from tamp.llm.planners.prompts import FewShot, load_fewshot
 
         self.fewshot = load_fewshot(problem, examples)
@@ -134,13 +135,16 @@ class LanguageSession:
         model_adapter = getattr(self.account.model, "adapter", None)
         self.adapted = bool(model_adapter)
         # an adapter trained only on instruction-alone next-skill prompts is not shown goal sets
-        self.shows_goals = not self.adapted or adapter_shows_goals(adapter_folder(problem, model_adapter))
+        folder = adapter_folder(problem, model_adapter)
+        self.shows_goals = not self.adapted or adapter_shows_goals(folder)
         if self.adapted and examples is None:
             self.fewshot = FewShot(self.fewshot.header, [], self.fewshot.source)
         self.account.prompt = (f"few-shot: {len(self.fewshot.examples)} examples ({self.fewshot.source or 'given'})"
                                if self.fewshot.examples else "zero-shot")  # fmt: skip
         self.account.adapter_kind = adapter_kind(problem, model_adapter)
-        self.own_adapter = trained_here(problem, model_adapter)
+        # the domain's own adapter, trained on its hand-written templates: scored by ``sum``
+        # (decoding.resolve_normalize); one train-llm made from sampled goals scores as the general one
+        self.own_templates = trained_here(problem, model_adapter) and trained_on_templates(folder)
 
     def prompt_pair(self, mode: str, objects, relations: list[str], instruction: str, normalize: str,
                     **kwargs) -> tuple[str, str | None]:  # fmt: skip

@@ -19,7 +19,7 @@
    verified until one is: a dead end only when no applicable skill is feasible (measured on
    the suite: "put every box on the rack" was lost when the model's top 3 after picking the
    hook were all infeasible).
-3. **Shooting first** (``shooting="first"``, the default with the domain's own adapter;
+3. **Shooting first** (``shooting="first"``, the default with the domain's own templated adapter;
    Text2Motion's *hybrid* planner):
    before the search, the LLM decodes ``top_k`` whole plans (as the ``hierarchical``
    planner does); the best-scored one that verifies geometrically and ends where the first
@@ -313,7 +313,7 @@ def text2motion(
     checked the same way. ``proposal``: ``"score"`` or ``"generate"`` (module docstring).
     ``max_steps``: the search depth; by default :func:`search_depth` of the first predicted set.
     ``shooting``: ``"first"``, ``"fallback"``, ``"none"``, or ``"auto"``: ``"first"`` under the
-    domain's own adapter, else ``"none"`` (module docstring, item 3).
+    domain's own adapter trained on its templates, else ``"none"`` (module docstring, item 3).
     ``miss_cost``: what a predicted set pays per named object it leaves out
     (:func:`tamp.llm.planners.decoding.decode_goal_sets`). ``copy_atoms``: the atoms the
     instruction writes out, the counts it puts on a type and the objects it lists are
@@ -335,7 +335,7 @@ def text2motion(
     check_normalize(goal_normalize, GOAL_NORMALIZATIONS)
     run = Run(problem, "text2motion", backend, seed, time_limit, examples, adapter=adapter)
     if shooting == "auto":
-        shooting = "first" if run.session.own_adapter else "none"
+        shooting = "first" if run.session.own_templates else "none"
     top_k, beam = max(1, int(top_k)), max(1, int(beam))
     belief, decoding = _goal_sets(run, goals, dict(
         normalize=goal_normalize, beam=goal_beam, top=top_k, miss_cost=miss_cost, copy_atoms=copy_atoms, lexical=lexical))

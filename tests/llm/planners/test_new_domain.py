@@ -13,6 +13,7 @@ from pathlib import Path
 from tamp.llm.planners.common import understood
 from tamp.llm.adapters import GENERAL_ADAPTER
 
+ROOT = Path(__file__).resolve().parents[3]
 COURIER = Path(__file__).resolve().parents[1] / "train" / "data" / "courier"
 
 
@@ -167,3 +168,18 @@ def test_an_adapter_trained_on_this_domain_alone_counts_as_its_own(tmp_path):
         (folder / "training.json").write_text(json.dumps({"data": {"domains": domains}}))
         assert trained_here(loaded, str(folder)) is expected, name
     assert not trained_here(loaded, str(GENERAL_ADAPTER)) and not trained_here(loaded, None)
+
+
+def test_auto_scores_by_sum_only_under_an_adapter_trained_on_the_domains_templates():
+    """``auto`` goal scoring: ``sum`` under the shipped domains' adapters (trained on their
+    ``llm/instructions.json``), ``pmi`` under one ``tamp train-llm`` made from sampled goals."""
+    from tamp.llm.adapters import trained_on_templates
+    from tamp.llm.planners.decoding import resolve_normalize
+
+    assert trained_on_templates(ROOT / "domains" / "tableenv" / "llm" / "adapter")
+    assert trained_on_templates(ROOT / "domains" / "blocks" / "llm" / "adapter")
+    assert not trained_on_templates(GENERAL_ADAPTER) and not trained_on_templates(None)
+    sampled = json.loads((GENERAL_ADAPTER / "training.json").read_text())["data"]["templates"]
+    assert "sampled" in sampled
+    assert resolve_normalize("auto", True) == "sum" and resolve_normalize("auto", False) == "pmi"
+    assert resolve_normalize("mean", True) == "mean"
