@@ -345,17 +345,28 @@ def test_a_tokenizer_that_adds_bos_gets_it_before_every_prompt(local, monkeypatc
 
 
 @needs_model
-def test_sliding_window_models_score_each_option_alone_with_the_same_values(local, monkeypatch):
-    """Sliding-window models (Gemma 3) score option by option, without a packed batch's mask
-    or a kept cache; on SmolLM2 that path gives the packed batch's values."""
+def test_sliding_window_models_pack_only_what_fits_their_window_with_the_same_values(local, monkeypatch):
+    """Sliding-window models (Gemma 3) pack options into batches whose context and option
+    tokens fit in the window (where it cuts nothing), and score the rest option by option,
+    without a packed batch's mask or a kept cache; on SmolLM2 every split gives the packed
+    batch's values: no window (all alone), one that fits two or three options a batch, a
+    large one (one batch)."""
     from transformers import Gemma3TextConfig, LlamaConfig
 
     from tamp.llm.backends.local import sliding_window
 
     assert sliding_window(Gemma3TextConfig()) and not sliding_window(LlamaConfig())
     packed = local.score(PROMPT, OPTIONS)
+    context = len(local._encode(PROMPT)[0])
     monkeypatch.setattr(local, "_sliding", True)
-    plain = local.score(PROMPT, OPTIONS)
-    for a, b in zip(packed.scores, plain.scores):
-        assert (a.option, a.tokens) == (b.option, b.tokens)
-        assert a.logprob == pytest.approx(b.logprob, abs=1e-3)
+    batches = []
+    monkeypatch.setattr(local, "_score_batch", lambda *a, f=local._score_batch: batches.append(len(a[2])) or f(*a))
+    for window in (0, context + 6, 4096):
+        monkeypatch.setattr(local, "_window", window)
+        batches.clear()
+        split = local.score(PROMPT, OPTIONS)
+        for a, b in zip(packed.scores, split.scores):
+            assert (a.option, a.tokens) == (b.option, b.tokens)
+            assert a.logprob == pytest.approx(b.logprob, abs=1e-3), window
+        live = len(OPTIONS) - 1  # the empty option scores 0 without a pass
+        assert {0: batches == [], 4096: batches == [live]}.get(window, len(batches) > 1 and sum(batches) <= live), batches

@@ -253,9 +253,10 @@ class LocalModel(LanguageModel):
         self._lock = threading.Lock()
         # Sliding-window attention (Gemma 3: 512 tokens): its cache cannot be cropped back to
         # the context once the prompt is longer than the window, and a packed batch's mask
-        # would override the window, so such models score option by option (_score_plain),
-        # which keeps no cache.
+        # would override the window, so such models pack only options that fit in the window
+        # with their context (_score_windowed) and score the others alone (_score_plain).
         self._sliding = sliding_window(self.model.config)
+        self._window = int(getattr(self.model.config, "sliding_window", 0) or 0) if self._sliding else 0
         self.prefix_cache = bool(prefix_cache)
         # (context ids, key/value cache, last logits) of recent score calls, newest last: a
         # beam of hypotheses and PMI's content-free prompt alternate between a few contexts
@@ -356,7 +357,7 @@ class LocalModel(LanguageModel):
             with self._lock, torch.inference_mode():
                 torch.set_num_threads(self.threads)
                 if self._sliding:
-                    sums = self._score_plain(seqs, starts, live)
+                    sums = self._score_windowed(seqs, starts, live, shared)
                 else:
                     sums = self._score_batch(seqs, starts, live, shared)
             for i, (total, count) in zip(live, sums):
@@ -382,6 +383,34 @@ class LocalModel(LanguageModel):
             picked = torch.log_softmax(self._logits(hidden), dim=-1).gather(1, torch.tensor(ids[first:])[:, None])[:, 0]
             out.append((float(picked.sum()), len(ids) - first))
         return out
+
+    def _score_windowed(self, seqs, starts, live, shared) -> list[tuple[float, int]]:
+        """A sliding-window model's scores: packed batches (:meth:`_score_batch`) of options
+        whose context and tokens together fit in the window, where the window cuts nothing and
+        the packed mask is exact, and option by option (:meth:`_score_plain`) the rest. Gemma 3
+        270M's 512-token window holds most goal-decoding prompts with a few dozen options."""
+        window = self._window
+        out: dict[int, tuple[float, int]] = {}
+        group: list[int] = []
+        used = shared
+
+        def flush() -> None:
+            out.update(zip(group, self._score_batch(seqs, starts, group, shared)))
+            group.clear()
+
+        for i in live:
+            extra = len(seqs[i]) - shared
+            if not window or shared + extra > window:
+                out[i] = self._score_plain(seqs, starts, [i])[0]
+                continue
+            if used + extra > window:
+                flush()
+                used = shared
+            group.append(i)
+            used += extra
+        if group:
+            flush()
+        return [out[i] for i in live]
 
     def _score_batch(self, seqs, starts, live, shared) -> list[tuple[float, int]]:
         """Sum the option tokens' log-probabilities in one forward pass.
