@@ -62,10 +62,17 @@ def _build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", metavar="JSONFILE", help="write the result as JSON (with replay data for scenes)")
     p.add_argument("--render", metavar="OUT", help="draw key frames of a geometric plan (.png or .gif)")
 
-    v = sub.add_parser("validate", help="validate a plan file (symbolically)", epilog=EXIT_CODES)
+    v = sub.add_parser("validate", help="validate a plan file: symbolically, and its geometry when the problem has "
+                                        "a scene", epilog=EXIT_CODES)  # fmt: skip
     v.add_argument("files", nargs="+", metavar="[DOMAIN] PROBLEM PLANFILE",
                    help="the plan file, after its problem and that problem's domain (default: the domain file beside "
                         "the problem)")
+    v.add_argument("--symbolic", action="store_true", help="check only the symbolic plan, not its geometry (default: "
+                                                           "both, for a problem with a scene)")  # fmt: skip
+    v.add_argument("--seed", type=int, help="samples the scene and seeds the geometric sampling (default: the scene's "
+                                            "own seed)")  # fmt: skip
+    v.add_argument("--time-limit", type=float, default=60.0, metavar="SECONDS",
+                   help="seconds for geometric verification (default 60)")
 
     # Learned feasibility and planner comparison load torch / matplotlib only when they run.
     from tamp.compare.cli import register as register_compare
@@ -85,7 +92,12 @@ def _build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = _build_parser().parse_args(argv)
+    try:  # the parser lists registered names: TAMP_PLUGINS is imported while it is built
+        parser = _build_parser()
+    except TampError as err:
+        print(err.render(), file=sys.stderr)
+        return EXIT_INPUT
+    args = parser.parse_args(argv)
     try:
         if hasattr(args, "func"):  # subcommands registered by tamp.learned.feasibility and tamp.compare
             return args.func(args)
@@ -226,11 +238,24 @@ def _validate(args) -> int:
     text, file = read_source(Path(args.plan))
     steps = parse_plan(text, file)
     result = validate(problem, steps)
-    if result.valid:
-        print(f"plan valid: {len(steps)} steps reach the goal")
+    if not result.valid:
+        print(f"plan invalid: {result.message()}")
+        return EXIT_FAIL
+    if args.symbolic or problem.initial_scene is None:
+        where = "; geometry not checked (--symbolic)" if problem.initial_scene is not None else " (no scene)"
+        print(f"plan valid: {_count(len(steps), 'step')} reach the goal{where}")
         return EXIT_OK
-    print(f"plan invalid: {result.message()}")
-    return EXIT_FAIL
+    from tamp.verify.planner import verify_steps  # geometry loads only when a scene needs it
+
+    plan, judgement = verify_steps(problem, steps, seed=problem.planning_seed(args.seed), time_limit=args.time_limit)
+    geometry = plan.stats.geometry
+    if not judgement.success:
+        print(f"plan invalid: {_count(len(steps), 'step')} reach the goal symbolically, but {judgement.reason}")
+        return EXIT_FAIL
+    print(f"plan valid: {_count(len(steps), 'step')} reach the goal, and their geometry verifies "
+          f"({_count(geometry.samples, 'sample')}, {_count(geometry.motion_plans, 'motion plan')}, "
+          f"{geometry.seconds:.2f} s)")  # fmt: skip
+    return EXIT_OK
 
 
 def entry_point() -> None:

@@ -273,3 +273,20 @@ def test_old_option_spellings_stay_as_hidden_aliases():
     assert parser.parse_args(["train-llm", "d"]).heldout == 40 and not parser.parse_args(["train-llm", "d"]).evaluate_only
     shown = tamp_cli("train-llm", "--help").stdout
     assert "--held-out" in shown and "--evaluate " in shown and "--heldout" not in shown and "--evaluate-only" not in shown
+
+
+def test_validate_checks_the_geometry_of_a_scene_problem(tmp_path):
+    """On a problem with a scene ``validate`` verifies the plan's geometry and says so: BFS's
+    plan for task 4 (pull the red box into reach with the hook) verifies; the same plan without
+    the pull is symbolically valid but has no IK solution, exit 1; ``--symbolic`` skips it."""
+    task = ROOT / "domains" / "tableenv" / "problems" / "task4-out-of-reach.pddl"
+    good, bad = tmp_path / "good.plan", tmp_path / "bad.plan"
+    good.write_text("(pick hook)\n(pull red hook)\n(place hook table)\n(pick red)\n(place red rack)\n")
+    bad.write_text("(pick hook)\n(place hook table)\n(pick red)\n(place red rack)\n")
+    out = tamp_cli("validate", task, good)
+    assert out.returncode == 0 and "plan valid: 5 steps reach the goal, and their geometry verifies" in out.stdout
+    out = tamp_cli("validate", task, bad)
+    assert out.returncode == 1, out.stdout + out.stderr
+    assert "reach the goal symbolically, but no geometry for these steps: step 3 (pick red)" in out.stdout
+    out = tamp_cli("validate", "--symbolic", task, bad)
+    assert out.returncode == 0 and "geometry not checked (--symbolic)" in out.stdout

@@ -24,7 +24,7 @@ from tamp.progress import tick
 from tamp.stats import StepFailure, VerificationStats
 from tamp.verify.context import GeometryContext, VerifyOptions
 from tamp.verify.replay import replay_data
-from tamp.verify.verdict import check
+from tamp.verify.verdict import Judgement, Verdict, check
 from tamp.verify.verifier import PrefixCache, Verification, verify
 
 
@@ -102,3 +102,18 @@ def geometry_stats(ctx: GeometryContext, tried: int, seconds: float, last: Verif
         failure = StepFailure((last.failed_step or 0) + 1, last.skill, last.reason)
     return VerificationStats(tried, round(seconds, 4), counts.samples, counts.ik_calls, counts.motion_plans,
                              counts.cartesian_paths, failure)  # fmt: skip
+
+
+def verify_steps(problem: Problem, steps: list[Step], *, seed: int | None = 0,
+                 time_limit: Deadline | float = 60.0) -> tuple[Plan, Judgement]:  # fmt: skip
+    """These ``steps`` alone (no other candidate) verified from the initial scene, and the one
+    verdict on them: ``tamp validate`` on a problem with a scene."""
+    start = time.perf_counter()
+    ctx = GeometryContext(problem.initial_scene, VerifyOptions(), seed, Deadline.of(time_limit))
+    last = verify(ctx, problem.initial_scene, list(steps), {})
+    reason = "" if last.ok else f"no geometry for these steps: step {(last.failed_step or 0) + 1} {last.skill}: {last.reason}"
+    plan = Plan(list(steps), "validate", last.ok, PlanStatus.SOLVED if last.ok else PlanStatus.GEOMETRY_FAILED, reason)
+    if not last.ok:
+        return _with_geometry_stats(plan, ctx, 1, start, last), Judgement(Verdict.UNVERIFIED, 0.0, reason)
+    plan.geometry = replay_data(ctx, last)
+    return _with_geometry_stats(plan, ctx, 1, start, last), check(problem, plan)
