@@ -1,14 +1,49 @@
-"""Name -> plugin registries (planners, skills, predicate classifiers, LLM backends)."""
+"""Name -> plugin registries (planners, skills, predicate classifiers, LLM backends).
+
+A plug-in comes either from an installed package's entry points (``tamp.planners``,
+``tamp.skills``, ``tamp.predicates``, ...: its module registers the name when imported), or,
+without packaging, from ``TAMP_PLUGINS``: comma-separated ``.py`` files or importable modules,
+imported before a registry first misses a name (``TAMP_PLUGINS=./my_skills.py tamp plan ...``).
+"""
 
 from __future__ import annotations
 
 import importlib
+import importlib.util
+import os
+import sys
+from pathlib import Path
 from contextlib import contextmanager
 from typing import Callable, Generic, Iterator, TypeVar
 
 from tamp.errors import TampError, did_you_mean
 
 T = TypeVar("T")
+PLUGINS_ENV = "TAMP_PLUGINS"
+_imported: set[str] = set()  # the TAMP_PLUGINS entries already imported
+
+
+def load_plugins() -> None:
+    """Imports each entry of ``TAMP_PLUGINS`` once (a ``.py`` file, or a module name on the
+    path): their ``register`` decorators add their names. A bad entry is one line naming it."""
+    for entry in (e.strip() for e in os.environ.get(PLUGINS_ENV, "").split(",")):
+        if not entry or entry in _imported:
+            continue
+        _imported.add(entry)
+        try:
+            if entry.endswith(".py"):
+                path = Path(entry).expanduser().resolve()
+                known = sys.modules.get(path.stem)
+                if known is not None and Path(getattr(known, "__file__", None) or "/").resolve() == path:
+                    continue  # imported already (``import my_skills`` in the user's script)
+                spec = importlib.util.spec_from_file_location(path.stem, path)
+                module = importlib.util.module_from_spec(spec)
+                sys.modules[path.stem] = module
+                spec.loader.exec_module(module)
+            else:
+                importlib.import_module(entry)
+        except Exception as exc:  # a user's file: any error is bad input, named, not a traceback
+            raise TampError(f"{PLUGINS_ENV}: cannot import {entry}: {type(exc).__name__}: {exc}") from None
 
 
 class Registry(Generic[T]):
@@ -24,6 +59,7 @@ class Registry(Generic[T]):
         self._group = entry_points  # read on the first miss or listing, not at import: metadata scans cost ~40 ms
 
     def _discover(self) -> None:
+        load_plugins()
         if self._group is None:
             return
         group, self._group = self._group, None

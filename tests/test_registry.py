@@ -61,3 +61,27 @@ def test_overridden_swaps_entries_for_a_block_and_restores_them():
     except RuntimeError:
         pass
     assert reg.get("a") == 1
+
+
+def test_tamp_plugins_adds_a_planner_from_a_file_without_packaging(tmp_path):
+    """``TAMP_PLUGINS=FILE.py``: the file is imported before a registry misses a name, so the
+    planner it registers plans from the CLI; an entry that fails to import is one line, exit 2."""
+    import os
+    import subprocess
+    import sys
+
+    from conftest import ROOT
+
+    plugin = tmp_path / "my_planner.py"
+    plugin.write_text("from tamp.planning import bfs_planner, register_planner\n\n"
+                      "@register_planner('shortest')\n"
+                      "def shortest(problem, **options):\n"
+                      "    return bfs_planner(problem, **options)\n")  # fmt: skip
+    blocks = ROOT / "domains" / "blocks"
+    command = [sys.executable, "-m", "tamp.cli", "plan", blocks / "domain.pddl", blocks / "problems" / "stack3.pddl",
+               "--planner", "shortest"]  # fmt: skip
+    for entry, code, text in ((str(plugin), 0, "(unstack blue red)"), ("no_such_plugin_module", 2, "TAMP_PLUGINS: "
+                              "cannot import no_such_plugin_module: ModuleNotFoundError")):  # fmt: skip
+        out = subprocess.run(command, capture_output=True, text=True, env={**os.environ, "TAMP_PLUGINS": entry})
+        assert out.returncode == code and text in out.stdout + out.stderr, out.stderr
+        assert "Traceback" not in out.stderr

@@ -56,8 +56,8 @@ def _classifier(problem: Problem, pred: Predicate) -> Classifier:
     if pred.name not in PREDICATES:
         raise TampError(
             f"predicate {pred.name} has no geometric classifier, so the initial state cannot be computed "
-            f"from the scene; write an (:init ...) section or register one with "
-            f"predicates.register_predicate({pred.name!r})",
+            f"from the scene; write an (:init ...) section, or register one with "
+            f"@register_predicate({pred.name!r}) (tamp.geometry.classifiers) in a file named by TAMP_PLUGINS",
             _scene_pos(problem),
         )
     classifier = PREDICATES.get(pred.name)

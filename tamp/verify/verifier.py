@@ -53,7 +53,9 @@ class Verification:
 def implementation(skill: str):
     """The registered implementation of a skill, instantiated."""
     if skill not in SKILLS:
-        raise TampError(f"skill {skill} has no geometric implementation (known: {', '.join(SKILLS.names())})")
+        raise TampError(f"skill {skill} has no geometric implementation (known: {', '.join(SKILLS.names())}); "
+                        f"register one with @register_skill({skill!r}) (tamp.verify.skills) in a file named by "
+                        f"TAMP_PLUGINS")  # fmt: skip
     return SKILLS.get(skill)()
 
 
