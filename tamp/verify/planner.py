@@ -111,7 +111,8 @@ def verify_steps(problem: Problem, steps: list[Step], *, seed: int | None = 0,
     start = time.perf_counter()
     ctx = GeometryContext(problem.initial_scene, VerifyOptions(), seed, Deadline.of(time_limit))
     last = verify(ctx, problem.initial_scene, list(steps), {})
-    reason = "" if last.ok else f"no geometry for these steps: step {(last.failed_step or 0) + 1} {last.skill}: {last.reason}"
+    at = (last.failed_step or 0) + 1
+    reason = "" if last.ok else f"no geometry for these steps: step {at} {last.skill}: {last.reason}"
     plan = Plan(list(steps), "validate", last.ok, PlanStatus.SOLVED if last.ok else PlanStatus.GEOMETRY_FAILED, reason)
     if not last.ok:
         return _with_geometry_stats(plan, ctx, 1, start, last), Judgement(Verdict.UNVERIFIED, 0.0, reason)

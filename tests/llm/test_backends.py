@@ -369,4 +369,5 @@ def test_sliding_window_models_pack_only_what_fits_their_window_with_the_same_va
             assert (a.option, a.tokens) == (b.option, b.tokens)
             assert a.logprob == pytest.approx(b.logprob, abs=1e-3), window
         live = len(OPTIONS) - 1  # the empty option scores 0 without a pass
-        assert {0: batches == [], 4096: batches == [live]}.get(window, len(batches) > 1 and sum(batches) <= live), batches
+        expected = {0: batches == [], 4096: batches == [live]}
+        assert expected.get(window, len(batches) > 1 and sum(batches) <= live), batches

@@ -73,14 +73,14 @@ DECODE_SHARE = 0.6
 # tops the next (see docs/llm-new-domains.md, eighth session). 0 scores every literal.
 SHORTLIST = 16
 # Goal sets: ``auto`` decodes under PMI unless the model's adapter was trained on this domain's
-# hand-written templates (``sum``). A model on a domain it never saw copies the listed relations ("Launder the black
-# dress." decoded as in-hamper(black-dress), which the prompt lists, 8 nats above
-# laundered(black-dress)); the content-free prompt lists them too, so PMI keeps what the
-# instruction adds. Dev set of benchmarks/llm_new_domains.py, llmp, general adapter: sum
+# hand-written templates (``sum``). A model on a domain it never saw copies the listed
+# relations ("Launder the black dress." decoded as in-hamper(black-dress), which the prompt
+# lists, 8 nats above laundered(black-dress)); the content-free prompt lists them too, so PMI
+# keeps what the instruction adds. Dev set of benchmarks/llm_new_domains.py, llmp, general adapter: sum
 # 44/107, pmi 69/107. With TableEnv's own adapter PMI decodes sets that cannot be planned
 # (task 2 seed 8: 120 s, unsolved; sum: 7.5 s, solved), and ``sum`` may stop decoding early.
 # An adapter ``tamp train-llm`` made from sampled goals (4 minutes from the general one) still
-# copies the list: held-out 7 (read since), llmp under sum 16/52, under pmi 33/52, general 27/52.
+# copies the list: held-out 7 (read since), llmp under sum 17/60, under pmi 39/60, general 30/60.
 GOAL_NORMALIZE = "auto"
 GOAL_NORMALIZATIONS = (*NORMALIZATIONS, "auto")
 
