@@ -124,8 +124,12 @@ def hierarchical(
         if best is None or verified > best[0]:
             best = (verified, steps, reason)
     if best is None:
-        return run.finish([], "the language model proposed no plan" + (f" ({run.llm.used.errors[-1]})" if run.llm.used.errors else ""),
-                          extra)  # fmt: skip
+        why = "the language model proposed no plan"
+        if run.llm.used.errors:
+            why += f" ({run.llm.used.errors[-1]})"
+        elif run.out_of_time():  # the beam had not ended a plan when the clock ran out
+            why += f": {run.deadline.describe()} reached before a decoded plan ended with done()"
+        return run.finish([], why, extra)
     verified, steps, reason = best
     why = f"no proposed plan is geometrically feasible; the best verified {verified} of {len(steps)} steps ({reason})"
     return run.finish(steps, why, extra)

@@ -183,3 +183,11 @@ def test_auto_scores_by_sum_only_under_an_adapter_trained_on_the_domains_templat
     assert "sampled" in sampled
     assert resolve_normalize("auto", True) == "sum" and resolve_normalize("auto", False) == "pmi"
     assert resolve_normalize("mean", True) == "mean"
+
+
+def test_hierarchical_out_of_time_says_so(tmp_path):
+    """A beam that has not ended a plan when the clock runs out is a time limit, and says so."""
+    task = problem(tmp_path, "Take parcel 1 to room b.", "(parcel-at parcel1 roomb)")
+    out = tamp_cli("plan", tmp_path / "domain.pddl", task, "--planner", "hierarchical", "--time-limit", "0.01")
+    assert out.returncode == 1, out.stderr
+    assert "proposed no plan: time limit of 0.01 s reached before a decoded plan ended with done()" in out.stderr
