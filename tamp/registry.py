@@ -12,8 +12,8 @@ import importlib
 import importlib.util
 import os
 import sys
-from pathlib import Path
 from contextlib import contextmanager
+from pathlib import Path
 from typing import Callable, Generic, Iterator, TypeVar
 
 from tamp.errors import TampError, did_you_mean

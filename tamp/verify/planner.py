@@ -24,7 +24,7 @@ from tamp.progress import tick
 from tamp.stats import StepFailure, VerificationStats
 from tamp.verify.context import GeometryContext, VerifyOptions
 from tamp.verify.replay import replay_data
-from tamp.verify.verdict import Judgement, Verdict, check
+from tamp.verify.verdict import Judgement, check
 from tamp.verify.verifier import PrefixCache, Verification, verify
 
 
@@ -114,7 +114,7 @@ def verify_steps(problem: Problem, steps: list[Step], *, seed: int | None = 0,
     at = (last.failed_step or 0) + 1
     reason = "" if last.ok else f"no geometry for these steps: step {at} {last.skill}: {last.reason}"
     plan = Plan(list(steps), "validate", last.ok, PlanStatus.SOLVED if last.ok else PlanStatus.GEOMETRY_FAILED, reason)
-    if not last.ok:
-        return _with_geometry_stats(plan, ctx, 1, start, last), Judgement(Verdict.UNVERIFIED, 0.0, reason)
-    plan.geometry = replay_data(ctx, last)
-    return _with_geometry_stats(plan, ctx, 1, start, last), check(problem, plan)
+    if last.ok:
+        plan.geometry = replay_data(ctx, last)
+    judgement = check(problem, plan)  # the one verdict; without geometry it is UNVERIFIED, here with the failed step
+    return _with_geometry_stats(plan, ctx, 1, start, last), replace(judgement, reason=reason or judgement.reason)

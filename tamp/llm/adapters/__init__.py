@@ -114,12 +114,22 @@ def trained_here(problem: Problem, adapter: str | None) -> bool:
     return bool(file) and trained_on(Path(folder)) == [Path(file).resolve().parent.name]
 
 
+def training_data(folder: Path | str | None) -> dict:
+    """The ``data`` section of an adapter's ``training.json`` (what it was trained on), or {}
+    when there is no readable one."""
+    if not folder:
+        return {}
+    try:
+        data = json.loads((Path(folder) / "training.json").read_text())
+    except (OSError, ValueError):
+        return {}
+    data = data.get("data") if isinstance(data, dict) else None
+    return data if isinstance(data, dict) else {}
+
+
 def trained_on(folder: Path) -> list[str]:
     """The names of the domain folders an adapter was trained on (its ``training.json``), or []."""
-    try:
-        domains = json.loads((folder / "training.json").read_text())["data"]["domains"]
-    except (OSError, ValueError, KeyError, TypeError):
-        return []
+    domains = training_data(folder).get("domains")
     return [Path(d).name for d in domains] if isinstance(domains, list) else []
 
 
@@ -127,12 +137,7 @@ def trained_on_templates(folder: Path | str | None) -> bool:
     """Whether an adapter was trained on a domain's hand-written instruction templates
     (``llm/instructions.json``, its ``training.json``'s ``data.templates``) rather than on
     sampled goals with generic phrasings, as ``tamp train-llm`` makes without them."""
-    if not folder:
-        return False
-    try:
-        templates = json.loads((Path(folder) / "training.json").read_text())["data"]["templates"]
-    except (OSError, ValueError, KeyError, TypeError):
-        return False
+    templates = training_data(folder).get("templates")
     return isinstance(templates, str) and templates.endswith("instructions.json")
 
 
@@ -153,11 +158,5 @@ def adapter_folder(problem: Problem, adapter: str | None) -> Path | None:
 def adapter_shows_goals(adapter: str | Path | None) -> bool:
     """Whether the adapter was also trained on next-skill prompts that show a goal set
     (``training.json``'s ``data.goal_shown`` > 0, see :mod:`tamp.llm.train.data`)."""
-    if not adapter:
-        return False
-    try:
-        data = json.loads((Path(adapter) / "training.json").read_text())
-    except (OSError, ValueError):
-        return False
-    shown = data.get("data", {}).get("goal_shown", 0) if isinstance(data, dict) else 0
+    shown = training_data(adapter).get("goal_shown", 0)
     return isinstance(shown, (int, float)) and shown > 0
