@@ -23,7 +23,9 @@ families, all kept out of the general adapter's training data
 - ``heldout7``: three more under ``benchmarks/heldout7_domains/``, written the same way after
   ``heldout6`` had been run;
 - ``heldout8``: three more under ``benchmarks/heldout8_domains/`` (observatory, skirental,
-  aquarium), written the same way after ``heldout7`` had been run.
+  aquarium), written the same way after ``heldout7`` had been run;
+- ``heldout9``: three more under ``benchmarks/heldout9_domains/`` (greenhouse, library, ward),
+  written the same way after ``heldout8`` had been run.
 
 Every run goes through ``tamp compare``'s runner, which judges success against the row's
 formal goal; bfs runs beside the LLM planners. Conditions:
@@ -58,7 +60,8 @@ SETS = {"dev": ROOT / "benchmarks" / "new_domains", "heldout": ROOT / "benchmark
         "heldout2": ROOT / "benchmarks" / "heldout2_domains", "heldout3": ROOT / "benchmarks" / "heldout3_domains",
         "heldout4": ROOT / "benchmarks" / "heldout4_domains", "heldout5": ROOT / "benchmarks" / "heldout5_domains",
         "heldout6": ROOT / "benchmarks" / "heldout6_domains",
-        "heldout7": ROOT / "benchmarks" / "heldout7_domains", "heldout8": ROOT / "benchmarks" / "heldout8_domains"}
+        "heldout7": ROOT / "benchmarks" / "heldout7_domains", "heldout8": ROOT / "benchmarks" / "heldout8_domains",
+        "heldout9": ROOT / "benchmarks" / "heldout9_domains"}
 DOMAINS = {name: sorted(p.parent.parent for p in folder.glob("*/eval/instructions.tsv")) for name, folder in SETS.items()}
 LLM_PLANNERS = "saycan,text2motion,hierarchical,llmp"
 CONDITIONS = ("general", "trained", "base")

@@ -13,7 +13,8 @@ from tamp.llm.train.leakage import find_leaks, protected_instructions
 ROOT = Path(__file__).resolve().parents[3]
 BENCHMARK = [ROOT / "benchmarks" / name for name in ("new_domains", "heldout_domains", "heldout2_domains", "heldout3_domains",
                                                    "heldout4_domains", "heldout5_domains", "heldout6_domains",
-                                                   "heldout7_domains", "heldout8_domains")]  # dev, held-out
+                                                   "heldout7_domains", "heldout8_domains",
+                                                   "heldout9_domains")]  # dev, held-out
 COURIER = Path(__file__).parent / "data" / "courier"
 
 
@@ -23,7 +24,7 @@ def manifest() -> dict:
 
 def benchmark_domains() -> list[Path]:
     found = sorted(p.parent for folder in BENCHMARK for p in folder.glob("*/domain.pddl"))
-    assert len(found) >= 30
+    assert len(found) >= 33
     return found
 
 

@@ -1,0 +1,10 @@
+(define (problem ward1)
+  (:domain hospital_ward)
+  (:objects bed_1 bed_2 iso_bed - bed
+            ann_lee bob_king cara_diaz - patient)
+  (:init (inBed ann_lee bed_1)
+         (inWaiting bob_king) (inWaiting cara_diaz)
+         (bedFree bed_2) (bedFree iso_bed)
+         (curtainOpen bed_1) (curtainOpen iso_bed)
+         (isolationBed iso_bed))
+  (:goal (and (inBed bob_king bed_2) (vitalsChecked bob_king))))

@@ -1,0 +1,11 @@
+(define (problem ward2)
+  (:domain hospital_ward)
+  (:objects bed_3 bed_4 bed_5 - bed
+            dan_moss eve_park finn_roy - patient)
+  (:init (inBed dan_moss bed_3) (vitalsChecked dan_moss)
+         (inBed eve_park bed_4) (vitalsChecked eve_park) (medicated eve_park)
+         (inWaiting finn_roy)
+         (bedFree bed_5)
+         (curtainOpen bed_3) (curtainOpen bed_5)
+         (isolationBed bed_5))
+  (:goal (and (discharged dan_moss) (inBed finn_roy bed_3))))
