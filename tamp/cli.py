@@ -191,9 +191,10 @@ def _plan(args) -> int:
     if args.render:
         if result.geometry is None:
             raise TampError("--render needs a problem with a :scene", file=args.problem)
-        from tamp.sim.render import render  # PyBullet only when drawing
+        from tamp.sim.render import render, task_title  # PyBullet only when drawing
 
-        print(f"; rendered {render(problem.initial_scene, result.geometry, args.render)}", file=sys.stderr)
+        out = render(problem.initial_scene, result.geometry, args.render, task_title(problem))
+        print(f"; rendered {out}", file=sys.stderr)
     return EXIT_OK
 
 

@@ -45,6 +45,7 @@ from typing import TYPE_CHECKING
 
 from tamp.deadline import Deadline
 from tamp.execute.faults import Faults, FaultSpec
+from tamp.execute.film import Film
 from tamp.execute.motion import MotionPlanner
 from tamp.execute.observe import State, observe, observed_problem
 from tamp.execute.result import (
@@ -254,6 +255,8 @@ class _Run:
                 continue
             clock = time.perf_counter()
             policy, termination = policy_for(step.skill), termination_for(step.skill)  # π and f_T, by name
+            if self.world.film is not None:
+                self.world.film.caption = f"{self.skills + 1}: {step}"
             run = policy.execute(self.world, step, motion.record, termination, self.faults)
             self.skill_time += time.perf_counter() - clock
             duration = round(self.now - started, 4)
@@ -318,6 +321,7 @@ def execute(
     plan_time_limit: float | None = PLAN_TIME_LIMIT,
     plan: Plan | None = None,
     predicates: str = "geometric",
+    film: bool = False,
 ) -> ExecutionResult:
     """Execute ``problem``'s task in PyBullet physics with Algorithm 1: plan from the observed
     state, run each skill's policy, observe, back up, retry, replan.
@@ -331,6 +335,7 @@ def execute(
     ``predicates``: how Observe() reads the state, ``"geometric"`` (the classifiers) or
     ``"learned"`` (the point-cloud classifiers of ``DOMAIN/learned/predicates``, which then
     drive the run; their disagreements with the geometric ones are in ``disagreements``).
+    ``film``: keep a shot of the world every 0.2 simulated s (``film``, for a GIF).
     """
     from tamp.errors import TampError
     from tamp.execute.physics import PhysicsWorld  # PyBullet only when executing
@@ -347,6 +352,7 @@ def execute(
     start = time.perf_counter()
     deadline = Deadline.after(time_limit)
     with PhysicsWorld(problem.initial_scene, seed=seed) as world:
+        world.film = Film() if film else None
         motions = MotionPlanner(problem.initial_scene, seed)
         run = _Run(problem, planner, seed, world, Faults(spec, seed), motions, deadline, max_retrials,
                    dict(planner_options or {}), plan_time_limit, given=plan, predicates=predicates)  # fmt: skip
@@ -379,6 +385,7 @@ def execute(
         joint_names=list(motions.ctx.robot.arm_joints),
         trace=run.trace,
         key_frames=run.key_frames,
+        film=world.film.shots if film else [],
         predicates=predicates,
         disagreements=[(_show(atom), bool(was), bool(now)) for atom, was, now in run.disagreements],
         completion=judgement.completion,

@@ -72,11 +72,15 @@ def command(args) -> int:
     limits = {"max_replans": args.max_replans, "max_retrials": args.max_retrials, "time_limit": args.time_limit}
     with shown(f"executing ({args.planner})"):
         given = {k: v for k, v in limits.items() if v is not None}
-        result = execute(problem, args.planner, seed=args.seed, faults=spec, predicates=args.predicates, **given)
+        film = bool(args.render) and Path(args.render).suffix.lower() == ".gif"  # the GIF shows the motion
+        result = execute(problem, args.planner, seed=args.seed, faults=spec, predicates=args.predicates, film=film,
+                         **given)  # fmt: skip
     if args.json:
         Path(args.json).write_text(json.dumps(result.to_dict(), indent=1) + "\n")
     if args.render:
-        print(f"; rendered {render(result, args.render)}", file=sys.stderr)
+        from tamp.sim.render import task_title
+
+        print(f"; rendered {render(result, args.render, task_title(problem))}", file=sys.stderr)
     if not result.success:
         print(f"tamp: goal not reached: {result.status}: {result.reason}", file=sys.stderr)
         print(result.summary(), file=sys.stderr)
@@ -86,35 +90,15 @@ def command(args) -> int:
     return EXIT_OK
 
 
-def render(result, out: str) -> Path:
-    """Key frames of an execution (the observed scene at the start and after every skill),
-    captioned, as a GIF or a PNG grid; PyBullet's offscreen renderer, as ``tamp plan --render``."""
-    import numpy as np
-    from PIL import Image
+def render(result, out: str, title: str = "") -> Path:
+    """An execution as a GIF (its film at 10 frames a second: :func:`~tamp.execute.film.film_shots`)
+    or a PNG grid of its key frames (the observed scene at the start and after every skill);
+    PyBullet's offscreen renderer."""
+    from tamp.execute.film import film_shots
+    from tamp.sim.render import save_frames, scene_shot, shot_frames
 
-    from tamp.sim.render import CAPTION, HEIGHT, WIDTH, captioned, fit_camera, snapshot, world_bounds
-    from tamp.sim.world import PyBulletWorld
-
-    first = result.key_frames[0].scene
-    base = np.asarray(first.robot.base.position, dtype=float)
-    images = []
-    with PyBulletWorld(first) as world:
-        lo, hi = world_bounds(world, base)
-        for frame in result.key_frames:
-            world.set_scene(frame.scene)
-            f_lo, f_hi = world_bounds(world, base)
-            lo, hi = np.minimum(lo, f_lo), np.maximum(hi, f_hi)
-        camera = fit_camera(lo, hi)
-        for frame in result.key_frames:
-            world.set_scene(frame.scene)
-            images.append(captioned(snapshot(world, camera), f"{frame.caption}  (t = {frame.sim_time:.1f} s)"))
     path = Path(out)
-    if path.suffix.lower() == ".gif":
-        images[0].save(path, save_all=True, append_images=images[1:], duration=700, loop=0)
-        return path
-    columns = min(4, len(images))
-    sheet = Image.new("RGB", (columns * WIDTH, -(-len(images) // columns) * (HEIGHT + CAPTION)), "white")
-    for i, image in enumerate(images):
-        sheet.paste(image, ((i % columns) * WIDTH, (i // columns) * (HEIGHT + CAPTION)))
-    sheet.save(path)
-    return path
+    if path.suffix.lower() == ".gif" and result.film:
+        return save_frames(shot_frames(result.key_frames[0].scene, film_shots(result), title), path, fps=10)
+    shots = [scene_shot(k.scene, k.fingers, f"{k.caption}  (t = {k.sim_time:.1f} s)") for k in result.key_frames]
+    return save_frames(shot_frames(result.key_frames[0].scene, shots, title), path, fps=1.5)

@@ -155,6 +155,7 @@ class PhysicsWorld:
         self._attached: Attachment | None = None
         self._steps = 0  # simulation steps taken (keys the per-step slip cache)
         self._slip: tuple | None = None
+        self.film = None  # a tamp.execute.film.Film, when the run is filmed (tamp execute --render)
         kw = self._kw = {"physicsClientId": self.client}
         p.setGravity(0, 0, GRAVITY, **kw)
         p.setTimeStep(dt, **kw)
@@ -208,6 +209,8 @@ class PhysicsWorld:
         if not self.weld and self._attached is not None and not all(self.finger_contacts(self._attached.body)):
             self._attached, self._slip = None, None  # held by friction, and a finger lost it: dropped
         self.time += n * self.dt
+        if self.film is not None:
+            self.film.take(self)
 
     @property
     def real_time_factor(self) -> float:

@@ -187,6 +187,7 @@ class ExecutionResult:
     joint_names: list[str] = field(default_factory=list)
     trace: list[Event] = field(default_factory=list)
     key_frames: list[KeyFrame] = field(default_factory=list)
+    film: list = field(default_factory=list)  # tamp.execute.film.Shot every 0.2 simulated s, when filmed
     predicates: str = "geometric"  # how Observe() read the state
     disagreements: list[tuple[str, bool, bool]] = field(default_factory=list)  # ("(on a b)", geometric, learned) per differing reading
     completion: float = 0.0  # the share of the goal's conjuncts holding in the final scene (tamp.verify.verdict)

@@ -1,7 +1,9 @@
 """Key frames of a plan with PyBullet's offscreen renderer, saved as PNG (a grid) or GIF.
 
-Every frame is captioned with its step number and skill. The camera keeps its direction and
-is placed, once per plan, where it sees every body and every pose the robot takes in it.
+Every frame is captioned with its step number and skill, and under it the task (the
+instruction, else the goal); every movable body is labelled with its name. The camera keeps
+its direction and is placed, once per plan, where it sees every body and every pose the robot
+takes in it.
 """
 
 from __future__ import annotations
@@ -22,7 +24,7 @@ WIDTH, HEIGHT = 480, 360
 
 
 FOV = 50.0  # vertical field of view, degrees
-CAPTION = 22  # px: the white band above each frame that carries its caption
+CAPTION = 40  # px: the white band above each frame that carries its caption (two lines)
 MARGIN = 1.08  # room around the fitted bounds
 
 
@@ -83,11 +85,47 @@ def _font() -> ImageFont.ImageFont:
         return ImageFont.load_default()
 
 
-def captioned(frame: np.ndarray, text: str) -> Image.Image:
+def labels(world: PyBulletWorld, camera: Camera, fixed: frozenset = frozenset()) -> list[tuple[str, float, float]]:
+    """(name, x, y): where each body but the ``fixed`` ones appears in the image, above its top."""
+    view, proj = (np.array(m).reshape(4, 4).T for m in camera_matrices(camera))
+    out = []
+    for name, body in world.bodies.items():
+        if name in fixed:
+            continue
+        lo, hi = p.getAABB(body, physicsClientId=world.client)
+        clip = proj @ view @ np.array([(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, hi[2], 1.0])
+        if clip[3] > 0:
+            x, y = clip[0] / clip[3], clip[1] / clip[3]
+            out.append((name, (x + 1) / 2 * WIDTH, (1 - y) / 2 * HEIGHT - 12))
+    return out
+
+
+def captioned(frame: np.ndarray, text: str, title: str = "", names=()) -> Image.Image:
+    """``frame`` under a white band with ``text`` and ``title`` (grey, cut to fit), each of
+    ``names`` ((name, x, y), :func:`labels`) written where it points."""
     image = Image.new("RGB", (WIDTH, HEIGHT + CAPTION), "white")
     image.paste(Image.fromarray(frame), (0, CAPTION))
-    ImageDraw.Draw(image).text((6, 3), text, fill=(20, 20, 20), font=_font())
+    draw, font = ImageDraw.Draw(image), _font()
+    draw.text((6, 2), text, fill=(20, 20, 20), font=font)
+    if title:
+        while len(title) > 4 and draw.textlength(title, font=font) > WIDTH - 12:
+            title = title[: -5].rstrip() + "..."
+        draw.text((6, 20), title, fill=(90, 90, 90), font=font)
+    placed: list[tuple[float, float, float]] = []  # (x0, x1, y) of the labels drawn
+    for name, x, y in sorted(names, key=lambda n: -n[2]):
+        width = draw.textlength(name, font=font)
+        x = min(max(2.0, x - width / 2), WIDTH - width - 2)
+        while any(x < b and a < x + width and abs(y - top) < 15 for a, b, top in placed):
+            y -= 15  # above the label it would cover
+        placed.append((x, x + width, y))
+        draw.text((x, CAPTION + max(0.0, y)), name, fill=(10, 10, 10), font=font, stroke_width=2,
+                  stroke_fill=(255, 255, 255))  # fmt: skip
     return image
+
+
+def task_title(problem) -> str:
+    """What a picture says the task is: the instruction, else the goal."""
+    return problem.instruction or f"goal: {problem.goal}"
 
 
 def caption_text(geometry: dict, step: int | None) -> str:
@@ -99,9 +137,9 @@ def caption_text(geometry: dict, step: int | None) -> str:
     return f"step {step + 1}/{len(steps)}: {entry.get('step') or entry['skill']}"
 
 
-def key_frames(scene: Scene, geometry: dict, every: int = 0) -> list[Image.Image]:
+def key_frames(scene: Scene, geometry: dict, every: int = 0, title: str = "") -> list[Image.Image]:
     """The start, the end of every segment, and (with ``every`` > 0) every n-th waypoint,
-    each captioned with its step and skill."""
+    each captioned with its step and skill, and ``title``; the bodies labelled."""
     def wanted(frame) -> bool:
         return frame.last or bool(every and frame.index % every == 0)
 
@@ -114,30 +152,64 @@ def key_frames(scene: Scene, geometry: dict, every: int = 0) -> list[Image.Image
                 f_lo, f_hi = world_bounds(world, base)
                 lo, hi = np.minimum(lo, f_lo), np.maximum(hi, f_hi)
     camera = fit_camera(lo, hi)
+    fixed = frozenset(n for n, b in scene.bodies.items() if not b.movable)
     with PyBulletWorld(scene) as world:  # a fresh world: fingers and bodies as at the start
-        frames = [captioned(snapshot(world, camera), caption_text(geometry, None))]
+        frames = [captioned(snapshot(world, camera), caption_text(geometry, None), title, labels(world, camera, fixed))]
         for frame in replay(world, geometry):
             if wanted(frame):
-                frames.append(captioned(snapshot(world, camera), f"{caption_text(geometry, frame.step)}, {frame.kind}"))
+                text = f"{caption_text(geometry, frame.step)}, {frame.kind}"
+                frames.append(captioned(snapshot(world, camera), text, title, labels(world, camera, fixed)))
     return frames
 
 
-def render(scene: Scene, geometry: dict, out: str | Path) -> Path:
-    """Write ``out``: a GIF of the motion, or a PNG grid of the key frames."""
-    out = Path(out)
-    suffix = out.suffix.lower()
-    if suffix not in (".png", ".gif"):
-        raise TampError(f"cannot render to {out}: use a .png or .gif file name")
-    if suffix == ".gif":
-        images = key_frames(scene, geometry, every=4)
-        images[0].save(out, save_all=True, append_images=images[1:], duration=80, loop=0)
+Shot = tuple  # (arm q, finger values, {body: (position, quaternion)}, caption)
+
+
+def scene_shot(scene: Scene, fingers, caption: str) -> Shot:
+    """A :data:`Shot` of ``scene`` as it stands, the fingers at ``fingers``."""
+    return scene.robot.q, fingers, {n: (b.pose.position, b.pose.quat) for n, b in scene.bodies.items()}, caption
+
+
+def shot_frames(scene: Scene, shots: list[Shot], title: str = "") -> list[Image.Image]:
+    """Each shot drawn in ``scene``'s world, captioned (and ``title``), the bodies labelled; the
+    camera fitted once to them all."""
+    base = np.asarray(scene.robot.base.position, dtype=float)
+    with PyBulletWorld(scene) as world:
+        lo, hi = world_bounds(world, base)
+        for q, fingers, poses, _ in shots:
+            world.pose_all(q, fingers, poses)
+            f_lo, f_hi = world_bounds(world, base)
+            lo, hi = np.minimum(lo, f_lo), np.maximum(hi, f_hi)
+        camera = fit_camera(lo, hi)
+        fixed = frozenset(n for n, b in scene.bodies.items() if not b.movable)
+        frames = []
+        for q, fingers, poses, caption in shots:
+            world.pose_all(q, fingers, poses)
+            frames.append(captioned(snapshot(world, camera), caption, title, labels(world, camera, fixed)))
+    return frames
+
+
+def save_frames(frames: list[Image.Image], out: Path, fps: float) -> Path:
+    """``frames`` as a GIF at ``fps`` (``out`` ends in .gif), else as a PNG grid, 4 a row."""
+    if out.suffix.lower() == ".gif":
+        frames[0].save(out, save_all=True, append_images=frames[1:], duration=round(1000 / fps), loop=0)
         return out
-    frames = key_frames(scene, geometry)
     columns = min(4, len(frames))
-    rows = -(-len(frames) // columns)
     height = HEIGHT + CAPTION
-    sheet = Image.new("RGB", (columns * WIDTH, rows * height), "white")
+    sheet = Image.new("RGB", (columns * WIDTH, -(-len(frames) // columns) * height), "white")
     for i, frame in enumerate(frames):
         sheet.paste(frame, ((i % columns) * WIDTH, (i // columns) * height))
     sheet.save(out)
     return out
+
+
+def render(scene: Scene, geometry: dict, out: str | Path, title: str = "") -> Path:
+    """Write ``out``: a GIF of the motion, or a PNG grid of the key frames (``title``: the task,
+    :func:`task_title`, under every caption)."""
+    out = Path(out)
+    suffix = out.suffix.lower()
+    if suffix not in (".png", ".gif"):
+        raise TampError(f"cannot render to {out}: use a .png or .gif file name")
+    if suffix == ".gif":  # the motion, every 4th waypoint, at 12.5 frames a second
+        return save_frames(key_frames(scene, geometry, every=4, title=title), out, fps=12.5)
+    return save_frames(key_frames(scene, geometry, title=title), out, fps=1.0)

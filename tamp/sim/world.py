@@ -109,6 +109,14 @@ class PyBulletWorld:
     def set_pose(self, name: str, pose: Pose) -> None:
         p.resetBasePositionAndOrientation(self.bodies[name], pose.position, pose.quat, physicsClientId=self.client)
 
+    def pose_all(self, q, fingers, poses: dict) -> None:
+        """The arm at ``q``, the fingers at ``fingers`` and each body at its (position, quaternion)."""
+        self.set_q(q)
+        for j, value in zip(self.fingers, fingers):
+            p.resetJointState(self.robot, j, float(value), physicsClientId=self.client)
+        for name, (position, quat) in poses.items():
+            p.resetBasePositionAndOrientation(self.bodies[name], position, quat, physicsClientId=self.client)
+
     def set_scene(self, scene: Scene) -> None:
         self.set_q(scene.robot.q)
         for name, body in scene.bodies.items():

@@ -261,3 +261,26 @@ def test_tamp_execute_prints_only_the_executed_skills_on_stdout(tmp_path):
     lines = proc.stdout.splitlines()
     assert lines and all(line.startswith("(") and line.endswith(")") for line in lines), proc.stdout
     assert "pybullet build time" not in proc.stdout
+
+
+def test_an_execution_gif_is_its_film_at_ten_frames_a_second_naming_the_fault(tmp_path, capsys):
+    from PIL import Image
+
+    from tamp.execute.film import EVERY, film_shots
+
+    problem = tamp.load_problem(BLOCKS / "problems" / "tower3.pddl", tamp.load_domain(BLOCKS / "domain.pddl"))
+    result = execute(problem, seed=0, faults="drop=1,limit=1", film=True)
+    assert result.success and len(result.film) >= int(result.sim_time / EVERY) - 1
+    times = [s.sim_time for s in result.film]
+    assert times == sorted(times) and all(b - a <= EVERY + 0.05 for a, b in zip(times, times[1:]))
+    (fault,) = result.faults
+    captions = [shot[3] for shot in film_shots(result)]
+    named = [c for c in captions if "fault: drop" in c]
+    assert named and named[0].startswith("2: (stack green blue)"), named  # named where it happened
+    assert captions[-1].startswith("end") and captions[-1].endswith("goal reached")
+    gif = tmp_path / "run.gif"
+    assert main(["execute", str(BLOCKS / "domain.pddl"), str(BLOCKS / "problems" / "tower3.pddl"), "--seed", "0",
+                 "--faults", "drop=1,limit=1", "--render", str(gif)]) == 0, capsys.readouterr().err  # fmt: skip
+    with Image.open(gif) as image:
+        # (a GIF merges identical frames, such as the second held on the end, into one)
+        assert image.n_frames >= 0.8 * len(result.film) and image.info["duration"] <= 100  # >= 10 frames a second
