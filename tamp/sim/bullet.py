@@ -1,8 +1,9 @@
-"""PyBullet, imported without the build-time banner its C module prints on stdout.
+"""PyBullet, imported without the build-time banner its C module prints.
 
-``import pybullet`` writes "pybullet build time: ..." to file descriptor 1, where it would
-mix into what the ``tamp`` command prints there (a plan, a table). Every module here imports
-PyBullet from this one, which silences descriptor 1 for that first import only.
+``import pybullet`` writes "pybullet build time: ..." to file descriptor 1 (3.2.5) or 2
+(3.2.7), where it would mix into what the ``tamp`` command prints (a plan, a table, one-line
+errors). Every module here imports PyBullet from this one, which silences both descriptors
+for that first import only (a failed import still raises, once they are restored).
 """
 
 from __future__ import annotations
@@ -23,21 +24,23 @@ def _flush_c_stdio() -> None:
 def _import_quietly():
     if "pybullet" in sys.modules:
         return sys.modules["pybullet"]
-    try:
-        sys.stdout.flush()
-    except (AttributeError, OSError, ValueError):  # a closed or replaced stdout
-        pass
-    fd = 1  # C's stdout, whatever sys.stdout is now (a progress display may have replaced it)
-    saved = os.dup(fd)
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (AttributeError, OSError, ValueError):  # a closed or replaced stream
+            pass
+    saved = {fd: os.dup(fd) for fd in (1, 2)}  # C's stdout and stderr, whatever sys.stdout is now
     devnull = os.open(os.devnull, os.O_WRONLY)
     try:
-        os.dup2(devnull, fd)
+        for fd in saved:
+            os.dup2(devnull, fd)
         import pybullet
 
         _flush_c_stdio()  # into /dev/null: on a pipe, C's stdout buffer would print the banner at exit
     finally:
-        os.dup2(saved, fd)
-        os.close(saved)
+        for fd, copy in saved.items():
+            os.dup2(copy, fd)
+            os.close(copy)
         os.close(devnull)
     return pybullet
 

@@ -251,7 +251,8 @@ def test_a_problem_without_scene_is_bad_input(capsys):
 
 
 def test_tamp_execute_prints_only_the_executed_skills_on_stdout(tmp_path):
-    """PyBullet's C module prints a build banner on stdout at import; tamp.sim.bullet silences it."""
+    """PyBullet's C module prints a build banner at import (on stdout or stderr, by version);
+    tamp.sim.bullet silences it on both."""
     proc = subprocess.run(
         [sys.executable, "-m", "tamp.cli", "execute", str(BLOCKS / "domain.pddl"),
          str(BLOCKS / "problems" / "tower3.pddl"), "--seed", "0"],
@@ -260,7 +261,7 @@ def test_tamp_execute_prints_only_the_executed_skills_on_stdout(tmp_path):
     assert proc.returncode == 0, proc.stderr
     lines = proc.stdout.splitlines()
     assert lines and all(line.startswith("(") and line.endswith(")") for line in lines), proc.stdout
-    assert "pybullet build time" not in proc.stdout
+    assert "pybullet build time" not in proc.stdout and "pybullet build time" not in proc.stderr
 
 
 def test_an_execution_gif_is_its_film_at_ten_frames_a_second_naming_the_fault(tmp_path, capsys):
