@@ -357,8 +357,7 @@ def execute(
         run = _Run(problem, planner, seed, world, Faults(spec, seed), motions, deadline, max_retrials,
                    dict(planner_options or {}), plan_time_limit, given=plan, predicates=predicates)  # fmt: skip
         status, reason, attempt = _loop(run, max_replans, deadline)
-        final, fingers, sim_time = world.observe(), world.fingers(), float(world.time)
-        rtf = world.real_time_factor
+        final, fingers, sim_time, rtf = world.observe(), world.fingers(), float(world.time), world.real_time_factor
         stepping = sim_time / rtf if 0 < rtf < float("inf") else 0.0
     judgement = check_execution(problem, status is ExecutionStatus.SUCCESS, reason, final)
     if status is ExecutionStatus.SUCCESS and not judgement.success:

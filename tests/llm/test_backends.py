@@ -156,6 +156,7 @@ def test_score_many_is_one_pass_with_each_request_s_own_values(local):
     requests = [(PROMPT, [" Paris", " Lyon"]), (PROMPT + " the city of", [" Paris", " lights", " Rome"]),
                 (PROMPT + " not", [" Paris"])]  # fmt: skip
     single = [local.score(p, o) for p, o in requests]
+    local.forget()  # no answer from memory: the batched pass itself
     calls = local.stats.calls
     many = local.score_many(requests)
     assert local.stats.calls == calls + 3 and [len(r.scores) for r in many] == [2, 3, 1]
@@ -332,6 +333,7 @@ def test_a_tokenizer_that_adds_bos_gets_it_before_every_prompt(local, monkeypatc
     assert leading_special_ids(with_bos) == [bos]
 
     plain_tokens, _, plain_values = local.token_logprobs(PROMPT)
+    local.forget()
     monkeypatch.setattr(local, "_lead", [bos])
     tokens, offsets, values = local.token_logprobs(PROMPT)
     assert tokens == plain_tokens and len(values) == len(tokens)
@@ -364,6 +366,7 @@ def test_sliding_window_models_pack_only_what_fits_their_window_with_the_same_va
     for window in (0, context + 6, 4096):
         monkeypatch.setattr(local, "_window", window)
         batches.clear()
+        local.forget()
         split = local.score(PROMPT, OPTIONS)
         for a, b in zip(packed.scores, split.scores):
             assert (a.option, a.tokens) == (b.option, b.tokens)
@@ -371,3 +374,18 @@ def test_sliding_window_models_pack_only_what_fits_their_window_with_the_same_va
         live = len(OPTIONS) - 1  # the empty option scores 0 without a pass
         expected = {0: batches == [], 4096: batches == [live]}
         assert expected.get(window, len(batches) > 1 and sum(batches) <= live), batches
+
+
+@needs_model
+def test_a_repeated_score_request_is_answered_from_memory(local):
+    """The local model is deterministic: a request it answered recently gets the same values
+    again without a forward pass (PMI's content-free prompt repeats across a scene's instructions)."""
+    model = local
+    model.forget()
+    request = ("Which box is red? Answer: ", ["the red box", "the blue box"])
+    first = model.score_many([request])[0]
+    passes = model.stats.calls
+    again, other = model.score_many([request, ("Which box is blue? Answer: ", request[1])])
+    assert [s.logprob for s in again.scores] == [s.logprob for s in first.scores] and again.seconds == 0.0
+    assert model.stats.calls == passes + 1  # only the new request was scored
+    assert [s.logprob for s in other.scores] != [s.logprob for s in first.scores]

@@ -63,6 +63,8 @@ import tempfile
 import threading
 import time
 import warnings
+from collections import OrderedDict
+from dataclasses import replace
 from pathlib import Path
 
 from tamp.cores import usable_cores
@@ -79,6 +81,7 @@ _LOADED: dict[tuple, tuple[object, object]] = {}  # (cache folder, dtype[, adapt
 DTYPES = ("auto", "float32", "bfloat16")
 _LOAD_LOCK = threading.Lock()
 PREFIX_SLOTS = 4  # key/value caches kept between score calls (~50 KB per token each)
+SCORE_MEMO = 512  # score requests remembered (prompt and options): the same request is answered again
 
 
 def smollm2_gguf() -> Path:
@@ -261,6 +264,9 @@ class LocalModel(LanguageModel):
         # (context ids, key/value cache, last logits) of recent score calls, newest last: a
         # beam of hypotheses and PMI's content-free prompt alternate between a few contexts
         self._kept: list[tuple[list[int], object, object]] = []
+        # (prompt, options) -> ScoreResult of recent requests, oldest first: PMI's content-free
+        # prompt repeats across the instructions of a scene, and a beam's hypotheses meet
+        self._memo: OrderedDict[tuple[str, tuple[str, ...]], ScoreResult] = OrderedDict()
         # transformers 5.x renamed ``past_key_values`` to ``cache``; accept either.
         params = inspect.signature(self.model.model.forward).parameters
         self._cache_kw = "cache" if "cache" in params else "past_key_values"
@@ -320,6 +326,24 @@ class LocalModel(LanguageModel):
         return self.score_many([(prompt, options)])[0]
 
     def score_many(self, requests: list[tuple[str, list[str]]]) -> list[ScoreResult]:
+        """:meth:`_score_many`, except for the requests answered in the last :data:`SCORE_MEMO`
+        (the model is deterministic: the same values, without the pass; ``seconds`` 0)."""
+        keys = [(prompt, tuple(options)) for prompt, options in requests]
+        todo = [i for i, key in enumerate(keys) if key not in self._memo]
+        fresh = dict(zip(todo, self._score_many([requests[i] for i in todo]))) if todo else {}
+        out = []
+        for i, key in enumerate(keys):
+            if i in fresh:
+                self._memo[key] = fresh[i]
+                out.append(fresh[i])
+            else:
+                self._memo.move_to_end(key)
+                out.append(replace(self._memo[key], seconds=0.0))
+        while len(self._memo) > SCORE_MEMO:
+            self._memo.popitem(last=False)
+        return out
+
+    def _score_many(self, requests: list[tuple[str, list[str]]]) -> list[ScoreResult]:
         """Every request's options in one forward pass: the prompts' common prefix is the
         context, and each prompt's own rest joins the prefix tree of its options' tokens (the
         beam searches score all their hypotheses at once: a pass costs about as much for 14
@@ -508,8 +532,10 @@ class LocalModel(LanguageModel):
         cache.crop(common - len(ids))  # keep the shared prefix (negative: drop tokens, in every version)
         return cache, common, None
 
-    def clear_prefix_cache(self) -> None:
+    def forget(self) -> None:
+        """Drop the kept key/value caches and the remembered scores (the next pass starts cold)."""
         self._kept = []
+        self._memo.clear()
 
     def generate(self, prompt: str, *, max_tokens: int = 128, stop: list[str] | None = None, temperature: float = 0.0,
                  seed: int | None = None) -> Generation:  # fmt: skip
