@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from tamp.errors import TampError
 from tamp.llm.planners.decoding import GOAL_NORMALIZE, holds, predict_goal_sets, undominated
 from tamp.llm.planners.probability import softmax
-from tamp.llm.planners.pruning import steps_to
+from tamp.llm.planners.pruning import Pruner, steps_to
 
 DONE_VALUES = ("goals", "model")
 SLACK = 4  # steps a budget keeps beyond the symbolic distance (the geometry may add some: the hook)
@@ -33,6 +33,10 @@ class GoalBelief:
     def mass(self, atoms) -> float:
         """The posterior mass of the sets that hold in ``atoms`` (0 when none does)."""
         return held_mass(atoms, self.sets, self.posterior, self.forbidden)
+
+    def met(self, atoms) -> bool:
+        """Whether the first (best) predicted set holds in ``atoms``: where a planner commits."""
+        return holds(self.sets[0], self.forbidden, atoms)
 
 
 def goal_belief(run, **options) -> GoalBelief:
@@ -79,9 +83,29 @@ def step_budget(distance: int | None, given: int | None, floor: int) -> int:
     return given if given is not None else max(floor, (distance or 0) + SLACK)
 
 
-def step_limit(run, max_steps: int | None, belief: GoalBelief | None) -> int:
-    """saycan's and hierarchical's step limit: :func:`step_budget` with a floor of 12."""
+def step_limit(run, max_steps: int | None, belief: GoalBelief | None, prune: str = "none") -> int:
+    """saycan's and hierarchical's step limit: :func:`step_budget`, with a floor of 12 unless a
+    pruner steers towards the first predicted set at a known distance (then the distance and
+    :data:`SLACK`: a floor would only leave a beam room to wander before it commits)."""
     if max_steps is not None:
         return max_steps
     distance = steps_to(run.symbolic, run.state_space, belief.sets[0], belief.forbidden) if belief else None
-    return step_budget(distance, None, 12)
+    return step_budget(distance, None, 0 if distance is not None and prune != "none" else 12)
+
+
+def goal_pruner(run, belief: GoalBelief | None, prune: str, max_steps: int) -> Pruner | None:
+    """saycan's and hierarchical's :class:`Pruner` against the first predicted set, within
+    ``max_steps``; None without a belief or with ``prune="none"``."""
+    if belief is None or prune == "none":
+        return None
+    return Pruner(run.symbolic, run.state_space, belief.sets[0], prune, max_steps, belief.forbidden)
+
+
+def out_of_reach(pruner: Pruner | None, steps_left: int, state: int) -> str:
+    """Why a pruned planner had nothing to offer at ``state``: the first predicted set is further
+    than the ``steps_left`` (or unreachable); "" when it is not (or nothing is pruned)."""
+    d = None if pruner is None else pruner.distance(state)
+    if d is None or 0 <= d <= steps_left:
+        return ""
+    return ("the first predicted goal set cannot be reached from here" if d < 0 else
+            f"the first predicted goal set is {d} steps away, more than the {steps_left} left of max_steps")

@@ -116,6 +116,8 @@ def option_values(account, prompt: str, options: list[str], normalize: str, null
 def option_values_many(account, requests: list[tuple[str, list[str], str | None]], normalize: str) -> list[list[float]]:
     """:func:`option_values` for several ``(prompt, options, null_prompt)`` requests, scored
     together (``account.score_many``: one pass on the local backend)."""
+    if not requests:
+        return []
     results = account.score_many([(prompt, options) for prompt, options, _ in requests])
     key = "mean_logprob" if normalize == "mean" else "logprob"
     out = [[-math.inf] * len(options) if result is None else _by_option(result, options, key)
@@ -251,11 +253,7 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
                     continue
                 atoms = (*hyp.atoms, rest[i % len(rest)])
                 (finished if i < len(rest) else grown).append(_Hypothesis(hyp.score + values[i], atoms, best))
-        # keep the best partial sets; identical sets reached in another order are one hypothesis
-        unique: dict[frozenset, _Hypothesis] = {}
-        for h in sorted(grown, reverse=True):
-            unique.setdefault(frozenset(h.atoms), h)
-        live = list(unique.values())[: max(1, beam)]
+        live = _best_distinct(grown, beam)
         if not live:
             break
         done = sorted((h.score for h in finished), reverse=True)
@@ -268,6 +266,14 @@ def decode_goal_sets(account, prompt: str, null_prompt: str | None, vocabulary: 
                                  deadline=deadline, shortlist=shortlist)  # fmt: skip
         return replace(again, calls=again.calls + calls)
     return _ranked(finished, top, calls, forbidden)
+
+
+def _best_distinct(grown: list[_Hypothesis], beam: int) -> list[_Hypothesis]:
+    """The best ``beam`` partial sets; identical sets reached in another order are one hypothesis."""
+    unique: dict[frozenset, _Hypothesis] = {}
+    for h in sorted(grown, reverse=True):
+        unique.setdefault(frozenset(h.atoms), h)
+    return list(unique.values())[: max(1, beam)]
 
 
 def _chosen(values: list[float], atoms: tuple, rest: list, beam: int, demands=()) -> list[int]:

@@ -23,12 +23,19 @@ not mention is always a step away, that let picking it up and putting it back th
 
 from __future__ import annotations
 
+from tamp.errors import TampError
 from tamp.llm.planners.parsing import Rejection, split_literals
 from tamp.llm.planners.state import Node, Symbolic
 from tamp.plan import Step
 from tamp.search.statespace import StateSpace
 
 PRUNE = ("none", "dead-ends", "budget")
+
+
+def check_prune(prune: str, planner: str) -> str:
+    if prune not in PRUNE:
+        raise TampError(f"{planner} prune must be one of {', '.join(PRUNE)}, not {prune!r}")
+    return prune
 
 
 def steps_to(symbolic: Symbolic, space: StateSpace | None, goal: frozenset,
@@ -114,6 +121,13 @@ class Pruner:
             elif why == "undo":
                 deferred.append(pair)
         return kept, deferred
+
+    def tiers(self, node: Node, steps: list[Step], depth: int) -> list[list[Step]]:
+        """``steps`` (the options at ``node``, the ``depth``-th step) as the tiers a planner
+        tries in turn: those kept, then the deferred; pruned ones are in neither, empty tiers
+        are left out."""
+        kept, deferred = self.sort(node, [(s, None) for s in steps], depth)
+        return [[s for s, _ in tier] for tier in (kept, deferred) if tier]
 
     def _left(self, node: Node) -> set[int]:
         """The symbolic states ``node``'s path left since its last geometry-only step."""

@@ -20,6 +20,15 @@ success of ``done()`` is the task's. ``done_value="model"`` leaves ``done()`` to
 as in the paper: on domains the adapter never saw, the model picks it mid-task (the dev set
 of ``benchmarks/llm_new_domains.py``, normalize=pmi: 67 of the 75 failures).
 
+**Pruning and commitment** (``prune``; a departure from the paper, which ``prune="none"``
+keeps). With a goal belief, the options at each step are those of text2motion's search
+(:class:`~tamp.llm.planners.pruning.Pruner` against the first predicted set): a skill after
+which that set is more symbolic steps away than the plan has left is not offered, and one that
+undoes the path is offered only when none of the others is feasible; and the loop commits,
+ending where the first set holds, as text2motion's search ends. Without them, on the held-out
+8 set of ``benchmarks/llm_new_domains.py`` the model wandered until the step limit (18 of its
+36 failures) or the time limit (17).
+
 The chosen skill is executed in the effect model: the next scene is the verified scene
 after the step. The loop ends when ``done()`` wins, at ``max_steps``, or at the time limit;
 the plan is returned as solved only if it passes full geometric verification and reaches
@@ -39,10 +48,11 @@ from tamp.planning import register_planner
 from tamp.llm.planners import prompts
 from tamp.llm.planners.common import Run, learned_score
 from tamp.llm.planners.probability import softmax
-from tamp.llm.planners.belief import GoalBelief, check_done_value, done_belief, step_limit
+from tamp.llm.planners.belief import GoalBelief, check_done_value, done_belief, goal_pruner, out_of_reach, step_limit
 from tamp.llm.planners.decoding import GOAL_NORMALIZATIONS, GOAL_NORMALIZE, check_normalize, resolve_normalize
 from tamp.llm.planners.grounding import LEXICAL_WEIGHT
 from tamp.llm.planners.parsing import DONE, Rejection
+from tamp.llm.planners.pruning import check_prune
 from tamp.llm.planners.state import Node
 
 
@@ -59,6 +69,7 @@ def saycan(
     adapter: str | bool | None = None,
     done_value: str = "goals",
     lexical: float = LEXICAL_WEIGHT,
+    prune: str = "budget",
 ) -> Plan:
     """SayCan: greedy skill selection by p_LLM x p_affordance (see the module docstring).
 
@@ -68,52 +79,83 @@ def saycan(
     ``benchmarks/llm_new_domains.py`` against 15), ``"sum"``, ``"mean"`` (per-token mean) or
     ``"pmi"`` (see :mod:`tamp.llm.planners.decoding`). ``done_value``: ``"goals"`` or ``"model"``
     (the module docstring); ``lexical``: the goal decoder's lexical prior
-    (:mod:`tamp.llm.planners.grounding`); ``max_steps``: by default :func:`step_limit`.
+    (:mod:`tamp.llm.planners.grounding`); ``max_steps``: by default :func:`step_limit`;
+    ``prune``: ``"budget"`` (the default), ``"dead-ends"`` or ``"none"`` (the module docstring;
+    the modes of :class:`~tamp.llm.planners.pruning.Pruner`).
     """
     check_normalize(normalize, GOAL_NORMALIZATIONS)
     check_done_value(done_value)
+    check_prune(prune, "saycan")
     run = Run(problem, "saycan", backend, seed, time_limit, examples, adapter=adapter)
     normalize = resolve_normalize(normalize, run.session.own_templates)
     extra = {"normalize": normalize, "done_value": done_value}
     belief = done_belief(run, done_value, lexical, extra)
-    extra["max_steps"] = max_steps = step_limit(run, max_steps, belief)
+    extra["max_steps"] = max_steps = step_limit(run, max_steps, belief, prune)
+    pruner = goal_pruner(run, belief, prune, max_steps)
+    commit = belief is not None and pruner is not None  # done() where the first set holds, as text2motion ends
+    extra["prune"] = prune
     node = run.root()
     trace: list[dict] = []
     why = ""
-    for _ in range(max_steps):
+    for depth in range(max_steps):
         if run.out_of_time():
             why = f"{run.deadline.describe()} reached"
             break
-        executed = run.executed_text(node)
+        if commit and belief.met(node.relations(run.problem, run.symbolic)):
+            why = f"the first predicted goal set holds after {len(node.steps)} step{'s' * (len(node.steps) != 1)}"
+            break
         applicable = run.symbolic.applicable(node.symbolic)
-        texts = [run.vocab.surface(s.skill, s.args) for s in applicable]
-        scored = prompts.next_options(executed, texts, done=True)  # done() last, where it may be chosen
-        options = [*applicable, *[Step(DONE)] * (len(scored) - len(applicable))]
-        texts += [run.vocab.surface(DONE, ())] * (len(scored) - len(applicable))
-        values = run.option_values("plan", node, scored, normalize, executed=executed)
-        if not any(math.isfinite(v) for v in values):
-            why = "the language model failed: " + (run.llm.used.errors[-1] if run.llm.used.errors else "?")
+        tiers = (pruner.tiers(node, applicable, depth) or [[]]) if pruner is not None else [applicable]
+        for tier in tiers:  # the deferred (undoing) skills only when none of the kept is feasible
+            chosen, best_node, entry = _step(run, node, tier, normalize, affordance, belief)
+            trace.append(entry)
+            if chosen is not None or entry.get("failed"):
+                break
+        if entry.get("failed"):
+            why = entry.pop("failed")
             break
-        p_llm = softmax(values)
-        order = sorted(range(len(options)), key=lambda i: -p_llm[i])
-        best, best_score, best_node, evaluated = _choose(run, node, options, texts, p_llm, order, affordance, belief)
-        trace.append({
-            "step": len(node.steps) + 1,
-            "options": len(options),
-            "p_llm": {texts[i]: round(p_llm[i], 4) for i in order[:5]},
-            "affordance": evaluated,
-            "chosen": texts[best] if best is not None and best_score > 0.0 else None,
-        })  # fmt: skip
-        if best is None or best_score <= 0.0:
-            why = "no option is feasible"
+        if chosen is None:
+            why = out_of_reach(pruner, max_steps - depth, node.symbolic) or "no option is feasible"
             break
-        if options[best].skill == DONE:
+        if chosen.skill == DONE:
             why = f"chose done() after {len(node.steps)} step{'s' * (len(node.steps) != 1)}"
             break
         node = best_node
     else:
         why = f"step limit of {max_steps} reached without done()"
+        if commit and belief.met(node.relations(run.problem, run.symbolic)):  # its last step reached the set
+            why = f"the first predicted goal set holds after {len(node.steps)} steps"
+    if pruner is not None:
+        extra["pruned"] = dict(pruner.counts)
     return run.finish(node.steps, why, {"trace": trace, **extra})
+
+
+def _step(run: Run, node: Node, applicable: list[Step], normalize: str, affordance: Callable | None,
+          belief: GoalBelief | None) -> tuple[Step | None, Node | None, dict]:  # fmt: skip
+    """One SayCan decision at ``node`` among ``applicable`` and ``done()``: (the chosen step,
+    None when no option is feasible; its verified successor; the trace entry, with
+    ``"failed"`` when the language model gave no score)."""
+    executed = run.executed_text(node)
+    texts = [run.vocab.surface(s.skill, s.args) for s in applicable]
+    scored = prompts.next_options(executed, texts, done=True)  # done() last, where it may be chosen
+    options = [*applicable, *[Step(DONE)] * (len(scored) - len(applicable))]
+    texts += [run.vocab.surface(DONE, ())] * (len(scored) - len(applicable))
+    values = run.option_values("plan", node, scored, normalize, executed=executed)
+    if not any(math.isfinite(v) for v in values):
+        why = "the language model failed: " + (run.llm.used.errors[-1] if run.llm.used.errors else "?")
+        return None, None, {"step": len(node.steps) + 1, "failed": why}
+    p_llm = softmax(values)
+    order = sorted(range(len(options)), key=lambda i: -p_llm[i])
+    best, best_score, best_node, evaluated = _choose(run, node, options, texts, p_llm, order, affordance, belief)
+    feasible = best is not None and best_score > 0.0
+    entry = {
+        "step": len(node.steps) + 1,
+        "options": len(options),
+        "p_llm": {texts[i]: round(p_llm[i], 4) for i in order[:5]},
+        "affordance": evaluated,
+        "chosen": texts[best] if feasible else None,
+    }  # fmt: skip
+    return (options[best] if feasible else None), best_node, entry
 
 
 def _choose(run: Run, node: Node, options: list[Step], texts: list[str], p_llm: list[float], order: list[int],

@@ -77,7 +77,7 @@ from tamp.llm.planners.grounding import LEXICAL_WEIGHT
 from tamp.llm.planners.belief import GoalBelief, goal_belief, held_mass, step_budget
 from tamp.llm.planners.decoding import GOAL_NORMALIZATIONS, GOAL_NORMALIZE, MISS_COST, check_copy_atoms, check_normalize, holds
 from tamp.llm.planners.parsing import DONE, Rejection
-from tamp.llm.planners.pruning import PRUNE, Pruner
+from tamp.llm.planners.pruning import Pruner, check_prune
 from tamp.llm.planners.state import Node
 
 
@@ -268,8 +268,7 @@ def _check_options(shooting: str, proposal: str, copy_atoms, prune: str, normali
     if proposal not in ("score", "generate"):
         raise TampError(f"text2motion proposal must be 'score' or 'generate', not {proposal!r}")
     check_copy_atoms(copy_atoms)
-    if prune not in PRUNE:
-        raise TampError(f"text2motion prune must be one of {', '.join(PRUNE)}, not {prune!r}")
+    check_prune(prune, "text2motion")
     check_normalize(normalize)
 
 
@@ -340,12 +339,8 @@ def text2motion(
     belief, decoding = _goal_sets(run, goals, dict(
         normalize=goal_normalize, beam=goal_beam, top=top_k, miss_cost=miss_cost, copy_atoms=copy_atoms, lexical=lexical))
     goals, avoid, posterior = belief.sets, belief.forbidden, belief.posterior
-    extra = {"goal_decoding": decoding, "normalize": normalize, "goal_normalize": belief.normalize, "lexical": lexical,
-             "predicted_goals": [sorted(run.vocab.atom_surface(a) for a in g) for g in goals],
-             "proposal": proposal, "top_k": top_k, "beam": beam,
-             "s_geo": "verified" if feasibility is None else "learned"}  # fmt: skip
-    if avoid:
-        extra["forbidden"] = sorted(run.vocab.atom_surface(a) for a in avoid)
+    extra = _recorded(run, belief, decoding, normalize=normalize, lexical=lexical, proposal=proposal, top_k=top_k,
+                      beam=beam, s_geo="verified" if feasibility is None else "learned")  # fmt: skip
     if not goals:
         return run.finish([], "no valid goal predicate set was predicted", extra)
     root = run.root()
@@ -363,6 +358,16 @@ def text2motion(
     setup = Setup(goals, posterior, avoid, held_mass(atoms, goals, posterior, avoid), max_steps, top_k, proposal,
                   normalize, temperature, feasibility, shown_goals, pruner)  # fmt: skip
     return _search_and_finish(run, root, setup, beam, retry_beam, shooting, extra)
+
+
+def _recorded(run: Run, belief: GoalBelief, decoding: dict, **options) -> dict:
+    """What the plan's JSON records of a run: the goal decoding, the predicted sets (and the
+    atoms they keep false) and the options."""
+    extra = {"goal_decoding": decoding, "goal_normalize": belief.normalize, **options,
+             "predicted_goals": [sorted(run.vocab.atom_surface(a) for a in g) for g in belief.sets]}  # fmt: skip
+    if belief.forbidden:
+        extra["forbidden"] = sorted(run.vocab.atom_surface(a) for a in belief.forbidden)
+    return extra
 
 
 def _search_and_finish(run: Run, root: Node, setup: Setup, beam: int, retry_beam: int | None, shooting: str,

@@ -120,16 +120,17 @@ def test_saycan_ends_only_where_a_decoded_goal_holds(tmp_path):
     out, record = _plan_json(tmp_path, task, "saycan")
     llm = record["stats"]["llm"]
     assert llm["done_value"] == "goals" and llm["normalize"] == "pmi" and llm["predicted_goals"]
-    assert llm["predicted_goals"][0] and llm["max_steps"] >= 12
+    assert llm["predicted_goals"][0] and 1 + 4 <= llm["max_steps"] < 12  # the set's distance and the slack
     for step in llm["trace"]:
         value = (step["affordance"] or {}).get("done()")
         assert value is None or 0.0 <= value <= 1.0
         if step["chosen"] == "done()":
             assert value > 0.0, step
-    ended = out.stderr.splitlines()[0] if out.returncode else ""
-    assert out.returncode == 0 or "step limit" in ended or "time limit" in ended or "chose done()" in ended, ended
-    off = _plan_json(tmp_path, task, "saycan:done_value=model")[1]["stats"]["llm"]
-    assert off["done_value"] == "model" and "predicted_goals" not in off
+    # the budget pruner keeps the written-out set within reach, and saycan commits where it holds
+    assert llm["prune"] == "budget" and set(llm["pruned"]) == {"undo", "dead-end", "budget"}
+    assert out.returncode == 0, out.stderr
+    off = _plan_json(tmp_path, task, "saycan:done_value=model:prune=none")[1]["stats"]["llm"]
+    assert off["done_value"] == "model" and "predicted_goals" not in off and "pruned" not in off
 
 
 def test_hierarchical_proposals_end_where_a_decoded_goal_holds(tmp_path):
@@ -138,9 +139,9 @@ def test_hierarchical_proposals_end_where_a_decoded_goal_holds(tmp_path):
     from tamp.llm.planners.state import Symbolic
 
     task = problem(tmp_path, "parcel-at(parcel1, roomb)", "(parcel-at parcel1 roomb)")
-    out, record = _plan_json(tmp_path, task, "hierarchical:done_value=goals")
+    out, record = _plan_json(tmp_path, task, "hierarchical")
     llm = record["stats"]["llm"]
-    assert llm["done_value"] == "goals" and llm["candidates"], out.stderr
+    assert llm["done_value"] == "goals" and llm["prune"] == "budget" and llm["candidates"], out.stderr
     domain = tamp.load_domain(tmp_path / "domain.pddl")
     symbolic = Symbolic(tamp.load_problem(task, domain))
     wanted = {("parcel-at", "parcel1", "roomb")}

@@ -26,7 +26,7 @@ TASK = "task5-two-to-rack.pddl"
 CASES = {  # id: (planner, options)
     "saycan": ("saycan", dict(max_steps=6)),
     "text2motion": ("text2motion", dict(max_steps=6, top_k=2, beam=1)),
-    "hierarchical": ("hierarchical", dict(top_k=2, max_steps=4)),
+    "hierarchical": ("hierarchical", dict(top_k=2, max_steps=8)),
     "llmp": ("llmp", dict(top_k=2, time_limit=60)),
     # the search alone (no shooting) with goal sets given (the 135M model rarely predicts a valid set)
     "text2motion-given-goals": ("text2motion", dict(max_steps=4, top_k=2, beam=2, shooting="none",
@@ -119,7 +119,7 @@ def test_learned_affordance_hook(replay):
         seen.append(step)
         return 0.0 if step.skill == "pick" and step.args == ("hook",) else 1.0
 
-    plan = tamp.plan(problem, "saycan", backend=replay, seed=0, max_steps=2, affordance=affordance)
+    plan = tamp.plan(problem, "saycan", backend=replay, seed=0, max_steps=2, affordance=affordance, prune="none")
     assert plan.stats["llm"]["errors"] == [], "replay miss: re-record the replay file"
     assert seen and all(s.skill != "done" for s in seen)
     assert "(pick hook)" not in [str(s) for s in plan.steps]
@@ -169,7 +169,7 @@ def test_saycan_rules_out_a_learned_choice_that_fails_verification():
     problem = load("task4-out-of-reach.pddl")
     wrong = {"(pick red)", "(pick blue)"}
     plan = tamp.plan(problem, "saycan", backend="local", seed=0, max_steps=1, normalize="mean", adapter=False,
-                     affordance=lambda p, s, step: 1.0 if str(step) in wrong else 0.5)  # fmt: skip
+                     prune="none", affordance=lambda p, s, step: 1.0 if str(step) in wrong else 0.5)  # fmt: skip
     llm = plan.stats["llm"]
     assert [str(s) for s in plan.steps] == ["(pick hook)"]
     assert {r["text"] for r in llm["rejections"] if r["where"] == "step 1: execution"} == {"pick(red)", "pick(blue)"}
@@ -185,7 +185,7 @@ def record() -> None:
         problem = load()
         plan = tamp.plan(problem, planner, backend=model, seed=0, **options)
         print(case, plan.solved, plan.status, plan.reason[:200], plan.stats["llm"]["calls"])
-    plan = tamp.plan(load(), "saycan", backend=model, seed=0, max_steps=2,
+    plan = tamp.plan(load(), "saycan", backend=model, seed=0, max_steps=2, prune="none",
                      affordance=lambda p, s, step: 0.0 if str(step) == "(pick hook)" else 1.0)  # fmt: skip
     print("saycan+affordance", plan.status, [str(s) for s in plan.steps])
 
@@ -217,7 +217,7 @@ def test_a_broken_learned_model_cannot_crash_a_planner(replay):
 
     problem = load()
     planner, options = CASES["text2motion-given-goals"]
-    for name, extra in ((planner, dict(options, feasibility=broken)), ("saycan", dict(max_steps=1, affordance=broken))):
+    for name, extra in ((planner, dict(options, feasibility=broken)), ("saycan", dict(max_steps=1, affordance=broken, prune="none"))):
         plan = tamp.plan(problem, name, backend=replay, seed=0, **extra)
         errors = plan.stats["llm"]["errors"]
         assert not plan.solved and errors and all("learned feasibility: RuntimeError" in e for e in errors), errors

@@ -24,7 +24,7 @@ def tiny(tmp_path_factory):
     """A few blocks instructions (BFS labels) and an adapter trained on them for a few steps."""
     data = generate(ROOT / "domains" / "blocks", 3, 1, seed=7, log=None)
     tokenizer, model = base_model(cached_folder())
-    peft_model, result = train(model, tokenizer, data.train, TrainConfig(steps=3, batch=2, lr=5e-3, warmup=1), log=None)
+    peft_model, result = train(model, tokenizer, data.train, TrainConfig(steps=3, batch=1, lr=5e-3, warmup=1), log=None)
     out = save_adapter(peft_model, tmp_path_factory.mktemp("adapter") / "adapter", MODEL_ID)
     return data, tokenizer, result, out
 
@@ -60,7 +60,8 @@ def test_a_few_steps_train_and_the_adapter_loads(tiny):
     e = next(e for e in data.heldout if e.kind == "next")
     a, b = adapted.score(e.prompt, e.options), base.score(e.prompt, e.options)
     assert [s.logprob for s in a.scores] != [s.logprob for s in b.scores]  # the merge changed the weights
-    metrics = evaluate(adapted, data.heldout)
+    one_each = [next(e for e in data.heldout if e.kind == kind) for kind in ("goals", "next")]  # CI's budget
+    metrics = evaluate(adapted, one_each)
     assert metrics.goal_n == 1 and metrics.next_n > 0 and 0.0 <= metrics.next_accuracy <= 1.0
 
 
