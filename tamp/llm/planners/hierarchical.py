@@ -5,11 +5,11 @@ symbolic model in which every step is a choice among the ground skills whose pre
 hold (or ``done()``), scored by the model as the continuation of the plan list written so
 far (:mod:`tamp.llm.planners.decoding`). Plans are ranked by their log-softmax probability per
 decision (steps and ``done()``), and the search stops once ``k`` finished plans beat every
-open one per step (one, for a problem without a scene: its best proposal is its answer). No proposal can be malformed or symbolically
-inapplicable. The proposals are verified geometrically from the initial scene, best first;
-the first that verifies is returned (the formal goal then decides ``solved``, and never
-which proposal is chosen), otherwise the one with the longest geometrically verified
-prefix, unsolved, with the reason.
+open one per step (one, for a problem without a scene: its best proposal is its answer). No
+proposal can be malformed or symbolically inapplicable. The proposals are verified
+geometrically from the initial scene, best first; the first that verifies is returned (the
+formal goal then decides ``solved``, and never which proposal is chosen), otherwise the one
+with the longest geometrically verified prefix, unsolved, with the reason.
 
 ``done_value="goals"`` (the default), as in :mod:`tamp.llm.planners.saycan`: a proposal
 ends only where a goal set decoded from the instruction holds, its ``done()`` scored by the
@@ -43,14 +43,15 @@ from tamp.llm.planners.state import Node
 
 
 def decode_plans(run: Run, width: int, max_steps: int, normalize: str, belief: GoalBelief | None = None,
-                 pruner: Pruner | None = None) -> list[tuple[float, list[Step]]]:  # fmt: skip
-    """Up to ``width`` whole plans (score, steps), best first, by beam search over skills
-    (without a scene, once the best finished plan beats every open one: it is the answer).
+                 pruner: Pruner | None = None,
+                 enough: int | None = None) -> list[tuple[float, list[Step]]]:  # fmt: skip
+    """Up to ``width`` whole plans (score, steps), best first, by beam search over skills,
+    ending once ``enough`` (default ``width``) finished plans beat every open one.
     With a ``belief``, ``done()`` also scores the log of its mass held where the plan ends
     (a plan ends only where a predicted goal set holds); a ``pruner`` removes the skills
     after which its set is out of reach, and offers the undoing ones only where nothing else is."""
     prompt, null = run.prompt_pair("plan", run.root(), normalize)
-    needed = width if run.geometry is not None else 1  # without geometry the best proposal is the answer
+    needed = max(1, min(width, enough or width))
     live: list[tuple[float, int, list[Step]]] = [(0.0, run.symbolic.init, [])]
     finished: list[tuple[float, list[Step]]] = []
     for depth in range(max_steps + 1):
@@ -129,7 +130,8 @@ def hierarchical(
     extra["prune"] = prune
     pruner = goal_pruner(run, belief, prune, max_steps)
     best: tuple[int, list[Step], str] | None = None  # (verified prefix length, steps, reason)
-    proposed = decode_plans(run, max(1, int(top_k)), max_steps, normalize, belief, pruner)
+    enough = None if run.geometry is not None else 1  # without a scene the best proposal is the answer
+    proposed = decode_plans(run, max(1, int(top_k)), max_steps, normalize, belief, pruner, enough)
     if pruner is not None:
         extra["pruned"] = dict(pruner.counts)
     for score, steps in proposed:
