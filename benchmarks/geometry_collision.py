@@ -38,9 +38,10 @@ import time
 from pathlib import Path
 
 import numpy as np
-import pybullet as p
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from tamp.sim.bullet import pybullet as p  # noqa: E402  (PyBullet without its build banner)
 
 from tamp.geometry.collision import PYBULLET_MARGIN, CollisionWorld, held_name  # noqa: E402
 from tamp.geometry.robot import FINGER_OPENING, TCP_OFFSET, RobotModel  # noqa: E402
