@@ -94,11 +94,11 @@ def render(result, out: str, title: str = "") -> Path:
     """An execution as a GIF (its film at 10 frames a second: :func:`~tamp.execute.film.film_shots`)
     or a PNG grid of its key frames (the observed scene at the start and after every skill);
     PyBullet's offscreen renderer."""
-    from tamp.execute.film import film_shots
+    from tamp.execute.film import FPS, film_shots
     from tamp.sim.render import save_frames, scene_shot, shot_frames
 
     path = Path(out)
     if path.suffix.lower() == ".gif" and result.film:
-        return save_frames(shot_frames(result.key_frames[0].scene, film_shots(result), title), path, fps=10)
+        return save_frames(shot_frames(result.key_frames[0].scene, film_shots(result), title), path, fps=FPS)
     shots = [scene_shot(k.scene, k.fingers, f"{k.caption}  (t = {k.sim_time:.1f} s)") for k in result.key_frames]
     return save_frames(shot_frames(result.key_frames[0].scene, shots, title), path, fps=1.5)

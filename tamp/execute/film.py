@@ -7,7 +7,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-EVERY = 0.2  # simulated s between shots: played at 10 frames a second, twice real time
+EVERY = 0.2  # simulated s between shots: played at FPS, twice real time
+FPS = 10  # frames a second of the GIF
 
 
 @dataclass(frozen=True)
@@ -33,7 +34,10 @@ class Film:
         if world.time + 1e-9 < self.due:
             return
         self.due = world.time + self.every
-        poses = {name: (world.pose(name).position, world.pose(name).quat) for name in world.bodies}
+        poses = {}
+        for name in world.bodies:
+            pose = world.pose(name)  # one PyBullet query a body
+            poses[name] = (pose.position, pose.quat)
         self.shots.append(Shot(round(float(world.time), 4), self.caption, world.q(), world.fingers(), poses))
 
 
@@ -56,4 +60,4 @@ def film_shots(result) -> list[tuple]:
     end = result.key_frames[-1]
     ending = "goal reached" if result.success else f"{result.status}: {result.reason}"
     shots = [(s.q, s.fingers, s.poses, caption(s)) for s in result.film]
-    return shots + [scene_shot(end.scene, end.fingers, f"end (t = {end.sim_time:.1f} s): {ending}")] * int(1 / EVERY * 2)
+    return shots + [scene_shot(end.scene, end.fingers, f"end (t = {end.sim_time:.1f} s): {ending}")] * FPS

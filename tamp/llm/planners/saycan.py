@@ -92,7 +92,7 @@ def saycan(
     belief = done_belief(run, done_value, lexical, extra)
     extra["max_steps"] = max_steps = step_limit(run, max_steps, belief, prune)
     pruner = goal_pruner(run, belief, prune, max_steps)
-    commit = belief is not None and pruner is not None  # done() where the first set holds, as text2motion ends
+    commit = pruner is not None  # (a pruner has a belief) done() where the first set holds, as text2motion ends
     extra["prune"] = prune
     node = run.root()
     trace: list[dict] = []
